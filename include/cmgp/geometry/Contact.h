@@ -1,0 +1,56 @@
+#pragma once
+
+/**
+ * \file
+ * \brief A point contact between the object and the environment (or a finger).
+ */
+
+#include <vector>
+
+#include "cmgp/common/Types.h"
+#include "cmgp/math/Pose2.h"
+
+namespace cmgp {
+
+/**
+ * \brief Which pair of features touches: an object vertex on an environment edge, or an environment
+ * vertex on an object edge. Stable while the same features stay in contact, so contacts can be
+ * tracked across poses (and a contact mode carried along a motion) independently of their order.
+ */
+struct ContactFeature {
+    enum class Kind { kObjectVertex, kEnvironmentVertex };
+    Kind kind{Kind::kObjectVertex};
+    int objectIndex{-1};       ///< object outline vertex (kObjectVertex) or edge (kEnvironmentVertex)
+    int environmentRing{-1};   ///< environment outline ring
+    int environmentIndex{-1};  ///< ring edge (kObjectVertex) or vertex (kEnvironmentVertex)
+
+    friend bool operator==(const ContactFeature& a, const ContactFeature& b) {
+        return a.kind == b.kind && a.objectIndex == b.objectIndex && a.environmentRing == b.environmentRing &&
+               a.environmentIndex == b.environmentIndex;
+    }
+    friend bool operator!=(const ContactFeature& a, const ContactFeature& b) { return !(a == b); }
+};
+
+/**
+ * \brief A contact: point, unit normal pointing *into the object*, signed distance.
+ *
+ * The frame is the caller's: ContactDetector returns world-frame contacts (p_WC, n_W); the mechanics
+ * take object-frame contacts (p_OC, n_O), obtained with toObjectFrame().
+ */
+struct Contact {
+    Vector2 point{Vector2::Zero()};   ///< contact point [m]
+    Vector2 normal{Vector2::UnitY()}; ///< unit normal from the environment into the object
+    double distance{0.0};             ///< signed gap [m]; negative when penetrating
+    ContactFeature feature;           ///< the touching features (set by ContactDetector)
+};
+
+/// Expresses a world-frame contact in the object frame of pose X_WO.
+Contact toObjectFrame(const Contact& contact_W, const Pose2& X_WO);
+
+/// Expresses a list of world-frame contacts in the object frame of pose X_WO.
+std::vector<Contact> toObjectFrame(const std::vector<Contact>& contacts_W, const Pose2& X_WO);
+
+/// Expresses an object-frame contact in the world frame.
+Contact toWorldFrame(const Contact& contact_O, const Pose2& X_WO);
+
+}  // namespace cmgp

@@ -1,0 +1,32 @@
+#pragma once
+
+/**
+ * \file
+ * \brief Writing problems as `cmgp-problem/1` YAML, so that problems built in code can be saved.
+ */
+
+#include <string>
+
+#include "cmgp/io/Problem.h"
+
+namespace cmgp {
+
+/**
+ * \brief The problem as a `cmgp-problem/1` YAML document that parseProblem() reads back to the
+ * same Problem (every field except sourcePath).
+ *
+ * Numbers are written in their shortest exact form, so they round-trip bit for bit. Obstacles are
+ * written as polygons (boxes are not recovered), the centre of mass and the planar support limits
+ * explicitly (`support: {max_force, max_torque}`, or `{friction: 0}` for a support without
+ * friction), and optional fields only when set. The problem is not validated here: a problem that
+ * breaks a rule of the format is written as it is and rejected when read.
+ */
+std::string problemToYaml(const Problem& problem);
+
+/**
+ * \brief Writes problemToYaml(problem) to `path` atomically (see writeFileAtomically()).
+ * @throws cmgp::Exception "<path>: cannot write: <reason>"
+ */
+void writeProblem(const std::string& path, const Problem& problem);
+
+}  // namespace cmgp

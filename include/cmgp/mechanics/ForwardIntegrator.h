@@ -1,0 +1,201 @@
+#pragma once
+
+/**
+ * \file
+ * \brief FORWARD-INTEGRATE: drive the object toward a target pose under a fixed contact mode and
+ * fixed fingers, by repeated mode QPs and the exact SE(2) exponential (paper eq. 7,
+ * docs/mechanics.md section 7).
+ */
+
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "cmgp/geometry/Contact.h"
+#include "cmgp/geometry/ContactDetector.h"
+#include "cmgp/io/Problem.h"
+#include "cmgp/math/Pose2.h"
+#include "cmgp/mechanics/ModeQp.h"
+#include "cmgp/modes/ContactMode.h"
+
+namespace cmgp {
+
+/// Tunables of the integrator (lengths relative to the object's characteristic length l).
+struct ForwardIntegratorParameters {
+    double stepLength{0.1};       ///< h / l: per-step bound on |(v_xy, l omega)|
+    double maxStepL1{0.2};        ///< per-step bound on |dx| + |dy| + |dtheta| (the plan limit is 0.25)
+    double reachedTolerance{1e-3};  ///< stop when the weighted distance to the target <= this * l
+    double fixedPointRatio{1e-6}; ///< stop when |V|_W <= this * |V_desired|_W (projection fixed point)
+    double fingerTolerance{1e-3}; ///< a finger disk may penetrate the environment by at most this [m]
+    /// Contacts are tracked by ContactFeature; a feature match across a step is accepted only if the
+    /// point moved at most this * l (in the object or world frame, whichever the feature is fixed in) ...
+    double contactMatchDistance{0.1};
+    double contactMatchNormalDot{0.85};  ///< ... and the normal turned by at most acos(this)
+    /// [m]: a back-off bisection ends with the new contact in [-this, 0]; a contact outside the mode
+    /// within [-this, this] counts as made; maintained contacts may not penetrate deeper than this.
+    double backoffWindow{1e-4};
+};
+
+/// Why an integration stopped.
+enum class IntegrationStop {
+    kReachedTarget,     ///< within reachedTolerance of the target
+    kFixedPoint,        ///< the mode-constrained projection of the desired motion vanished
+    kNoFeasibleMotion,  ///< the mode QP is infeasible (equilibrium lost) at the current pose
+    kChattering,        ///< successive twists oppose each other (crossing the optimum)
+    kNewContact,        ///< a new environment contact appeared (backed off onto its boundary)
+    kContactLost,       ///< a contact the mode keeps contacting vanished
+    kFingerCollision,   ///< the next step would collide a finger or leave its workspace
+    kStepLimit,         ///< the step budget was used up
+    kTerminated,        ///< the caller asked to stop
+};
+
+/// "reached-target", "fixed-point", ...
+const char* integrationStopName(IntegrationStop stop);
+
+/// One state of the dense path.
+struct IntegrationState {
+    Pose2 pose;                        ///< X_WO
+    std::vector<Contact> contacts_W;   ///< environment contacts at this pose, world frame
+    ContactMode mode;                  ///< mode of the motion from this state to the next
+    std::vector<Vector2> fingerForces; ///< [normal, tangential] [N] of that motion, per finger
+    std::vector<Vector2> environmentForces;  ///< [normal, tangential] [N], per environment contact
+};
+
+/// The state one environment contact, identified by its features, takes during a motion.
+struct FeatureMode {
+    ContactFeature feature;
+    ContactState state{ContactState::kFixed};
+};
+
+/**
+ * \brief Everything one integration step needs besides the current pose and fingers: the mode as
+ * per-feature states (so it survives contacts appearing in a different order or separating
+ * contacts vanishing) and the target, whose theta is *unwrapped*: the rotation direction is
+ * chosen when the command is made. A step is a pure function of (pose, fingers, command), which is
+ * what lets OMPL's step-wise StatePropagator replay an edge exactly.
+ */
+struct MoveCommand {
+    std::vector<FeatureMode> mode;
+    Pose2 target;  ///< X_WO to move toward; v_d uses target.theta - theta without wrapping
+};
+
+/// Outcome of one integration step.
+struct StepResult {
+    /// True when the object moved; false when the step holds the pose (then `stop` says why:
+    /// kFixedPoint, kNoFeasibleMotion, kNewContact, kContactLost, kFingerCollision, kReachedTarget).
+    bool moved{false};
+    IntegrationStop stop{IntegrationStop::kNoFeasibleMotion};
+    bool landedOnContact{false};  ///< the step ends on the boundary of a new contact (|d| <= backoffWindow)
+    /// The current state with its contacts and the (achieved) mode and forces of the step; when the
+    /// step holds, the mode and forces of holding the object at rest (see integrate()).
+    IntegrationState from;
+    Pose2 next;                   ///< the pose after the step (== from.pose when !moved)
+    Twist2 V_O{Twist2::Zero()};   ///< the body displacement taken
+    Twist2 V_desired{Twist2::Zero()};  ///< the desired displacement of this step
+};
+
+/// The dense path of one integration; path.front() is the start state.
+struct IntegrationResult {
+    IntegrationStop stop{IntegrationStop::kNoFeasibleMotion};
+    MoveCommand command;  ///< the command that was integrated (replay it with step() / integrate())
+    std::vector<IntegrationState> path;
+    std::size_t steps() const { return path.empty() ? 0 : path.size() - 1; }
+};
+
+/// Forward integration for one problem. Holds a mode-QP workspace: one instance per thread.
+class ForwardIntegrator {
+public:
+    /**
+     * @param[in] problem the problem (model, finger radius and workspaces); must outlive this
+     * @param[in] detector contacts of the problem's object and environment; must outlive this
+     */
+    ForwardIntegrator(const Problem& problem, const ContactDetector& detector,
+                      ForwardIntegratorParameters parameters = {}, ModeQpParameters modeQpParameters = {});
+
+    const ForwardIntegratorParameters& parameters() const { return parameters_; }
+    ModeQp& modeQp() { return modeQp_; }
+
+    /**
+     * \brief The command for moving from `start` toward `target` under `mode` (one state per
+     * contact at `start`, in detector order); theta turns the short way, or the long way when
+     * `longWayRound`.
+     */
+    MoveCommand moveCommand(const Pose2& start, const ContactMode& mode, const Pose2& target,
+                            bool longWayRound = false) const;
+
+    /**
+     * \brief One integration step from `pose` with fixed fingers: contacts at `pose` are detected and
+     * matched to the command's features (an unmatched contact within the band means a new contact:
+     * hold with kNewContact; a vanished contacting one: hold with kContactLost; vanished separating
+     * ones are dropped); the mode QP toward the target; the exact exponential; a step that would
+     * penetrate is bisected back onto the contact boundary; a step that would collide a finger or
+     * leave its workspace holds with kFingerCollision.
+     *
+     * Details: contacts outside the mode farther than backoffWindow are carried along with zero
+     * force (labelled separate) until the motion reaches them; when maintained contacts drift (the
+     * curvature of the exact motion) the mode QP is re-solved with the measured second-order
+     * residuals folded into the contact distances (up to twice), and a step whose maintained
+     * contacts still drift, or vanish, is halved up to 8 times before holding with kContactLost;
+     * a step whose motion makes no progress toward the target (|V|_W <=
+     * fixedPointRatio |V_d|_W, or V . W V_d <= fixedPointRatio |V|_W |V_d|_W) holds with
+     * kFixedPoint. fingers_O lists the on-object fingers in finger order; with fewer fingers than
+     * workspaces, finger k is checked against the earliest workspace that keeps the order.
+     */
+    StepResult step(const Pose2& pose, const std::vector<Contact>& fingers_O, const MoveCommand& command);
+
+    /**
+     * \brief Integrates by repeated step() calls until a stopping criterion of docs/mechanics.md 7.3
+     * holds (reached, fixed point, infeasible, chattering, new contact, contact lost, finger
+     * collision, step budget, terminate). Replaying the same command from the same start for the
+     * number of steps taken reproduces the path exactly.
+     *
+     * Every state but the last carries the achieved mode and the forces of the motion from it. The
+     * last state holds the object at rest: the command's states (contacts outside the mode
+     * separate) with the forces of the zero motion under the mode, else static equilibrium with
+     * every contact fixed (and that mode), else zero forces when no equilibrium exists (only for a
+     * start where the mode QP is already infeasible). When the QP becomes infeasible after some
+     * steps, the path ends at the last pose where the object could still be held (kNoFeasibleMotion).
+     */
+    IntegrationResult integrate(const Pose2& start, const std::vector<Contact>& fingers_O, const MoveCommand& command,
+                                std::size_t maxSteps = 0, const std::function<bool()>& terminate = {});
+
+    /**
+     * \brief Integrates from `start` toward `target` under `mode` with the fingers held fixed
+     * (moveCommand() then integrate(); when the first step cannot move, retries once the long way
+     * round in theta).
+     * @param[in] start object pose; its contacts are recomputed with the detector and `mode` must
+     *            have one state per contact, in detector order
+     * @param[in] mode the environment contact mode at `start`
+     * @param[in] fingers_O finger contacts, object frame (point on the outline, inward normal)
+     * @param[in] target target pose X_WO
+     * @param[in] maxSteps step budget; 0 = ceil(10 dist / h) + 10
+     * @param[in] terminate polled every step; integration stops with kTerminated when it returns true
+     */
+    IntegrationResult integrate(const Pose2& start, const ContactMode& mode, const std::vector<Contact>& fingers_O,
+                                const Pose2& target, std::size_t maxSteps = 0,
+                                const std::function<bool()>& terminate = {});
+
+private:
+    struct PoseContacts;  // the contacts at a pose matched to a command (defined in the .cpp)
+    struct Candidate;     // the checks of a candidate end pose of a step
+
+    PoseContacts analyse(const Pose2& X_WO, const MoveCommand& command) const;
+    Candidate evaluate(const Pose2& X_WO, const PoseContacts& from, const MoveCommand& command) const;
+    IntegrationState holdState(const Pose2& X_WO, const PoseContacts& here, const std::vector<Contact>& fingers_O);
+    IntegrationState moveState(const Pose2& X_WO, const PoseContacts& here, const ModeQpResult& qp) const;
+    bool fingersValid(const Pose2& X_WO, const std::vector<Contact>& fingers_O) const;
+    Twist2 limitL1(const Pose2& X_WO, Twist2 V) const;
+    Twist2 desired(const Pose2& X_WO, const Pose2& target) const;
+    double weightedDot(const Twist2& a, const Twist2& b) const;
+    double weightedNorm(const Twist2& V) const { return std::sqrt(weightedDot(V, V)); }
+
+    const Problem& problem_;
+    const ContactDetector& detector_;
+    ForwardIntegratorParameters parameters_;
+    ModeQp modeQp_;
+    double l_{1.0};  ///< characteristic length [m]
+    double h_{0.1};  ///< step bound [m] on |(v_xy, l omega)|
+};
+
+}  // namespace cmgp

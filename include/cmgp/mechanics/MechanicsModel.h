@@ -1,0 +1,32 @@
+#pragma once
+
+/**
+ * \file
+ * \brief The physical constants of one problem that the quasi-static mechanics needs.
+ */
+
+#include <optional>
+
+#include "cmgp/common/Types.h"
+#include "cmgp/io/Problem.h"
+
+namespace cmgp {
+
+/// Mass, gravity or support friction, friction coefficients and force limits of a problem.
+struct MechanicsModel {
+    WorldType worldType{WorldType::kVertical};
+    Vector2 gravityForce_W{0.0, -9.81};  ///< m * gravity [N], world frame (vertical world; zero when planar)
+    Vector2 centerOfMass_O{Vector2::Zero()};  ///< [m], object frame
+    double muEnvironment{0.0};
+    double muManipulator{0.0};
+    std::optional<double> fingerMaxNormalForce;  ///< [N]; empty = unlimited
+    double supportMaxForce{0.0};   ///< f_max [N] of the ellipsoidal limit surface (planar)
+    double supportMaxTorque{0.0};  ///< m_max [N m] about the centre of mass (planar)
+    double characteristicLength{1.0};  ///< l [m]: scales moments and rotations
+    double forceScale{1.0};  ///< [N]: scales forces; the weight (vertical) or f_max (planar, else m * 9.81)
+
+    /// The model of a loaded problem.
+    static MechanicsModel fromProblem(const Problem& problem);
+};
+
+}  // namespace cmgp

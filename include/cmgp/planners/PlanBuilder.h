@@ -1,0 +1,33 @@
+#pragma once
+
+/**
+ * \file
+ * \brief Turning a solution PathControl into a dense `cmgp-plan/1` plan, and the planner's tree into
+ * a drawable PlanningTree.
+ */
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/control/PathControl.h>
+
+#include "cmgp/io/Plan.h"
+#include "cmgp/render/PlanningTree.h"
+#include "cmgp/spaces/ManipulationStateSpace.h"
+
+namespace cmgp {
+
+/**
+ * \brief The dense plan of a path: every move edge is replayed step by step with the forward
+ * integrator (exactly the steps the planner took), giving each step's pose, fingers (body frame),
+ * environment contacts with the mode and forces of the motion to the next step; every relocation
+ * edge becomes one `relocate` step. Steps before a relocation and the last step carry the static
+ * equilibrium forces of the fingers kept (omitted when none exist). Theta is continuous along the
+ * plan and the first pose is the problem's start exactly. `solved` is whether the last pose is in
+ * the goal region.
+ * @param[in] path a path over `space`, or null for a plan of the start alone
+ */
+Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathControl* path, PlanPlannerInfo info);
+
+/// The planner's tree (vertices' poses and parent-child edges) from its PlannerData.
+PlanningTree planningTree(const ompl::base::PlannerData& data);
+
+}  // namespace cmgp

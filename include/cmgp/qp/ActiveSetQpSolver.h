@@ -1,0 +1,125 @@
+#pragma once
+
+/**
+ * \file
+ * \brief A dense Goldfarb-Idnani dual active-set QP solver on Eigen.
+ *
+ * Solves  min 1/2 x'Hx + g'x  s.t.  A_E x = b_E,  A_I x >= b_I  for small dense problems (up to
+ * ~60 variables and ~100 constraints), H symmetric positive definite.
+ *
+ * Departures from textbook GI (Goldfarb & Idnani, Math. Programming 27 (1983) 1-33), following
+ * docs/mechanics.md section 6: rows are scaled to unit norm; zero rows are handled explicitly; a
+ * rank-revealing (column-pivoted QR) pre-pass drops linearly dependent equalities after checking
+ * their consistency; all tolerances are relative; infeasibility comes with a Farkas certificate;
+ * inputs are never modified; the workspace is preallocated and reused, so repeated solves of
+ * problems no larger than the last do not allocate.
+ */
+
+#include <vector>
+
+#include "cmgp/common/Types.h"
+
+namespace cmgp {
+
+/// Outcome of a QP solve.
+enum class QpStatus {
+    kOptimal,                 ///< x is optimal to the tolerances
+    kInfeasible,              ///< no x satisfies the constraints; see QpResult::certificate*
+    kNotConvex,               ///< H is not positive definite (Cholesky failed)
+    kInconsistentEqualities,  ///< dependent equality rows with inconsistent right-hand sides
+    kMaxIterations,           ///< iteration limit reached; x is the last iterate
+};
+
+/// "optimal", "infeasible", ...
+const char* qpStatusName(QpStatus status);
+
+/// A QP in the solver's form. Empty matrices (0 rows) mean no constraints of that kind.
+struct QpProblem {
+    MatrixX H;    ///< n x n, symmetric positive definite
+    VectorX g;    ///< n
+    MatrixX A_E;  ///< m_E x n
+    VectorX b_E;  ///< m_E
+    MatrixX A_I;  ///< m_I x n
+    VectorX b_I;  ///< m_I
+};
+
+/// Result of a solve. Multipliers satisfy H x + g = A_E' y + A_I' lambda, lambda >= 0.
+struct QpResult {
+    QpStatus status{QpStatus::kInfeasible};
+    VectorX x;                  ///< primal solution (n)
+    VectorX y;                  ///< equality multipliers (m_E), 0 on dropped dependent rows
+    VectorX lambda;             ///< inequality multipliers (m_I), >= 0
+    std::vector<int> activeSet; ///< indices of active inequalities at the solution
+    int iterations{0};
+    double objective{0.0};      ///< 1/2 x'Hx + g'x
+    /// For kInfeasible: y_E (m_E), y_I (m_I) >= 0 with A_E' y_E + A_I' y_I = 0 and
+    /// b_E' y_E + b_I' y_I > 0 (a Farkas certificate).
+    VectorX certificateE;
+    VectorX certificateI;
+
+    bool optimal() const { return status == QpStatus::kOptimal; }
+};
+
+/// Dense Goldfarb-Idnani solver with a reusable workspace. Not thread-safe: one per thread.
+class ActiveSetQpSolver {
+public:
+    /// Tolerances (relative to unit-norm rows and O(1)-scaled variables).
+    struct Parameters {
+        double feasibilityTolerance{1e-9};  ///< allowed violation of a unit-norm row
+        double rankTolerance{1e-10};        ///< equality pre-pass QR threshold (relative)
+        double degeneracyTolerance{1e-12};  ///< |d| <= this * ||R|| marks a dependent active row
+        int maxIterations{0};               ///< 0 = 10 (n + m) + 20
+    };
+
+    ActiveSetQpSolver() = default;
+    explicit ActiveSetQpSolver(Parameters parameters) : parameters_(parameters) {}
+
+    const Parameters& parameters() const { return parameters_; }
+
+    /**
+     * \brief Solves the QP.
+     * @param[in] problem the QP; dimensions must agree (@throws cmgp::Exception otherwise)
+     * @param[in] warmStart optional indices of inequalities to try adding first (e.g. a previous
+     *            active set); indices out of range are ignored
+     * @return the result; valid until the next call
+     */
+    const QpResult& solve(const QpProblem& problem, const std::vector<int>* warmStart = nullptr);
+
+private:
+    void reserveWorkspace();
+    void resetResult();
+    bool normaliseRows(const QpProblem& problem);
+    bool reduceEqualities();
+    bool factorHessian(const QpProblem& problem);
+    void runDualActiveSet(const QpProblem& problem, const std::vector<int>* warmStart);
+    bool addEqualities();
+    void computeDirections(const double* normal, bool* dependent);
+    void addToFactors();
+    void removeFromFactors(int position);
+    void polishActiveSet(const QpProblem& problem);
+    void writeInfeasibilityCertificate(int violated);
+    void finishResult(const QpProblem& problem);
+
+    Parameters parameters_;
+    QpResult result_;
+
+    // Dimensions of the current problem: variables, equality and inequality rows, the non-zero
+    // rows kept after pre-processing, the rank of the kept equalities, and the workspace capacity.
+    int n_{0}, mE_{0}, mI_{0}, mEc_{0}, mIc_{0}, rankE_{0};
+    int capacityN_{0}, capacityE_{0}, capacityI_{0};
+    // Active set: q_ constraints (the first qE_ equalities), running max |R_kk|, Frobenius norm of
+    // J (constant under the orthogonal updates), the candidate being added (-1 if none).
+    int q_{0}, qE_{0}, candidate_{-1};
+    double rNorm_{0.0}, jNorm_{0.0};
+
+    // Preallocated workspace, reused across solves (grown on demand, never shrunk).
+    MatrixX NE_, NI_;  // unit-norm equality / inequality rows stored as columns (n x m)
+    MatrixX QR_;       // column-pivoted Householder QR of NE_ (equality pre-pass)
+    MatrixX U_;        // Cholesky factor H = U'U, upper triangular
+    MatrixX J_, R_;    // Goldfarb-Idnani factors: J = U^-1 Q, upper-triangular R (q x q)
+    VectorX bE_, bI_, scaleE_, scaleI_, columnNorms_, referenceNorms_, x_, d_, z_, r_, u_, w_;
+    std::vector<int> eqRow_, ineqRow_, compactIneq_, pivot_, active_, nonZeros_;
+    std::vector<char> isActive_, preferred_;
+};
+
+}  // namespace cmgp

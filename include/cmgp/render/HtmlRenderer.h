@@ -1,0 +1,42 @@
+#pragma once
+
+/**
+ * \file
+ * \brief A self-contained HTML page that animates a plan (inline CSS, JavaScript and SVG; no
+ * network access, no external scripts or fonts).
+ *
+ * The page embeds the plan as JSON (`<script type="application/json" id="plan-data">`, the plan in
+ * its `cmgp-plan/1` layout plus the scene and drawing sizes) and draws the scene of renderSvg() with
+ * the object, fingers, contacts (coloured by mode) and force arrows of the current step on top.
+ *
+ * Controls and state a test can read, by element id: `#play` (play / pause), `#step-back`,
+ * `#step-forward`, `#slider` (scrub), `#speed` (playback speed), `#show-path`, `#show-poses`,
+ * `#show-tree` (only when a tree is given); the side panel `#panel` shows `#step-index`,
+ * `#step-count`, `#event`, `#pose`, one row per environment contact with its mode name and force
+ * (`#env-contacts`) and one row per finger with its point and force (`#fingers`). The body's
+ * `data-step` attribute holds the index of the step shown, `data-playing` is "true" while playing and
+ * `data-speed` is the playback speed; they are updated on every frame. A URL hash or query with the token `autoplay`
+ * starts playing on load; `step=K` and `speed=S` (e.g. `page.html#autoplay&speed=2`) set the first step and the speed.
+ * At speed 1 the page plays 10 steps per second and stops at the last step.
+ */
+
+#include <string>
+
+#include "cmgp/io/Plan.h"
+#include "cmgp/io/Problem.h"
+#include "cmgp/render/PlanningTree.h"
+
+namespace cmgp {
+
+/**
+ * \brief Renders the animated viewer page.
+ * @param[in] problem the problem (world frame, metres)
+ * @param[in] plan the plan to animate, or nullptr for the scene only (the controls are then disabled)
+ * @param[in] tree the planning tree, drawn as an optional faint layer toggled by `#show-tree`, or
+ *            nullptr
+ * @return the complete HTML document (UTF-8)
+ * @throws cmgp::Exception under the same conditions as renderSvg()
+ */
+std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningTree* tree = nullptr);
+
+}  // namespace cmgp

@@ -1,0 +1,63 @@
+#pragma once
+
+/**
+ * \file
+ * \brief Static figures of a problem and its plan as standalone SVG (in the style of the paper's
+ * solution figures).
+ *
+ * The figure is in world units: the SVG user unit is one metre, the scene is drawn inside a
+ * `<g transform="scale(1,-1)">` so that +y points up, and all text (the legend) lives outside that
+ * group so it is not mirrored. The view is fitted around everything drawn (object poses, goal region,
+ * fingers, contacts, force arrows, finger workspaces, tree nodes, and the environment cut to the
+ * problem's x-y sampling bounds grown by the object's size) with a margin; stroke widths, dot sizes
+ * and the font scale with the scene. Numbers are printed with a fixed number of decimals chosen from
+ * the scene size, so the output is deterministic.
+ *
+ * Elements carry classes a reader (or a test) can select on: `environment`, `environment-outline`,
+ * `workspace`, `goal-region`, `start`, `goal`, `tree`, `center-path`, `intermediate-pose`,
+ * `key-pose`, `finger` (plus `new` right after a relocation), `env-contact` (plus the mode name,
+ * e.g. `env-contact left-slide`), `normal`, `force env-force` and `force finger-force`; the legend
+ * is the group `#legend`.
+ */
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "cmgp/io/Plan.h"
+#include "cmgp/io/Problem.h"
+#include "cmgp/render/PlanningTree.h"
+
+namespace cmgp {
+
+/**
+ * \brief The steps drawn as solid "node" outlines: the first step, every `relocate` step, every step
+ * whose list of environment-contact modes differs from the previous step's (a new contact-mode
+ * segment starts there), and the last step; sorted, without repeats. Empty for a plan without steps.
+ */
+std::vector<std::size_t> planKeySteps(const Plan& plan);
+
+/**
+ * \brief Draws the scene and, when given, the plan and the planning tree, as one standalone SVG
+ * document.
+ *
+ * Always drawn: the environment (pieces filled grey, their union outlined), finger workspaces, the
+ * goal region's x-y ellipse, the object at the start (green) and at the goal (red, dashed), a legend.
+ * With a plan: the path of the object's centre; a faint outline at the steps that are not key steps
+ * (thinned to at most 120 evenly spaced ones); at every key step (planKeySteps()) a solid outline,
+ * the fingers as disks of the finger radius (the ones that changed at a relocation highlighted),
+ * every environment contact as a dot coloured by its mode, its normal, and the contact forces as
+ * arrows (environment forces start at the contact, finger forces end at the finger; a force of the
+ * object's weight is drawn as long as Problem::characteristicLength(); forces below 1e-3 of the
+ * weight are not drawn). With a tree: its edges as faint segments between node centres.
+ *
+ * @param[in] problem the problem (world frame, metres)
+ * @param[in] plan the plan to draw, or nullptr for the scene only
+ * @param[in] tree the planning tree to draw, or nullptr
+ * @return the SVG document (UTF-8, with an XML declaration)
+ * @throws cmgp::Exception "plan: steps[k].<field>: ..." if a plan number is not finite, or
+ *         "tree: ..." if a tree number is not finite or an edge refers to a missing node
+ */
+std::string renderSvg(const Problem& problem, const Plan* plan, const PlanningTree* tree = nullptr);
+
+}  // namespace cmgp

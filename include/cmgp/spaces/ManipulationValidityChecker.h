@@ -1,0 +1,28 @@
+#pragma once
+
+/**
+ * \file
+ * \brief Geometric validity of a manipulation state.
+ */
+
+#include <ompl/base/StateValidityChecker.h>
+
+#include "cmgp/spaces/ManipulationStateSpace.h"
+
+namespace cmgp {
+
+/**
+ * \brief A state is valid when the object penetrates the environment by at most the contact
+ * detector's tolerance and every finger on the object is clear of the environment (its disk) and
+ * inside its workspace. Thread-safe.
+ */
+class ManipulationValidityChecker : public ompl::base::StateValidityChecker {
+public:
+    explicit ManipulationValidityChecker(const ompl::base::SpaceInformationPtr& si);
+    bool isValid(const ompl::base::State* state) const override;
+
+private:
+    const ManipulationStateSpace* space_;
+};
+
+}  // namespace cmgp

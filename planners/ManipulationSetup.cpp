@@ -1,0 +1,203 @@
+#include "cmgp/planners/ManipulationSetup.h"
+
+#include <ompl/control/planners/est/EST.h>
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/pdst/PDST.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/planners/sst/SST.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <map>
+
+#include "cmgp/common/Exception.h"
+#include "cmgp/planners/ContactModeRRT.h"
+#include "cmgp/spaces/ManipulationGoal.h"
+#include "cmgp/spaces/ManipulationValidityChecker.h"
+#include "cmgp/spaces/QuasistaticPropagator.h"
+
+namespace cmgp {
+
+namespace {
+
+// Weight of the finger coordinates in the state-space distance, relative to the pose part.
+constexpr double kFingerWeight = 0.1;
+// Default w_r of the state space (the planner's own metric has its own rotation_weight).
+constexpr double kStateRotationWeight = 1.0;
+// Control durations (in integration steps) the stock control planners sample from.
+constexpr unsigned int kMinControlSteps = 1;
+constexpr unsigned int kMaxControlSteps = 20;
+
+struct PhysicsField {
+    const char* name;
+    std::function<double&(PhysicsParameters&)> field;
+    double low;   // inclusive
+    double high;  // inclusive
+};
+
+const std::vector<PhysicsField>& physicsFields() {
+    static const std::vector<PhysicsField> fields = {
+        {"contact_band", [](PhysicsParameters& p) -> double& { return p.contacts.contactBand; }, 1e-6, 1e-2},
+        {"max_penetration", [](PhysicsParameters& p) -> double& { return p.contacts.maxPenetration; }, 1e-7, 1.9e-3},
+        {"step_size", [](PhysicsParameters& p) -> double& { return p.integrator.stepLength; }, 1e-3, 1.0},
+        {"friction_margin", [](PhysicsParameters& p) -> double& { return p.modeQp.frictionMargin; }, 0.0, 0.5},
+        {"velocity_margin", [](PhysicsParameters& p) -> double& { return p.modeQp.velocityMargin; }, 0.0, 0.1},
+        {"force_regularization", [](PhysicsParameters& p) -> double& { return p.modeQp.forceRegularization; }, 1e-9,
+         1e-1},
+    };
+    return fields;
+}
+
+double parseValue(const ParameterSetting& setting) {
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(setting.value.c_str(), &end);
+    CMGP_THROW_UNLESS(!setting.value.empty() && end == setting.value.c_str() + setting.value.size() &&
+                          errno != ERANGE && std::isfinite(value),
+                      setting.origin << ": \"" << setting.value << "\" is not a finite number");
+    return value;
+}
+
+std::string formatValue(double value) {
+    std::ostringstream out;
+    out.precision(17);
+    out << value;
+    return out.str();
+}
+
+ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si) {
+    if (name == "ContactModeRRT") return std::make_shared<ContactModeRRT>(si);
+    if (name == "ContactModeTree") return std::make_shared<ContactModeTree>(si);
+    if (name == "RRT") return std::make_shared<ompl::control::RRT>(si);
+    if (name == "KPIECE1") return std::make_shared<ompl::control::KPIECE1>(si);
+    if (name == "SST") return std::make_shared<ompl::control::SST>(si);
+    if (name == "EST") return std::make_shared<ompl::control::EST>(si);
+    if (name == "PDST") return std::make_shared<ompl::control::PDST>(si);
+    return nullptr;
+}
+
+}  // namespace
+
+const std::vector<std::string>& ManipulationSetup::plannerNames() {
+    static const std::vector<std::string> names = {"ContactModeRRT", "ContactModeTree", "RRT", "KPIECE1",
+                                                   "SST", "EST", "PDST"};
+    return names;
+}
+
+const std::vector<std::string>& ManipulationSetup::physicsParameterNames() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> result;
+        for (const PhysicsField& field : physicsFields()) result.emplace_back(field.name);
+        return result;
+    }();
+    return names;
+}
+
+PhysicsParameters ManipulationSetup::physicsFrom(const std::vector<ParameterSetting>& settings) {
+    PhysicsParameters parameters;
+    for (const ParameterSetting& setting : settings) {
+        for (const PhysicsField& field : physicsFields()) {
+            if (setting.key != field.name) continue;
+            const double value = parseValue(setting);
+            CMGP_THROW_UNLESS(value >= field.low && value <= field.high,
+                              setting.origin << ": must be in [" << field.low << ", " << field.high << "], got "
+                                             << setting.value);
+            field.field(parameters) = value;
+        }
+    }
+    return parameters;
+}
+
+std::vector<ParameterSetting> ManipulationSetup::problemSettings(const Problem& problem) {
+    std::vector<ParameterSetting> settings;
+    for (const auto& [key, value] : problem.plannerParameters) {
+        settings.push_back({key, value, problem.sourcePath + ": planner." + key});
+    }
+    return settings;
+}
+
+ManipulationSetup::ManipulationSetup(Problem problem, const std::vector<ParameterSetting>& settings,
+                                     const std::string& plannerName)
+    : ompl::control::SimpleSetup(std::make_shared<ContactModeControlSpace>(std::make_shared<ManipulationStateSpace>(
+          std::make_shared<const ManipulationModel>(problem, physicsFrom(settings)), kStateRotationWeight,
+          kFingerWeight))),
+      plannerName_(plannerName) {
+    auto controlSpace = std::static_pointer_cast<ContactModeControlSpace>(getControlSpace());
+    manipulationSpace_ = std::static_pointer_cast<ManipulationStateSpace>(getStateSpace());
+    model_ = manipulationSpace_->modelPointer();
+    const Problem& p = model_->problem();
+
+    const ompl::control::SpaceInformationPtr& si = getSpaceInformation();
+    si->setPropagationStepSize(1.0);
+    si->setMinMaxControlDuration(kMinControlSteps, kMaxControlSteps);
+    setStatePropagator(std::make_shared<QuasistaticPropagator>(si));
+    setStateValidityChecker(std::make_shared<ManipulationValidityChecker>(si));
+    declarePhysicsParameters();
+
+    ompl::base::ScopedState<> start(manipulationSpace_);
+    ManipulationStateSpace::setPose(start.get(), p.start);
+    for (unsigned int i = 0; i < manipulationSpace_->fingerCount(); ++i) {
+        const double s = p.initialFingers.empty() ? PerimeterStateSpace::kOffObject
+                                                  : p.objectOutline.project(p.initialFingers[i]);
+        ManipulationStateSpace::setFinger(start.get(), i, s);
+    }
+    setStartState(start);
+    setGoal(std::make_shared<ManipulationGoal>(si, p.goal));
+
+    ompl::base::PlannerPtr planner = makePlanner(plannerName, si);
+    if (!planner) {
+        std::string known;
+        for (const std::string& name : plannerNames()) known += (known.empty() ? "" : ", ") + name;
+        throw Exception("--planner: unknown planner \"" + plannerName + "\" (known: " + known + ")");
+    }
+    const auto physics = physicsParameterNames();
+    for (const ParameterSetting& setting : settings) {
+        if (std::find(physics.begin(), physics.end(), setting.key) != physics.end()) continue;
+        CMGP_THROW_UNLESS(planner->params().hasParam(setting.key),
+                          setting.origin << ": " << plannerName << " has no parameter \"" << setting.key << "\"");
+        bool accepted = false;
+        try {
+            accepted = planner->params().setParam(setting.key, setting.value);
+        } catch (const std::exception& error) {
+            throw Exception(setting.origin + ": " + error.what());
+        }
+        CMGP_THROW_UNLESS(accepted, setting.origin << ": \"" << setting.value << "\" is not a valid value");
+    }
+    setPlanner(planner);
+}
+
+ompl::base::PlannerPtr ManipulationSetup::allocatePlanner(const std::string& name) const {
+    ompl::base::PlannerPtr planner = makePlanner(name, getSpaceInformation());
+    CMGP_THROW_UNLESS(planner != nullptr, "unknown planner \"" << name << "\"");
+    return planner;
+}
+
+void ManipulationSetup::declarePhysicsParameters() {
+    ompl::base::ParamSet& params = getSpaceInformation()->params();
+    auto physics = std::make_shared<PhysicsParameters>(model_->parameters());
+    for (const PhysicsField& field : physicsFields()) {
+        const std::string name = field.name;
+        auto accessor = field.field;
+        params.declareParam<std::string>(
+            name,
+            [name](const std::string&) {
+                throw Exception(name + ": physics parameters are fixed when the ManipulationSetup is built");
+            },
+            [physics, accessor] { return formatValue(accessor(*physics)); });
+    }
+}
+
+std::vector<std::pair<std::string, std::string>> ManipulationSetup::parameterValues() const {
+    std::map<std::string, std::string> values;
+    std::map<std::string, std::string> plannerValues;
+    getPlanner()->params().getParams(plannerValues);
+    values.insert(plannerValues.begin(), plannerValues.end());
+    PhysicsParameters physics = model_->parameters();
+    for (const PhysicsField& field : physicsFields()) values[field.name] = formatValue(field.field(physics));
+    return {values.begin(), values.end()};
+}
+
+}  // namespace cmgp

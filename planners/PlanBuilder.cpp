@@ -1,0 +1,200 @@
+#include "cmgp/planners/PlanBuilder.h"
+
+#include <optional>
+
+#include "cmgp/spaces/ContactModeControlSpace.h"
+
+namespace cmgp {
+
+namespace {
+
+using ControlType = ContactModeControlSpace::ControlType;
+using Kind = ContactModeControlSpace::Kind;
+
+// What the motion from a step to the next looks like: contacts at the step, their modes, forces.
+struct Outgoing {
+    std::vector<Contact> contacts_W;
+    ContactMode mode;
+    std::vector<Vector2> fingerForces;       // one per on-object finger, finger order
+    std::vector<Vector2> environmentForces;  // one per contact
+};
+
+// A step being assembled: internal pose (as integrated), finger coordinates, event, outgoing motion.
+struct Draft {
+    Pose2 pose;
+    std::vector<double> fingers;
+    PlanEvent event{PlanEvent::kMove};
+    std::optional<Outgoing> outgoing;
+};
+
+std::vector<double> fingerCoordinates(const ManipulationStateSpace& space, const ompl::base::State* state) {
+    std::vector<double> fingers(space.fingerCount());
+    for (unsigned int i = 0; i < space.fingerCount(); ++i) fingers[i] = ManipulationStateSpace::finger(state, i);
+    return fingers;
+}
+
+std::vector<Contact> fingerContactsOf(const ManipulationModel& model, const std::vector<double>& fingers) {
+    std::vector<Contact> contacts;
+    for (double s : fingers) {
+        if (PerimeterStateSpace::isOnObject(s)) contacts.push_back(model.fingerContact(s));
+    }
+    return contacts;
+}
+
+// The static-equilibrium motion (none) at a pose held by `fingers`, or contacts alone when no
+// equilibrium exists.
+Outgoing staticOutgoing(const ManipulationModel& model, const Pose2& pose, const std::vector<double>& fingers) {
+    Outgoing outgoing;
+    outgoing.contacts_W = model.contacts(pose);
+    outgoing.mode = ContactMode(std::vector<ContactState>(outgoing.contacts_W.size(), ContactState::kFixed));
+    const ModeQpResult equilibrium = model.leaseIntegrator()->modeQp().staticEquilibrium(
+        pose, toObjectFrame(outgoing.contacts_W, pose), fingerContactsOf(model, fingers));
+    if (equilibrium.feasible()) {
+        outgoing.fingerForces = equilibrium.fingerForces;
+        outgoing.environmentForces = equilibrium.environmentForces;
+    }
+    return outgoing;
+}
+
+PlanStep toPlanStep(const ManipulationModel& model, const Draft& draft, const Pose2& outputPose) {
+    PlanStep step;
+    step.pose = outputPose;
+    step.event = draft.event;
+    const Outgoing& out = *draft.outgoing;
+    const std::size_t fingersOn = fingerContactsOf(model, draft.fingers).size();
+    // Forces are optional in a plan: written when the motion came with a complete set.
+    const bool withForces = out.fingerForces.size() == fingersOn &&
+                            out.environmentForces.size() == out.contacts_W.size() &&
+                            fingersOn + out.contacts_W.size() > 0;
+    std::size_t onObject = 0;
+    for (double s : draft.fingers) {
+        if (!PerimeterStateSpace::isOnObject(s)) {
+            step.fingers.emplace_back();
+            if (withForces) step.fingerForces.emplace_back();
+            continue;
+        }
+        step.fingers.emplace_back(model.problem().objectOutline.at(s).point);
+        if (withForces) step.fingerForces.emplace_back(out.fingerForces.at(onObject));
+        ++onObject;
+    }
+    for (std::size_t i = 0; i < out.contacts_W.size(); ++i) {
+        PlanContact contact;
+        contact.point = out.contacts_W[i].point;
+        contact.normal = out.contacts_W[i].normal;
+        contact.mode = out.mode[i];
+        if (withForces) contact.force = out.environmentForces.at(i);
+        step.envContacts.push_back(contact);
+    }
+    return step;
+}
+
+}  // namespace
+
+Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathControl* path, PlanPlannerInfo info) {
+    const ManipulationModel& model = space.model();
+    const Problem& problem = model.problem();
+    std::vector<Draft> drafts;
+
+    if (path == nullptr || path->getStateCount() == 0) {
+        Draft start;
+        start.pose = problem.start;
+        start.event = PlanEvent::kStart;
+        std::vector<double> fingers(space.fingerCount(), PerimeterStateSpace::kOffObject);
+        for (std::size_t i = 0; i < problem.initialFingers.size(); ++i) {
+            fingers[i] = problem.objectOutline.project(problem.initialFingers[i]);
+        }
+        start.fingers = fingers;
+        drafts.push_back(start);
+    } else {
+        Draft start;
+        start.pose = ManipulationStateSpace::pose(path->getState(0));
+        start.fingers = fingerCoordinates(space, path->getState(0));
+        start.event = PlanEvent::kStart;
+        drafts.push_back(start);
+        for (std::size_t i = 0; i < path->getControlCount(); ++i) {
+            const auto* control = path->getControl(i)->as<ControlType>();
+            const ompl::base::State* from = path->getState(i);
+            if (control->kind == Kind::kRelocate) {
+                Draft relocated;
+                relocated.pose = drafts.back().pose;
+                relocated.fingers = control->fingers;
+                relocated.event = PlanEvent::kRelocate;
+                drafts.push_back(relocated);
+                continue;
+            }
+            if (control->kind != Kind::kMove) continue;
+            const auto steps = static_cast<std::size_t>(path->getControlDuration(i) + 0.5);
+            const std::vector<double> fingers = fingerCoordinates(space, from);
+            const IntegrationResult result = model.leaseIntegrator()->integrate(
+                ManipulationStateSpace::pose(from), fingerContactsOf(model, fingers), control->move, steps);
+            for (std::size_t k = 0; k < result.path.size(); ++k) {
+                const IntegrationState& state = result.path[k];
+                Outgoing outgoing{state.contacts_W, state.mode, state.fingerForces, state.environmentForces};
+                if (k == 0) {
+                    drafts.back().outgoing = outgoing;  // the edge's first state is the previous step
+                    continue;
+                }
+                Draft moved;
+                moved.pose = state.pose;
+                moved.fingers = fingers;
+                moved.event = PlanEvent::kMove;
+                if (k + 1 < result.path.size()) moved.outgoing = outgoing;
+                drafts.push_back(moved);
+            }
+        }
+    }
+
+    // Steps followed by a relocation (or by nothing) are at rest, held by the fingers they keep.
+    for (std::size_t k = 0; k < drafts.size(); ++k) {
+        if (drafts[k].outgoing) continue;
+        std::vector<double> kept = drafts[k].fingers;
+        if (k + 1 < drafts.size()) {
+            for (std::size_t i = 0; i < kept.size(); ++i) {
+                if (drafts[k + 1].fingers[i] != kept[i]) kept[i] = PerimeterStateSpace::kOffObject;
+            }
+        }
+        Outgoing outgoing = staticOutgoing(model, drafts[k].pose, kept);
+        if (!outgoing.fingerForces.empty()) {
+            // Report the forces on the step's own fingers: the ones being moved carry none.
+            std::vector<Vector2> forces;
+            std::size_t keptIndex = 0;
+            for (std::size_t i = 0; i < kept.size(); ++i) {
+                if (!PerimeterStateSpace::isOnObject(drafts[k].fingers[i])) continue;
+                forces.push_back(PerimeterStateSpace::isOnObject(kept[i]) ? outgoing.fingerForces[keptIndex++]
+                                                                         : Vector2::Zero());
+            }
+            outgoing.fingerForces = forces;
+        }
+        drafts[k].outgoing = outgoing;
+    }
+
+    Plan plan;
+    plan.problemName = problem.name;
+    plan.planner = std::move(info);
+    Pose2 output = problem.start;
+    for (std::size_t k = 0; k < drafts.size(); ++k) {
+        if (k > 0) {
+            const Pose2& previous = drafts[k - 1].pose;
+            output = Pose2(drafts[k].pose.translation,
+                           output.theta + wrapAngle(drafts[k].pose.theta - previous.theta));
+        }
+        plan.steps.push_back(toPlanStep(model, drafts[k], output));
+    }
+    plan.solved = problem.goal.contains(plan.steps.back().pose);
+    return plan;
+}
+
+PlanningTree planningTree(const ompl::base::PlannerData& data) {
+    PlanningTree tree;
+    for (unsigned int i = 0; i < data.numVertices(); ++i) {
+        tree.nodes.push_back(ManipulationStateSpace::pose(data.getVertex(i).getState()));
+    }
+    for (unsigned int i = 0; i < data.numVertices(); ++i) {
+        std::vector<unsigned int> children;
+        data.getEdges(i, children);
+        for (unsigned int child : children) tree.edges.emplace_back(i, child);
+    }
+    return tree;
+}
+
+}  // namespace cmgp

@@ -1,0 +1,27 @@
+#include "cmgp/spaces/ManipulationValidityChecker.h"
+
+#include <ompl/base/SpaceInformation.h>
+
+#include "cmgp/common/Exception.h"
+
+namespace cmgp {
+
+ManipulationValidityChecker::ManipulationValidityChecker(const ompl::base::SpaceInformationPtr& si)
+    : ompl::base::StateValidityChecker(si),
+      space_(dynamic_cast<const ManipulationStateSpace*>(si->getStateSpace().get())) {
+    CMGP_THROW_UNLESS(space_ != nullptr,
+                      "ManipulationValidityChecker: the state space must be a ManipulationStateSpace");
+}
+
+bool ManipulationValidityChecker::isValid(const ompl::base::State* state) const {
+    const ManipulationModel& model = space_->model();
+    const Pose2 X_WO = ManipulationStateSpace::pose(state);
+    if (!model.poseValid(X_WO)) return false;
+    for (unsigned int i = 0; i < space_->fingerCount(); ++i) {
+        const double s = ManipulationStateSpace::finger(state, i);
+        if (PerimeterStateSpace::isOnObject(s) && !model.fingerPlacementValid(i, s, X_WO)) return false;
+    }
+    return true;
+}
+
+}  // namespace cmgp

@@ -1,0 +1,347 @@
+#include "cmgp/io/PlanReader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <locale>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cmgp/common/Exception.h"
+#include "cmgp/io/AtomicFile.h"
+
+namespace cmgp {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr const char* kFormat = "cmgp-plan/1";
+
+// A contact normal must have unit length within this tolerance.
+constexpr double kUnitTolerance = 1e-6;
+
+// Values quoted in messages are cut to this many characters.
+constexpr std::size_t kMaxQuotedLength = 60;
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+// How a value reads in a message: its compact JSON, shortened.
+std::string describe(const Json& value) {
+    std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
+    if (text.size() > kMaxQuotedLength) text = text.substr(0, kMaxQuotedLength) + "...";
+    return text;
+}
+
+// Significant digits of numbers quoted in messages.
+constexpr int kMessageDigits = 6;
+
+std::string show(double value) {
+    std::ostringstream out;
+    out.imbue(std::locale::classic());
+    out.precision(kMessageDigits);
+    out << value;
+    return out.str();
+}
+
+// Makes a message one line: control characters become escapes.
+std::string singleLine(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else if (c == '\t') {
+            out += "\\t";
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
+// Tracks where the parser is, so that a duplicate key or a number out of range is reported with its
+// field path.
+class DuplicateKeyDetector {
+public:
+    explicit DuplicateKeyDetector(const std::string& source) : source_(source) {}
+
+    bool operator()(int /*depth*/, Json::parse_event_t event, const Json& parsed) {
+        using Event = Json::parse_event_t;
+        switch (event) {
+            case Event::object_start:
+                frames_.emplace_back();
+                break;
+            case Event::array_start:
+                frames_.emplace_back();
+                frames_.back().array = true;
+                break;
+            case Event::object_end:
+            case Event::array_end:
+                frames_.pop_back();
+                elementDone();
+                break;
+            case Event::key: {
+                Frame& frame = frames_.back();
+                frame.key = parsed.get<std::string>();
+                if (!frame.keys.insert(frame.key).second) {
+                    throw Exception(source_ + ": " + path() + ": duplicate key");
+                }
+                break;
+            }
+            case Event::value:
+                elementDone();
+                break;
+        }
+        return true;
+    }
+
+    /// Path of the value being parsed, e.g. "steps[1].pose[2]".
+    std::string path() const {
+        std::string result;
+        for (const Frame& frame : frames_)
+            result = frame.array ? indexed(result, frame.index) : join(result, frame.key);
+        return result;
+    }
+
+private:
+    struct Frame {
+        bool array{false};
+        std::size_t index{0};  // elements of an array completed so far
+        std::string key;       // the current key of an object
+        std::set<std::string> keys;
+    };
+
+    void elementDone() {
+        if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    }
+
+    const std::string& source_;
+    std::vector<Frame> frames_;
+};
+
+// Reads typed values from parsed JSON; every failure names the file and the field path.
+class JsonReader {
+public:
+    explicit JsonReader(std::string source) : source_(std::move(source)) {}
+
+    [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+        throw Exception(path.empty() ? source_ + ": " + what : source_ + ": " + path + ": " + what);
+    }
+
+    // Checks that `value` is an object with only `allowed` keys.
+    void object(const Json& value, const std::string& path, const std::vector<std::string>& allowed) const {
+        if (!value.is_object()) fail(path, "expected an object, got " + describe(value));
+        for (const auto& item : value.items()) {
+            if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end()) {
+                std::string expected;
+                for (const std::string& name : allowed) expected += (expected.empty() ? "" : ", ") + name;
+                fail(join(path, item.key()), "unknown key (expected one of: " + expected + ")");
+            }
+        }
+    }
+
+    const Json& required(const Json& object, const std::string& path, const std::string& key) const {
+        const auto it = object.find(key);
+        if (it == object.end()) fail(join(path, key), "missing required field");
+        return *it;
+    }
+
+    std::string string(const Json& value, const std::string& path) const {
+        if (!value.is_string()) fail(path, "expected a string, got " + describe(value));
+        return value.get<std::string>();
+    }
+
+    bool boolean(const Json& value, const std::string& path) const {
+        if (!value.is_boolean()) fail(path, "expected true or false, got " + describe(value));
+        return value.get<bool>();
+    }
+
+    unsigned long count(const Json& value, const std::string& path) const {
+        if (!value.is_number_unsigned()) fail(path, "expected a non-negative integer, got " + describe(value));
+        return value.get<unsigned long>();
+    }
+
+    double nonNegative(const Json& value, const std::string& path) const {
+        if (!isFinite(value) || value.get<double>() < 0.0) {
+            fail(path, "expected a finite number >= 0, got " + describe(value));
+        }
+        return value.get<double>();
+    }
+
+    // Exactly `size` finite numbers; `shape` names them in messages, e.g. "[x, y]".
+    std::vector<double> numbers(const Json& value, const std::string& path, std::size_t size,
+                                const std::string& shape) const {
+        const bool ok = value.is_array() && value.size() == size &&
+                        std::all_of(value.begin(), value.end(), [](const Json& v) { return isFinite(v); });
+        if (!ok) {
+            fail(path, "expected " + shape + " (" + std::to_string(size) + " finite numbers), got " + describe(value));
+        }
+        std::vector<double> result;
+        for (const Json& v : value) result.push_back(v.get<double>());
+        return result;
+    }
+
+    Vector2 vector2(const Json& value, const std::string& path, const std::string& shape) const {
+        const std::vector<double> v = numbers(value, path, 2, shape);
+        return Vector2(v[0], v[1]);
+    }
+
+    // null, or two finite numbers.
+    std::optional<Vector2> optionalVector2(const Json& value, const std::string& path, const std::string& shape) const {
+        if (value.is_null()) return std::nullopt;
+        const bool ok = value.is_array() && value.size() == 2 &&
+                        std::all_of(value.begin(), value.end(), [](const Json& v) { return isFinite(v); });
+        if (!ok) fail(path, "expected null or " + shape + " (2 finite numbers), got " + describe(value));
+        return Vector2(value[0].get<double>(), value[1].get<double>());
+    }
+
+    const Json& array(const Json& value, const std::string& path) const {
+        if (!value.is_array()) fail(path, "expected a list, got " + describe(value));
+        return value;
+    }
+
+private:
+    static bool isFinite(const Json& value) { return value.is_number() && std::isfinite(value.get<double>()); }
+
+    std::string source_;
+};
+
+PlanEvent planEvent(const JsonReader& reader, const Json& value, const std::string& path) {
+    const std::string name = reader.string(value, path);
+    for (const PlanEvent event : {PlanEvent::kStart, PlanEvent::kMove, PlanEvent::kRelocate}) {
+        if (name == planEventName(event)) return event;
+    }
+    reader.fail(path, "unknown event \"" + name + "\" (expected \"start\", \"move\" or \"relocate\")");
+}
+
+ContactState contactMode(const JsonReader& reader, const Json& value, const std::string& path) {
+    const std::string name = reader.string(value, path);
+    for (const ContactState state :
+         {ContactState::kFixed, ContactState::kLeftSlide, ContactState::kRightSlide, ContactState::kSeparate}) {
+        if (name == contactStateName(state)) return state;
+    }
+    reader.fail(path,
+                "unknown mode \"" + name + "\" (expected \"fixed\", \"left-slide\", \"right-slide\" or \"separate\")");
+}
+
+PlanPlannerInfo readPlanner(const JsonReader& reader, const Json& value, const std::string& path) {
+    reader.object(value, path, {"name", "seed", "time_s", "tree_nodes", "parameters"});
+    PlanPlannerInfo planner;
+    planner.name = reader.string(reader.required(value, path, "name"), join(path, "name"));
+    planner.seed = reader.count(reader.required(value, path, "seed"), join(path, "seed"));
+    planner.timeSeconds = reader.nonNegative(reader.required(value, path, "time_s"), join(path, "time_s"));
+    planner.treeNodes = reader.count(reader.required(value, path, "tree_nodes"), join(path, "tree_nodes"));
+    const std::string parametersPath = join(path, "parameters");
+    const Json& parameters = reader.required(value, path, "parameters");
+    if (!parameters.is_object())
+        reader.fail(parametersPath, "expected an object of strings, got " + describe(parameters));
+    for (const auto& item : parameters.items()) {
+        planner.parameters.emplace_back(item.key(), reader.string(item.value(), join(parametersPath, item.key())));
+    }
+    return planner;
+}
+
+PlanContact readContact(const JsonReader& reader, const Json& value, const std::string& path) {
+    reader.object(value, path, {"point", "normal", "mode", "force"});
+    PlanContact contact;
+    contact.point = reader.vector2(reader.required(value, path, "point"), join(path, "point"), "[x, y]");
+    const std::string normalPath = join(path, "normal");
+    contact.normal = reader.vector2(reader.required(value, path, "normal"), normalPath, "[n_x, n_y]");
+    if (!(std::abs(contact.normal.norm() - 1.0) <= kUnitTolerance)) {
+        reader.fail(normalPath, "expected a unit vector, got length " + show(contact.normal.norm()));
+    }
+    contact.mode = contactMode(reader, reader.required(value, path, "mode"), join(path, "mode"));
+    const auto force = value.find("force");
+    if (force != value.end()) contact.force = reader.vector2(*force, join(path, "force"), "[normal, tangential]");
+    return contact;
+}
+
+PlanStep readStep(const JsonReader& reader, const Json& value, const std::string& path) {
+    reader.object(value, path, {"pose", "fingers", "finger_forces", "env_contacts", "event"});
+    PlanStep step;
+    const std::vector<double> pose =
+        reader.numbers(reader.required(value, path, "pose"), join(path, "pose"), 3, "[x, y, theta]");
+    step.pose = Pose2(pose[0], pose[1], pose[2]);
+
+    const std::string fingersPath = join(path, "fingers");
+    const Json& fingers = reader.array(reader.required(value, path, "fingers"), fingersPath);
+    for (std::size_t i = 0; i < fingers.size(); ++i) {
+        step.fingers.push_back(reader.optionalVector2(fingers[i], indexed(fingersPath, i), "[x, y]"));
+    }
+
+    const auto forcesIt = value.find("finger_forces");
+    if (forcesIt != value.end()) {
+        const std::string forcesPath = join(path, "finger_forces");
+        const Json& forces = reader.array(*forcesIt, forcesPath);
+        if (forces.size() != fingers.size()) {
+            reader.fail(forcesPath, "expected " + std::to_string(fingers.size()) + " entries (one per finger), got " +
+                                        std::to_string(forces.size()));
+        }
+        for (std::size_t i = 0; i < forces.size(); ++i) {
+            const std::string forcePath = indexed(forcesPath, i);
+            std::optional<Vector2> force = reader.optionalVector2(forces[i], forcePath, "[normal, tangential]");
+            if (force && !step.fingers[i]) {
+                reader.fail(forcePath,
+                            "finger " + std::to_string(i) + " is off the object (null), so its force must be null");
+            }
+            step.fingerForces.push_back(force);
+        }
+    }
+
+    const std::string contactsPath = join(path, "env_contacts");
+    const Json& contacts = reader.array(reader.required(value, path, "env_contacts"), contactsPath);
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+        step.envContacts.push_back(readContact(reader, contacts[i], indexed(contactsPath, i)));
+    }
+    step.event = planEvent(reader, reader.required(value, path, "event"), join(path, "event"));
+    return step;
+}
+
+}  // namespace
+
+Plan parsePlan(const std::string& json, const std::string& sourceName) {
+    const JsonReader reader(sourceName);
+    Json root;
+    DuplicateKeyDetector detector(sourceName);
+    try {
+        root = Json::parse(json, [&detector](int depth, Json::parse_event_t event, Json& parsed) {
+            return detector(depth, event, parsed);
+        });
+    } catch (const Json::exception& error) {
+        // what() reads "[json.exception.parse_error.101] parse error at line 1, column 2: ..."; keep the
+        // part after the bracketed id. A number too large for a double (out_of_range) has no position
+        // in nlohmann's message; the detector knows which field it is.
+        const std::string what = error.what();
+        const std::size_t start = what.find("] ");
+        const std::string message = singleLine(start == std::string::npos ? what : what.substr(start + 2));
+        reader.fail(dynamic_cast<const Json::parse_error*>(&error) != nullptr ? "" : detector.path(), message);
+    }
+
+    reader.object(root, "", {"format", "problem", "solved", "planner", "steps"});
+    const std::string format = reader.string(reader.required(root, "", "format"), "format");
+    if (format != kFormat) reader.fail("format", std::string("expected \"") + kFormat + "\", got \"" + format + "\"");
+
+    Plan plan;
+    plan.problemName = reader.string(reader.required(root, "", "problem"), "problem");
+    plan.solved = reader.boolean(reader.required(root, "", "solved"), "solved");
+    const auto planner = root.find("planner");
+    if (planner != root.end()) plan.planner = readPlanner(reader, *planner, "planner");
+
+    const Json& steps = reader.array(reader.required(root, "", "steps"), "steps");
+    if (steps.empty()) reader.fail("steps", "a plan has at least one step (the start)");
+    for (std::size_t i = 0; i < steps.size(); ++i)
+        plan.steps.push_back(readStep(reader, steps[i], indexed("steps", i)));
+    return plan;
+}
+
+Plan readPlan(const std::string& path) { return parsePlan(readTextFile(path), path); }
+
+}  // namespace cmgp

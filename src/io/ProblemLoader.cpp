@@ -1,0 +1,602 @@
+#include "cmgp/io/ProblemLoader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <locale>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cmgp/common/Exception.h"
+#include "cmgp/geometry/ContactDetector.h"
+#include "cmgp/geometry/Polygon.h"
+#include "cmgp/io/AtomicFile.h"
+
+namespace cmgp {
+
+namespace {
+
+constexpr const char* kFormat = "cmgp-problem/1";
+
+// Finger points and forbidden segments must lie this close to the object outline [m].
+constexpr double kOnOutlineTolerance = 1e-6;
+
+// A polygon whose |area| is at most this fraction of its squared extent has zero area, and two
+// vertices closer than this fraction of the extent coincide.
+constexpr double kDegenerateRelative = 1e-12;
+
+// Significant digits of numbers quoted in messages.
+constexpr int kMessageDigits = 6;
+
+const char* const kAxisNames[3] = {"x", "y", "theta"};
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+std::string show(double value) {
+    std::ostringstream out;
+    out.imbue(std::locale::classic());
+    out.precision(kMessageDigits);
+    out << value;
+    return out.str();
+}
+
+std::string showPair(double a, double b) { return "[" + show(a) + ", " + show(b) + "]"; }
+
+// How a node reads in a message: plain scalars as written, quoted ones in quotes.
+std::string describe(const YAML::Node& node) {
+    switch (node.Type()) {
+        case YAML::NodeType::Null:
+            return "null";
+        case YAML::NodeType::Scalar:
+            return node.Tag() == "?" ? node.Scalar() : "the string \"" + node.Scalar() + "\"";
+        case YAML::NodeType::Sequence:
+            return "a list of " + std::to_string(node.size());
+        case YAML::NodeType::Map:
+            return "a map";
+        case YAML::NodeType::Undefined:
+            break;
+    }
+    return "nothing";
+}
+
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+// YAML 1.2 core-schema decimal: [-+]? ( \.[0-9]+ | [0-9]+ ( \.[0-9]* )? ) ( [eE] [-+]? [0-9]+ )?
+bool isDecimal(const std::string& text) {
+    std::size_t i = 0;
+    const std::size_t n = text.size();
+    if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+    std::size_t digits = 0;
+    while (i < n && isDigit(text[i])) ++i, ++digits;
+    if (i < n && text[i] == '.') {
+        ++i;
+        while (i < n && isDigit(text[i])) ++i, ++digits;
+    }
+    if (digits == 0) return false;
+    if (i < n && (text[i] == 'e' || text[i] == 'E')) {
+        ++i;
+        if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+        std::size_t exponentDigits = 0;
+        while (i < n && isDigit(text[i])) ++i, ++exponentDigits;
+        if (exponentDigits == 0) return false;
+    }
+    return i == n;
+}
+
+// YAML's spellings of infinity and not-a-number.
+bool isYamlInfinityOrNan(const std::string& text) {
+    static const std::set<std::string> kSpellings = {".inf",  ".Inf",  ".INF",  "+.inf", "+.Inf", "+.INF",
+                                                     "-.inf", "-.Inf", "-.INF", ".nan",  ".NaN",  ".NAN"};
+    return kSpellings.count(text) > 0;
+}
+
+// A node with the path that names it in messages.
+struct Field {
+    YAML::Node node;
+    std::string path;
+};
+
+// Reads typed values from YAML nodes; every failure names the file and the field path.
+class YamlReader {
+public:
+    explicit YamlReader(std::string source) : source_(std::move(source)) {}
+
+    [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+        throw Exception(path.empty() ? source_ + ": " + what : source_ + ": " + path + ": " + what);
+    }
+
+    double number(const Field& field) const {
+        const YAML::Node& node = field.node;
+        if (!node.IsScalar() || node.Tag() != "?") fail(field.path, "expected a number, got " + describe(node));
+        const std::string& text = node.Scalar();
+        if (isYamlInfinityOrNan(text)) fail(field.path, "expected a finite number, got " + text);
+        if (!isDecimal(text)) fail(field.path, "expected a number, got " + text);
+        const char* first = text.data() + (text.front() == '+' ? 1 : 0);
+        const char* last = text.data() + text.size();
+        double value = 0.0;
+        const auto result = std::from_chars(first, last, value);
+        if (result.ec == std::errc() && result.ptr != last) fail(field.path, "expected a number, got " + text);
+        if (result.ec != std::errc() || !std::isfinite(value)) {
+            fail(field.path, "expected a finite number, got " + text + " (out of the range of a double)");
+        }
+        return value;
+    }
+
+    double numberAtLeast(const Field& field, double minimum) const {
+        const double value = number(field);
+        if (!(value >= minimum)) fail(field.path, "must be >= " + show(minimum) + ", got " + show(value));
+        return value;
+    }
+
+    double positiveNumber(const Field& field) const {
+        const double value = number(field);
+        if (!(value > 0.0)) fail(field.path, "must be > 0, got " + show(value));
+        return value;
+    }
+
+    int integer(const Field& field) const {
+        const YAML::Node& node = field.node;
+        if (!node.IsScalar() || node.Tag() != "?") fail(field.path, "expected an integer, got " + describe(node));
+        const std::string& text = node.Scalar();
+        const char* first = text.data() + (!text.empty() && text.front() == '+' ? 1 : 0);
+        const char* last = text.data() + text.size();
+        int value = 0;
+        const auto result = std::from_chars(first, last, value);
+        if (text.empty() || result.ec != std::errc() || result.ptr != last) {
+            fail(field.path, "expected an integer, got " + text);
+        }
+        return value;
+    }
+
+    std::string string(const Field& field) const {
+        if (!field.node.IsScalar()) fail(field.path, "expected a string, got " + describe(field.node));
+        return field.node.Scalar();
+    }
+
+    std::vector<Field> sequence(const Field& field) const {
+        if (!field.node.IsSequence()) fail(field.path, "expected a list, got " + describe(field.node));
+        std::vector<Field> items;
+        for (std::size_t i = 0; i < field.node.size(); ++i) items.push_back({field.node[i], indexed(field.path, i)});
+        return items;
+    }
+
+    // Exactly `count` numbers; `shape` names them in messages, e.g. "[x, y]".
+    std::vector<double> numbers(const Field& field, std::size_t count, const std::string& shape) const {
+        if (!field.node.IsSequence() || field.node.size() != count) {
+            fail(field.path,
+                 "expected " + shape + " (" + std::to_string(count) + " finite numbers), got " + describe(field.node));
+        }
+        std::vector<double> values;
+        for (const Field& item : sequence(field)) values.push_back(number(item));
+        return values;
+    }
+
+    Vector2 vector2(const Field& field, const std::string& shape = "[x, y]") const {
+        const std::vector<double> v = numbers(field, 2, shape);
+        return Vector2(v[0], v[1]);
+    }
+
+    Pose2 pose(const Field& field) const {
+        const std::vector<double> v = numbers(field, 3, "[x, y, theta]");
+        return Pose2(v[0], v[1], v[2]);
+    }
+
+    // Two points, e.g. a segment [[x, y], [x, y]] or a box [[xmin, ymin], [xmax, ymax]].
+    std::pair<Vector2, Vector2> pointPair(const Field& field, const std::string& shape) const {
+        if (!field.node.IsSequence() || field.node.size() != 2) {
+            fail(field.path, "expected " + shape + ", got " + describe(field.node));
+        }
+        const std::vector<Field> items = sequence(field);
+        return {vector2(items[0]), vector2(items[1])};
+    }
+
+    // A convex counter-clockwise polygon with at least 3 distinct vertices and non-zero area.
+    Polygon polygon(const Field& field) const {
+        const std::vector<Field> items = sequence(field);
+        if (items.size() < 3) {
+            fail(field.path, "a polygon needs at least 3 vertices, got " + std::to_string(items.size()));
+        }
+        Polygon polygon;
+        for (const Field& item : items) polygon.push_back(vector2(item));
+
+        Vector2 lo = polygon.front();
+        Vector2 hi = polygon.front();
+        for (const Vector2& v : polygon) {
+            lo = lo.cwiseMin(v);
+            hi = hi.cwiseMax(v);
+        }
+        const double extent = (hi - lo).norm();
+        const std::size_t n = polygon.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            if ((polygon[(i + 1) % n] - polygon[i]).norm() <= kDegenerateRelative * extent) {
+                fail(field.path, "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " coincide");
+            }
+        }
+        const double area = signedArea(polygon);
+        if (std::abs(area) <= kDegenerateRelative * extent * extent) fail(field.path, "polygon has zero area");
+        if (area < 0.0) fail(field.path, "polygon is clockwise; list its vertices counter-clockwise");
+        if (!isConvexCounterClockwise(polygon)) {
+            fail(field.path, "polygon is not convex; split a non-convex shape into convex pieces");
+        }
+        return polygon;
+    }
+
+private:
+    std::string source_;
+};
+
+// A YAML map whose keys have been checked: no unknown, duplicate or non-string keys.
+class Map {
+public:
+    // `allowed` empty with `anyKey` set accepts every key (the planner block).
+    Map(const YamlReader& reader, const Field& field, std::vector<std::string> allowed, bool anyKey = false)
+        : reader_(reader), path_(field.path) {
+        if (!field.node.IsMap()) reader.fail(field.path, "expected a map, got " + describe(field.node));
+        std::set<std::string> seen;
+        for (auto it = field.node.begin(); it != field.node.end(); ++it) {
+            if (!it->first.IsScalar()) reader.fail(field.path, "keys must be names, got " + describe(it->first));
+            const std::string key = it->first.Scalar();
+            const std::string keyPath = join(path_, key);
+            if (!anyKey && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+                std::string expected;
+                for (const std::string& name : allowed) expected += (expected.empty() ? "" : ", ") + name;
+                reader.fail(keyPath, "unknown key (expected one of: " + expected + ")");
+            }
+            if (!seen.insert(key).second) reader.fail(keyPath, "duplicate key");
+            entries_.push_back({key, it->second});
+        }
+    }
+
+    bool has(const std::string& key) const { return find(key) != nullptr; }
+
+    std::optional<Field> optional(const std::string& key) const {
+        const YAML::Node* node = find(key);
+        if (node == nullptr) return std::nullopt;
+        return Field{*node, join(path_, key)};
+    }
+
+    Field required(const std::string& key) const {
+        std::optional<Field> field = optional(key);
+        if (!field) reader_.fail(join(path_, key), "missing required field");
+        return *field;
+    }
+
+    const std::vector<std::pair<std::string, YAML::Node>>& entries() const { return entries_; }
+    const std::string& path() const { return path_; }
+
+private:
+    const YAML::Node* find(const std::string& key) const {
+        for (const auto& entry : entries_) {
+            if (entry.first == key) return &entry.second;
+        }
+        return nullptr;
+    }
+
+    const YamlReader& reader_;
+    std::string path_;
+    std::vector<std::pair<std::string, YAML::Node>> entries_;
+};
+
+bool isValidName(const std::string& name) {
+    return !name.empty() && std::all_of(name.begin(), name.end(),
+                                        [](char c) { return (c >= 'a' && c <= 'z') || isDigit(c) || c == '_'; });
+}
+
+// The four corners of a box {center, size, angle}, counter-clockwise.
+Polygon boxPolygon(const YamlReader& reader, const Field& field) {
+    const Map box(reader, field, {"center", "size", "angle"});
+    const Vector2 center = reader.vector2(box.required("center"));
+    const Field sizeField = box.required("size");
+    const Vector2 size = reader.vector2(sizeField, "[width, height]");
+    if (!(size.x() > 0.0 && size.y() > 0.0)) {
+        reader.fail(sizeField.path, "both sides must be > 0, got " + showPair(size.x(), size.y()));
+    }
+    const std::optional<Field> angleField = box.optional("angle");
+    const double angle = angleField ? reader.number(*angleField) : 0.0;
+    const Pose2 X(center, angle);
+    const Vector2 half = 0.5 * size;
+    return {X.transformPoint(Vector2(-half.x(), -half.y())), X.transformPoint(Vector2(half.x(), -half.y())),
+            X.transformPoint(Vector2(half.x(), half.y())), X.transformPoint(Vector2(-half.x(), half.y()))};
+}
+
+// How the planar support was given: explicit limits or a Coulomb coefficient.
+struct SupportSpec {
+    std::optional<double> friction;
+    double maxForce{0.0};
+    double maxTorque{0.0};
+};
+
+void readWorld(const YamlReader& reader, const Field& field, Problem& problem, SupportSpec& support) {
+    const Map world(reader, field, {"type", "gravity", "support"});
+    const Field typeField = world.required("type");
+    const std::string type = reader.string(typeField);
+    if (type == "vertical") {
+        problem.worldType = WorldType::kVertical;
+        problem.gravity = reader.vector2(world.required("gravity"), "[g_x, g_y]");
+        if (const auto supportField = world.optional("support")) {
+            reader.fail(supportField->path, "only a planar world has a support (a vertical world has gravity)");
+        }
+        return;
+    }
+    if (type != "planar") reader.fail(typeField.path, "expected \"vertical\" or \"planar\", got \"" + type + "\"");
+    problem.worldType = WorldType::kPlanar;
+    if (const auto gravityField = world.optional("gravity")) {
+        reader.fail(gravityField->path, "only a vertical world has gravity (a planar world has a support)");
+    }
+    const Map supportMap(reader, world.required("support"), {"max_force", "max_torque", "friction"});
+    const bool hasLimits = supportMap.has("max_force") || supportMap.has("max_torque");
+    if (const auto frictionField = supportMap.optional("friction")) {
+        if (hasLimits) {
+            reader.fail(supportMap.path(), "give either friction or max_force and max_torque, not both");
+        }
+        support.friction = reader.numberAtLeast(*frictionField, 0.0);
+        return;
+    }
+    if (!hasLimits) reader.fail(supportMap.path(), "expected {max_force, max_torque} or {friction}");
+    support.maxForce = reader.positiveNumber(supportMap.required("max_force"));
+    support.maxTorque = reader.positiveNumber(supportMap.required("max_torque"));
+}
+
+void readObject(const YamlReader& reader, const Field& field, Problem& problem) {
+    const Map object(reader, field, {"pieces", "mass", "center_of_mass"});
+    const Field piecesField = object.required("pieces");
+    const std::vector<Field> pieces = reader.sequence(piecesField);
+    if (pieces.empty()) reader.fail(piecesField.path, "the object needs at least one piece");
+    for (const Field& piece : pieces) problem.objectPieces.push_back(reader.polygon(piece));
+
+    const std::vector<Polygon> rings = unionRings(problem.objectPieces);
+    const auto holes = std::count_if(rings.begin(), rings.end(), [](const Polygon& r) { return signedArea(r) < 0.0; });
+    const auto parts = static_cast<std::ptrdiff_t>(rings.size()) - holes;
+    if (parts != 1) {
+        reader.fail(piecesField.path, "the pieces do not form one connected object (their union has " +
+                                          std::to_string(parts) + " separate parts)");
+    }
+    if (holes > 0) {
+        reader.fail(piecesField.path, "the union of the pieces has " + std::to_string(holes) +
+                                          " hole(s); the object outline the fingers move on must be one boundary");
+    }
+    const auto outer = std::find_if(rings.begin(), rings.end(), [](const Polygon& r) { return signedArea(r) > 0.0; });
+    problem.objectOutline = Outline(*outer);
+
+    problem.mass = reader.positiveNumber(object.required("mass"));
+    const std::optional<Field> comField = object.optional("center_of_mass");
+    problem.centerOfMass = comField ? reader.vector2(*comField) : problem.objectOutline.centroid();
+}
+
+void readEnvironment(const YamlReader& reader, const Field& field, Problem& problem) {
+    for (const Field& entryField : reader.sequence(field)) {
+        const Map entry(reader, entryField, {"name", "polygon", "box"});
+        Obstacle obstacle;
+        if (const auto nameField = entry.optional("name")) obstacle.name = reader.string(*nameField);
+        const std::optional<Field> polygonField = entry.optional("polygon");
+        const std::optional<Field> boxField = entry.optional("box");
+        if (polygonField.has_value() == boxField.has_value()) {
+            reader.fail(entryField.path, "give exactly one of polygon or box");
+        }
+        obstacle.polygon = polygonField ? reader.polygon(*polygonField) : boxPolygon(reader, *boxField);
+        problem.environment.push_back(std::move(obstacle));
+    }
+}
+
+void readFriction(const YamlReader& reader, const Field& field, Problem& problem) {
+    const Map friction(reader, field, {"environment", "manipulator"});
+    problem.muEnvironment = reader.numberAtLeast(friction.required("environment"), 0.0);
+    problem.muManipulator = reader.numberAtLeast(friction.required("manipulator"), 0.0);
+}
+
+// A list that must hold exactly one entry per finger.
+std::vector<Field> perFinger(const YamlReader& reader, const Field& field, int count, const std::string& what) {
+    std::vector<Field> items = reader.sequence(field);
+    if (items.size() != static_cast<std::size_t>(count)) {
+        reader.fail(field.path, "expected " + std::to_string(count) + " " + what + " (one per finger), got " +
+                                    std::to_string(items.size()));
+    }
+    return items;
+}
+
+void readFingers(const YamlReader& reader, const Field& field, Problem& problem) {
+    const Map fingers(reader, field,
+                      {"count", "radius", "max_normal_force", "forbidden_segments", "workspaces", "initial"});
+    const Field countField = fingers.required("count");
+    problem.fingerCount = reader.integer(countField);
+    if (problem.fingerCount < 1) {
+        reader.fail(countField.path, "must be >= 1, got " + std::to_string(problem.fingerCount));
+    }
+    problem.fingerRadius = reader.numberAtLeast(fingers.required("radius"), 0.0);
+    if (const auto forceField = fingers.optional("max_normal_force")) {
+        if (!forceField->node.IsNull()) problem.fingerMaxNormalForce = reader.positiveNumber(*forceField);
+    }
+
+    if (const auto segmentsField = fingers.optional("forbidden_segments")) {
+        for (const Field& segmentField : reader.sequence(*segmentsField)) {
+            const Segment segment = reader.pointPair(segmentField, "[[x, y], [x, y]] (a segment)");
+            if (!problem.objectOutline.arcInterval(segment, kOnOutlineTolerance)) {
+                reader.fail(segmentField.path, "the segment does not lie on the object outline (within " +
+                                                   show(kOnOutlineTolerance) + " m)");
+            }
+            problem.forbiddenSegments.push_back(segment);
+        }
+    }
+    if (const auto workspacesField = fingers.optional("workspaces")) {
+        for (const Field& boxField : perFinger(reader, *workspacesField, problem.fingerCount, "boxes")) {
+            const auto corners = reader.pointPair(boxField, "[[xmin, ymin], [xmax, ymax]] (a box)");
+            const Box2 box{corners.first, corners.second};
+            if (!(box.min.x() < box.max.x() && box.min.y() < box.max.y())) {
+                reader.fail(boxField.path, "expected min < max in x and y, got [" + showPair(box.min.x(), box.min.y()) +
+                                               ", " + showPair(box.max.x(), box.max.y()) + "]");
+            }
+            problem.fingerWorkspaces.push_back(box);
+        }
+    }
+    if (const auto initialField = fingers.optional("initial")) {
+        for (const Field& pointField : perFinger(reader, *initialField, problem.fingerCount, "points")) {
+            const Vector2 p_O = reader.vector2(pointField);
+            const double distance = problem.objectOutline.distance(p_O);
+            if (distance > kOnOutlineTolerance) {
+                reader.fail(pointField.path, "the point is " + show(distance) +
+                                                 " m from the object outline (it must lie on it, within " +
+                                                 show(kOnOutlineTolerance) + " m)");
+            }
+            problem.initialFingers.push_back(p_O);
+        }
+    }
+}
+
+void readGoal(const YamlReader& reader, const Field& field, Problem& problem) {
+    const Map goal(reader, field, {"pose", "tolerance"});
+    problem.goal.pose = reader.pose(goal.required("pose"));
+    const Field toleranceField = goal.required("tolerance");
+    if (!toleranceField.node.IsSequence() || toleranceField.node.size() != 3) {
+        reader.fail(toleranceField.path,
+                    "expected [r_x, r_y, r_theta] (3 radii, each > 0 or null), got " + describe(toleranceField.node));
+    }
+    const std::vector<Field> radii = reader.sequence(toleranceField);
+    for (std::size_t axis = 0; axis < radii.size(); ++axis) {
+        if (radii[axis].node.IsNull()) continue;
+        const double radius = reader.number(radii[axis]);
+        if (!(radius > 0.0)) {
+            reader.fail(radii[axis].path, "a radius must be > 0 (or null to ignore the axis), got " + show(radius));
+        }
+        problem.goal.tolerance[axis] = radius;
+    }
+}
+
+void readBounds(const YamlReader& reader, const Field& field, Problem& problem) {
+    if (!field.node.IsSequence() || field.node.size() != 3) {
+        reader.fail(field.path,
+                    "expected [[xmin, xmax], [ymin, ymax], [thetamin, thetamax]], got " + describe(field.node));
+    }
+    const std::vector<Field> pairs = reader.sequence(field);
+    for (std::size_t axis = 0; axis < pairs.size(); ++axis) {
+        const std::vector<double> range = reader.numbers(pairs[axis], 2, "[min, max]");
+        if (!(range[0] < range[1])) {
+            reader.fail(pairs[axis].path, "expected min < max, got " + showPair(range[0], range[1]));
+        }
+        problem.bounds[axis] = {range[0], range[1]};
+    }
+}
+
+void readPlanner(const YamlReader& reader, const Field& field, Problem& problem) {
+    const Map planner(reader, field, {}, /*anyKey=*/true);
+    for (const auto& [key, node] : planner.entries()) {
+        if (!node.IsScalar()) {
+            reader.fail(join(planner.path(), key),
+                        "expected a single value (a number or a word), got " + describe(node));
+        }
+        problem.plannerParameters.emplace_back(key, node.Scalar());
+    }
+}
+
+// The rules that involve several fields: the start lies inside the bounds and clear of the environment.
+void checkStart(const YamlReader& reader, const Problem& problem, const ProblemLoadOptions& options) {
+    const Vector3 start = problem.start.vector();
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+        const auto& [lo, hi] = problem.bounds[axis];
+        const double value = start[static_cast<Eigen::Index>(axis)];
+        if (value < lo || value > hi) {
+            reader.fail("start", std::string(kAxisNames[axis]) + " = " + show(value) + " lies outside bounds[" +
+                                     std::to_string(axis) + "] = " + showPair(lo, hi));
+        }
+    }
+    if (problem.environment.empty()) return;
+    std::vector<Polygon> obstacles;
+    for (const Obstacle& obstacle : problem.environment) obstacles.push_back(obstacle.polygon);
+    const ContactDetector detector(problem.objectPieces, obstacles);
+    const double depth = detector.penetrationDepth(problem.start);
+    if (depth > options.maxPenetration) {
+        reader.fail("start", "the object penetrates the environment by " + show(depth) +
+                                 " m at the start pose (at most " + show(options.maxPenetration) + " m is allowed)");
+    }
+}
+
+Problem readProblem(const YamlReader& reader, const YAML::Node& root, const ProblemLoadOptions& options) {
+    const Map document(reader, Field{root, ""},
+                       {"format", "name", "description", "world", "object", "environment", "friction", "fingers",
+                        "start", "goal", "bounds", "planner"});
+    Problem problem;
+
+    const Field formatField = document.required("format");
+    const std::string format = reader.string(formatField);
+    if (format != kFormat) {
+        reader.fail(formatField.path, std::string("expected \"") + kFormat + "\", got \"" + format + "\"");
+    }
+    const Field nameField = document.required("name");
+    problem.name = reader.string(nameField);
+    if (!isValidName(problem.name)) {
+        reader.fail(nameField.path, "\"" + problem.name + "\" is not a valid name (use only a-z, 0-9 and _)");
+    }
+    if (const auto descriptionField = document.optional("description")) {
+        problem.description = reader.string(*descriptionField);
+    }
+
+    SupportSpec support;
+    readWorld(reader, document.required("world"), problem, support);
+    readObject(reader, document.required("object"), problem);
+    if (problem.worldType == WorldType::kPlanar) {
+        if (support.friction) {
+            // Uniform pressure under the object: f_max = mu m g, m_max = mu m g c (problem format).
+            const double frictionForce = *support.friction * problem.mass * kStandardGravity;
+            problem.supportMaxForce = frictionForce;
+            problem.supportMaxTorque = frictionForce * problem.objectOutline.meanDistanceFrom(problem.centerOfMass);
+        } else {
+            problem.supportMaxForce = support.maxForce;
+            problem.supportMaxTorque = support.maxTorque;
+        }
+    }
+    readEnvironment(reader, document.required("environment"), problem);
+    readFriction(reader, document.required("friction"), problem);
+    readFingers(reader, document.required("fingers"), problem);
+    problem.start = reader.pose(document.required("start"));
+    readGoal(reader, document.required("goal"), problem);
+    readBounds(reader, document.required("bounds"), problem);
+    if (const auto plannerField = document.optional("planner")) readPlanner(reader, *plannerField, problem);
+
+    checkStart(reader, problem, options);
+    return problem;
+}
+
+}  // namespace
+
+Problem parseProblem(const std::string& yamlText, const std::string& sourceName, const ProblemLoadOptions& options) {
+    CMGP_THROW_UNLESS(std::isfinite(options.maxPenetration) && options.maxPenetration >= 0.0,
+                      "ProblemLoadOptions: maxPenetration must be finite and >= 0, got " << options.maxPenetration);
+    const YamlReader reader(sourceName);
+    std::vector<YAML::Node> documents;
+    try {
+        documents = YAML::LoadAll(yamlText);
+    } catch (const YAML::ParserException& error) {
+        reader.fail("", "line " + std::to_string(error.mark.line + 1) + ", column " +
+                            std::to_string(error.mark.column + 1) + ": YAML syntax error: " + error.msg);
+    } catch (const YAML::Exception& error) {
+        reader.fail("", std::string("YAML error: ") + error.what());
+    }
+    if (documents.empty() || documents.front().IsNull()) {
+        reader.fail("", std::string("the file is empty; expected a ") + kFormat + " map");
+    }
+    if (documents.size() > 1) {
+        reader.fail("", "expected one YAML document, found " + std::to_string(documents.size()));
+    }
+    if (!documents.front().IsMap()) {
+        reader.fail("",
+                    std::string("expected a ") + kFormat + " map at the top level, got " + describe(documents.front()));
+    }
+    Problem problem = readProblem(reader, documents.front(), options);
+    problem.sourcePath = sourceName;
+    return problem;
+}
+
+Problem loadProblem(const std::string& path, const ProblemLoadOptions& options) {
+    return parseProblem(readTextFile(path), path, options);
+}
+
+}  // namespace cmgp

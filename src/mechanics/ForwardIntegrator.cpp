@@ -1,0 +1,470 @@
+#include "cmgp/mechanics/ForwardIntegrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "cmgp/common/Exception.h"
+#include "cmgp/modes/ModeEnumeration.h"
+
+namespace cmgp {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// The plan checker's limit on |dx| + |dy| + |dtheta| per step (spec/plan-format.md).
+constexpr double kPlanStepLimit = 0.25;
+// A step whose maintained contacts drift out of tolerance (or vanish) is halved up to this many
+// times; the curvature drift shrinks with the square of the step, 2^-16 after 8 halvings.
+constexpr int kMaxHalvings = 8;
+// Bisection iterations of the back-off onto a new contact (the window needs about 10-15).
+constexpr int kMaxBackoffIterations = 40;
+// Within one step a maintained contact's gap may grow to this fraction of the contact band.
+constexpr double kMaintainedGapFraction = 0.5;
+// Round-off allowed on the drift bounds [m].
+constexpr double kDriftSlack = 1e-12;
+// Corrector passes on a drifting step: the mode QP is re-solved with each maintained contact's
+// measured second-order residual folded into its distance (a Newton step on the end-of-step gap).
+constexpr int kMaxCorrections = 2;
+// Rescaling passes that bring a step's |dx| + |dy| + |dtheta| under the bound.
+constexpr int kMaxL1Rescales = 4;
+// The default step budget is ceil(kBudgetPerStep * dist / h) + kBudgetSlack (docs/mechanics.md 7.3).
+constexpr double kBudgetPerStep = 10.0;
+constexpr std::size_t kBudgetSlack = 10;
+
+double l1Displacement(const Pose2& a, const Pose2& b) {
+    return std::abs(b.x() - a.x()) + std::abs(b.y() - a.y()) + std::abs(b.theta - a.theta);
+}
+
+int findFeature(const MoveCommand& command, const ContactFeature& feature) {
+    for (std::size_t j = 0; j < command.mode.size(); ++j) {
+        if (command.mode[j].feature == feature) return static_cast<int>(j);
+    }
+    return -1;
+}
+
+}  // namespace
+
+/// The contacts at a pose, matched to a command by feature.
+struct ForwardIntegrator::PoseContacts {
+    std::vector<Contact> contacts_W;  ///< detector order
+    std::vector<Contact> contacts_O;
+    std::vector<int> commandIndex;    ///< per contact: its entry in command.mode, -1 if none
+    std::vector<int> contactOf;       ///< per command entry: its contact here, -1 if absent
+    std::vector<Contact> tracked_O;   ///< contacts with a command state (the mode QP's contacts)
+    ContactMode trackedMode;
+    std::vector<std::size_t> trackedIndex;  ///< their indices in contacts_W
+    std::vector<int> trackedOf;       ///< per contact: its index in tracked_O, -1 if none
+    bool lostContacting{false};       ///< a contacting command entry has no contact here
+    double minUnmatchedDistance{kInfinity};  ///< smallest distance of a contact without a command state
+};
+
+/// The checks of a candidate end pose of a step.
+struct ForwardIntegrator::Candidate {
+    Pose2 pose;
+    bool vanished{false};            ///< a contacting contact of the mode is gone (or is another contact)
+    double driftExcess{0.0};         ///< how far maintained contacts end beyond their bounds [m]
+    std::vector<double> trackedDistance;  ///< per tracked contact of the start pose, NaN when gone
+    bool penetrating{false};         ///< a contact outside the mode (or anything) penetrates too deeply
+    double minUnmatchedDistance{kInfinity};
+
+    bool maintainedViolated() const { return vanished || driftExcess > kDriftSlack; }
+};
+
+const char* integrationStopName(IntegrationStop stop) {
+    switch (stop) {
+        case IntegrationStop::kReachedTarget:
+            return "reached-target";
+        case IntegrationStop::kFixedPoint:
+            return "fixed-point";
+        case IntegrationStop::kNoFeasibleMotion:
+            return "no-feasible-motion";
+        case IntegrationStop::kChattering:
+            return "chattering";
+        case IntegrationStop::kNewContact:
+            return "new-contact";
+        case IntegrationStop::kContactLost:
+            return "contact-lost";
+        case IntegrationStop::kFingerCollision:
+            return "finger-collision";
+        case IntegrationStop::kStepLimit:
+            return "step-limit";
+        case IntegrationStop::kTerminated:
+            return "terminated";
+    }
+    return "unknown";
+}
+
+ForwardIntegrator::ForwardIntegrator(const Problem& problem, const ContactDetector& detector,
+                                     ForwardIntegratorParameters parameters, ModeQpParameters modeQpParameters)
+    : problem_(problem),
+      detector_(detector),
+      parameters_(parameters),
+      modeQp_(MechanicsModel::fromProblem(problem), modeQpParameters) {
+    const ForwardIntegratorParameters& p = parameters_;
+    CMGP_THROW_UNLESS(p.stepLength > 0.0 && std::isfinite(p.stepLength), "ForwardIntegrator: stepLength must be positive");
+    CMGP_THROW_UNLESS(p.maxStepL1 > 0.0 && p.maxStepL1 <= kPlanStepLimit,
+                      "ForwardIntegrator: maxStepL1 must be in (0, " << kPlanStepLimit << "] (got " << p.maxStepL1
+                                                                      << ")");
+    CMGP_THROW_UNLESS(p.reachedTolerance >= 0.0 && std::isfinite(p.reachedTolerance),
+                      "ForwardIntegrator: reachedTolerance must be non-negative");
+    CMGP_THROW_UNLESS(p.fixedPointRatio >= 0.0 && p.fixedPointRatio < 1.0,
+                      "ForwardIntegrator: fixedPointRatio must be in [0, 1)");
+    CMGP_THROW_UNLESS(p.fingerTolerance >= 0.0 && std::isfinite(p.fingerTolerance),
+                      "ForwardIntegrator: fingerTolerance must be non-negative");
+    CMGP_THROW_UNLESS(p.contactMatchDistance > 0.0 && p.contactMatchNormalDot > -1.0 && p.contactMatchNormalDot <= 1.0,
+                      "ForwardIntegrator: contactMatchDistance must be positive and contactMatchNormalDot in (-1, 1]");
+    CMGP_THROW_UNLESS(p.backoffWindow > 0.0 && p.backoffWindow < detector_.parameters().maxPenetration,
+                      "ForwardIntegrator: backoffWindow must be positive and below the detector's maxPenetration ("
+                          << detector_.parameters().maxPenetration << ")");
+    l_ = modeQp_.model().characteristicLength;
+    h_ = p.stepLength * l_;
+}
+
+double ForwardIntegrator::weightedDot(const Twist2& a, const Twist2& b) const {
+    return a.x() * b.x() + a.y() * b.y() + l_ * l_ * a.z() * b.z();
+}
+
+Twist2 ForwardIntegrator::desired(const Pose2& X_WO, const Pose2& target) const {
+    const Vector2 d = X_WO.inverseRotateVector(target.translation - X_WO.translation);
+    return Twist2(d.x(), d.y(), target.theta - X_WO.theta);
+}
+
+Twist2 ForwardIntegrator::limitL1(const Pose2& X_WO, Twist2 V) const {
+    for (int pass = 0; pass < kMaxL1Rescales; ++pass) {
+        const double l1 = l1Displacement(X_WO, exponential(X_WO, V));
+        if (l1 <= parameters_.maxStepL1) break;
+        V *= parameters_.maxStepL1 / l1;
+    }
+    return V;
+}
+
+MoveCommand ForwardIntegrator::moveCommand(const Pose2& start, const ContactMode& mode, const Pose2& target,
+                                           bool longWayRound) const {
+    const std::vector<Contact> contacts_W = detector_.contacts(start);
+    CMGP_THROW_UNLESS(mode.size() == contacts_W.size(), "ForwardIntegrator: the mode has "
+                                                            << mode.size() << " states but the start pose has "
+                                                            << contacts_W.size() << " contacts");
+    MoveCommand command;
+    command.mode.reserve(contacts_W.size());
+    for (std::size_t i = 0; i < contacts_W.size(); ++i) command.mode.push_back({contacts_W[i].feature, mode[i]});
+    double turn = wrapAngle(target.theta - start.theta);
+    if (longWayRound) turn += turn > 0.0 ? -2.0 * kPi : 2.0 * kPi;
+    command.target = Pose2(target.translation, start.theta + turn);
+    return command;
+}
+
+ForwardIntegrator::PoseContacts ForwardIntegrator::analyse(const Pose2& X_WO, const MoveCommand& command) const {
+    PoseContacts here;
+    here.contacts_W = detector_.contacts(X_WO);
+    here.contacts_O = toObjectFrame(here.contacts_W, X_WO);
+    here.commandIndex.assign(here.contacts_W.size(), -1);
+    here.trackedOf.assign(here.contacts_W.size(), -1);
+    here.contactOf.assign(command.mode.size(), -1);
+    std::vector<ContactState> states;
+    for (std::size_t i = 0; i < here.contacts_W.size(); ++i) {
+        const int j = findFeature(command, here.contacts_W[i].feature);
+        if (j >= 0 && here.contactOf[static_cast<std::size_t>(j)] < 0) {
+            here.commandIndex[i] = j;
+            here.contactOf[static_cast<std::size_t>(j)] = static_cast<int>(i);
+            here.trackedOf[i] = static_cast<int>(here.tracked_O.size());
+            here.tracked_O.push_back(here.contacts_O[i]);
+            here.trackedIndex.push_back(i);
+            states.push_back(command.mode[static_cast<std::size_t>(j)].state);
+        } else {
+            here.minUnmatchedDistance = std::min(here.minUnmatchedDistance, here.contacts_W[i].distance);
+        }
+    }
+    for (std::size_t j = 0; j < command.mode.size(); ++j) {
+        if (here.contactOf[j] < 0 && isContacting(command.mode[j].state)) here.lostContacting = true;
+    }
+    here.trackedMode = ContactMode(std::move(states));
+    return here;
+}
+
+ForwardIntegrator::Candidate ForwardIntegrator::evaluate(const Pose2& X_WO, const PoseContacts& from,
+                                                         const MoveCommand& command) const {
+    const double window = parameters_.backoffWindow;
+    const double gapLimit = kMaintainedGapFraction * detector_.parameters().contactBand;
+    const double matchDistance = parameters_.contactMatchDistance * l_;
+    Candidate candidate;
+    candidate.pose = X_WO;
+    candidate.trackedDistance.assign(from.tracked_O.size(), std::numeric_limits<double>::quiet_NaN());
+    const std::vector<Contact> contacts_W = detector_.contacts(X_WO);
+    std::vector<char> present(command.mode.size(), 0);
+    for (const Contact& contact_W : contacts_W) {
+        const int j = findFeature(command, contact_W.feature);
+        if (j < 0 || present[static_cast<std::size_t>(j)]) {
+            candidate.minUnmatchedDistance = std::min(candidate.minUnmatchedDistance, contact_W.distance);
+            continue;
+        }
+        const auto entry = static_cast<std::size_t>(j);
+        present[entry] = 1;
+        const ContactState state = command.mode[entry].state;
+        const int previous = from.contactOf[entry];
+        double lower = -window;
+        double upper = kInfinity;
+        if (previous >= 0) {
+            const auto k = static_cast<std::size_t>(previous);
+            // The same features must describe the same contact: its point is fixed in the object
+            // frame (object vertex) or in the world (environment vertex), its normal in the other.
+            const Contact contact_O = toObjectFrame(contact_W, X_WO);
+            const bool sameInObject =
+                (contact_O.point - from.contacts_O[k].point).norm() <= matchDistance &&
+                contact_W.normal.dot(from.contacts_W[k].normal) >= parameters_.contactMatchNormalDot;
+            const bool sameInWorld =
+                (contact_W.point - from.contacts_W[k].point).norm() <= matchDistance &&
+                contact_O.normal.dot(from.contacts_O[k].normal) >= parameters_.contactMatchNormalDot;
+            if (!sameInObject && !sameInWorld) {
+                candidate.vanished = candidate.vanished || isContacting(state);
+                continue;
+            }
+            candidate.trackedDistance[static_cast<std::size_t>(from.trackedOf[k])] = contact_W.distance;
+            lower = std::min(lower, from.contacts_W[k].distance);
+            if (isContacting(state)) upper = std::max(gapLimit, from.contacts_W[k].distance);
+        }
+        candidate.driftExcess =
+            std::max({candidate.driftExcess, lower - contact_W.distance, contact_W.distance - upper});
+    }
+    for (std::size_t j = 0; j < command.mode.size(); ++j) {
+        if (!present[j] && isContacting(command.mode[j].state)) candidate.vanished = true;
+    }
+    candidate.penetrating = candidate.minUnmatchedDistance < -window ||
+                            detector_.penetrationDepth(X_WO) > detector_.parameters().maxPenetration;
+    return candidate;
+}
+
+bool ForwardIntegrator::fingersValid(const Pose2& X_WO, const std::vector<Contact>& fingers_O) const {
+    // fingers_O lists the on-object fingers in finger order, some possibly lifted: finger k may
+    // only be finger i >= k, so workspaces are assigned by the earliest order-preserving match.
+    const std::vector<Box2>& workspaces = problem_.fingerWorkspaces;
+    std::size_t nextWorkspace = 0;
+    for (const Contact& finger : fingers_O) {
+        const Vector2 p_W = X_WO.transformPoint(finger.point);
+        if (detector_.fingerClearance(p_W, problem_.fingerRadius) < -parameters_.fingerTolerance) return false;
+        if (workspaces.empty()) continue;
+        if (fingers_O.size() == workspaces.size()) {
+            if (!workspaces[nextWorkspace++].contains(p_W)) return false;
+            continue;
+        }
+        while (nextWorkspace < workspaces.size() && !workspaces[nextWorkspace].contains(p_W)) ++nextWorkspace;
+        if (nextWorkspace == workspaces.size()) return false;
+        ++nextWorkspace;
+    }
+    return true;
+}
+
+IntegrationState ForwardIntegrator::moveState(const Pose2& X_WO, const PoseContacts& here,
+                                              const ModeQpResult& qp) const {
+    IntegrationState state;
+    state.pose = X_WO;
+    state.contacts_W = here.contacts_W;
+    std::vector<ContactState> states(here.contacts_W.size(), ContactState::kSeparate);
+    state.environmentForces.assign(here.contacts_W.size(), Vector2::Zero());
+    for (std::size_t t = 0; t < here.trackedIndex.size(); ++t) {
+        states[here.trackedIndex[t]] = qp.achievedMode[t];
+        state.environmentForces[here.trackedIndex[t]] = qp.environmentForces[t];
+    }
+    state.mode = ContactMode(std::move(states));
+    state.fingerForces = qp.fingerForces;
+    return state;
+}
+
+IntegrationState ForwardIntegrator::holdState(const Pose2& X_WO, const PoseContacts& here,
+                                              const std::vector<Contact>& fingers_O) {
+    // At rest: the command's states (contacts outside the mode separate) with the forces of the
+    // zero motion; if the mode cannot hold the object, static equilibrium with every contact fixed;
+    // if nothing can, the mode's labels with zero forces.
+    IntegrationState state;
+    state.pose = X_WO;
+    state.contacts_W = here.contacts_W;
+    std::vector<ContactState> states(here.contacts_W.size(), ContactState::kSeparate);
+    for (std::size_t t = 0; t < here.trackedIndex.size(); ++t) states[here.trackedIndex[t]] = here.trackedMode[t];
+    const ContactMode mode(std::move(states));
+    std::vector<Contact> atRest = here.contacts_O;
+    for (Contact& contact : atRest) contact.distance = 0.0;
+    ModeQpResult forces = modeQp_.closestFeasibleVelocity(X_WO, atRest, mode, fingers_O, Twist2::Zero());
+    if (forces.feasible()) {
+        state.mode = mode;
+    } else {
+        forces = modeQp_.staticEquilibrium(X_WO, atRest, fingers_O);
+        state.mode = forces.feasible() ? forces.achievedMode : mode;
+    }
+    state.fingerForces = std::move(forces.fingerForces);
+    state.environmentForces = std::move(forces.environmentForces);
+    return state;
+}
+
+StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>& fingers_O,
+                                   const MoveCommand& command) {
+    StepResult out;
+    out.next = pose;
+    const PoseContacts here = analyse(pose, command);
+    const auto hold = [&](IntegrationStop stop) {
+        out.moved = false;
+        out.stop = stop;
+        out.from = holdState(pose, here, fingers_O);
+        return out;
+    };
+    const double window = parameters_.backoffWindow;
+    if (here.lostContacting) return hold(IntegrationStop::kContactLost);
+    // A contact outside the mode within the back-off window: the motion has made a new contact.
+    if (here.minUnmatchedDistance <= window) return hold(IntegrationStop::kNewContact);
+
+    const Twist2 V_full = desired(pose, command.target);
+    const double distance = weightedNorm(V_full);
+    if (distance <= parameters_.reachedTolerance * l_) return hold(IntegrationStop::kReachedTarget);
+    const Twist2 V_desired = limitL1(pose, V_full * std::min(1.0, h_ / distance));
+    out.V_desired = V_desired;
+
+    ModeQpResult qp = modeQp_.closestFeasibleVelocity(pose, here.tracked_O, here.trackedMode, fingers_O, V_desired);
+    if (!qp.feasible()) return hold(IntegrationStop::kNoFeasibleMotion);
+    // The projection's fixed point: no motion, or none toward the target (depth terms only).
+    const double speed = weightedNorm(qp.V_O);
+    const double desiredSpeed = weightedNorm(V_desired);
+    if (speed <= parameters_.fixedPointRatio * desiredSpeed ||
+        weightedDot(qp.V_O, V_desired) <= parameters_.fixedPointRatio * speed * desiredSpeed) {
+        return hold(IntegrationStop::kFixedPoint);
+    }
+    Twist2 xi = limitL1(pose, qp.V_O);
+    Candidate candidate = evaluate(exponential(pose, xi), here, command);
+
+    // Maintained contacts drift at second order along a curved motion (a contact sliding about a
+    // centre of rotation below the surface penetrates by ~h^2 / 2R): re-solve with the measured
+    // residuals r = d' - d - a.xi folded into the distances, so the step ends on the surfaces.
+    const double beta = modeQp_.parameters().depthGain;
+    for (int pass = 0; pass < kMaxCorrections && beta > 0.0 && !candidate.vanished &&
+                       candidate.driftExcess > kDriftSlack;
+         ++pass) {
+        std::vector<Contact> corrected = here.tracked_O;
+        for (std::size_t t = 0; t < corrected.size(); ++t) {
+            const double end = candidate.trackedDistance[t];
+            if (std::isnan(end)) continue;
+            const double d = here.tracked_O[t].distance;
+            const double residual = end - d - normalRow(here.tracked_O[t]).dot(xi);
+            corrected[t].distance = (d + residual) / beta;
+        }
+        ModeQpResult retry = modeQp_.closestFeasibleVelocity(pose, corrected, here.trackedMode, fingers_O, V_desired);
+        if (!retry.feasible()) break;
+        const Twist2 retryXi = limitL1(pose, retry.V_O);
+        Candidate retryCandidate = evaluate(exponential(pose, retryXi), here, command);
+        if (retryCandidate.vanished || retryCandidate.driftExcess >= candidate.driftExcess ||
+            weightedDot(retryXi, V_desired) <= 0.0) {
+            break;
+        }
+        qp = std::move(retry);
+        xi = retryXi;
+        candidate = std::move(retryCandidate);
+    }
+
+    // Shorten while a maintained contact vanishes or still drifts out of tolerance.
+    double s = 1.0;
+    for (int halving = 0; candidate.maintainedViolated() && halving < kMaxHalvings; ++halving) {
+        s *= 0.5;
+        candidate = evaluate(exponential(pose, s * xi), here, command);
+    }
+    if (candidate.maintainedViolated()) return hold(IntegrationStop::kContactLost);
+
+    // Back off onto the boundary of a new contact: bisection on s until its distance is in [-window, 0].
+    if (candidate.penetrating) {
+        double lo = 0.0;
+        double hi = s;
+        bool landed = false;
+        Candidate atLo;
+        for (int iteration = 0; iteration < kMaxBackoffIterations && !landed; ++iteration) {
+            const double mid = 0.5 * (lo + hi);
+            Candidate trial = evaluate(exponential(pose, mid * xi), here, command);
+            if (trial.maintainedViolated() || trial.penetrating) {
+                hi = mid;
+            } else if (trial.minUnmatchedDistance <= 0.0) {
+                s = mid;
+                candidate = std::move(trial);
+                landed = true;
+            } else {
+                lo = mid;
+                atLo = std::move(trial);
+            }
+        }
+        if (!landed) {
+            // Within 2^-40 of the boundary from outside: touching to round-off.
+            if (lo == 0.0) return hold(IntegrationStop::kNewContact);
+            s = lo;
+            candidate = std::move(atLo);
+        }
+    }
+    if (!fingersValid(candidate.pose, fingers_O)) return hold(IntegrationStop::kFingerCollision);
+
+    out.moved = true;
+    out.landedOnContact = candidate.minUnmatchedDistance <= window;
+    out.next = candidate.pose;
+    out.V_O = s * xi;
+    out.from = moveState(pose, here, qp);
+    return out;
+}
+
+IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const std::vector<Contact>& fingers_O,
+                                               const MoveCommand& command, std::size_t maxSteps,
+                                               const std::function<bool()>& terminate) {
+    IntegrationResult result;
+    result.command = command;
+    const double distance = weightedNorm(desired(start, command.target));
+    const std::size_t budget =
+        maxSteps > 0 ? maxSteps : static_cast<std::size_t>(std::ceil(kBudgetPerStep * distance / h_)) + kBudgetSlack;
+    Pose2 X = start;
+    Twist2 previous = Twist2::Zero();
+    bool havePrevious = false;
+    for (;;) {
+        if (terminate && terminate()) {
+            result.stop = IntegrationStop::kTerminated;
+            result.path.push_back(holdState(X, analyse(X, command), fingers_O));
+            break;
+        }
+        if (result.path.size() >= budget) {
+            result.stop = IntegrationStop::kStepLimit;
+            result.path.push_back(holdState(X, analyse(X, command), fingers_O));
+            break;
+        }
+        StepResult next = step(X, fingers_O, command);
+        if (!next.moved) {
+            result.stop = next.stop;
+            if (next.stop == IntegrationStop::kNoFeasibleMotion && !result.path.empty()) {
+                // Equilibrium is lost here: end at the last pose that could still be held instead.
+                const Pose2 held = result.path.back().pose;
+                result.path.back() = holdState(held, analyse(held, command), fingers_O);
+            } else {
+                result.path.push_back(std::move(next.from));
+            }
+            break;
+        }
+        // Successive steps that oppose each other straddle the optimum: stop before this one.
+        if (havePrevious && weightedDot(next.V_O, previous) < 0.0) {
+            result.stop = IntegrationStop::kChattering;
+            result.path.push_back(holdState(X, analyse(X, command), fingers_O));
+            break;
+        }
+        result.path.push_back(std::move(next.from));
+        X = next.next;
+        previous = next.V_O;
+        havePrevious = true;
+    }
+    return result;
+}
+
+IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const ContactMode& mode,
+                                               const std::vector<Contact>& fingers_O, const Pose2& target,
+                                               std::size_t maxSteps, const std::function<bool()>& terminate) {
+    IntegrationResult result = integrate(start, fingers_O, moveCommand(start, mode, target), maxSteps, terminate);
+    const bool stuck = result.steps() == 0 &&
+                       (result.stop == IntegrationStop::kFixedPoint || result.stop == IntegrationStop::kNoFeasibleMotion);
+    // Blocked the short way round: try turning the other way (skipped for a negligible turn).
+    if (stuck && std::abs(wrapAngle(target.theta - start.theta)) > parameters_.reachedTolerance) {
+        IntegrationResult other =
+            integrate(start, fingers_O, moveCommand(start, mode, target, true), maxSteps, terminate);
+        if (other.steps() > 0) return other;
+    }
+    return result;
+}
+
+}  // namespace cmgp

@@ -1,0 +1,43 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Test support: one fixed-seed main for tests that touch OMPL (ompl::RNG must be seeded before
+# any RNG exists), plus shared helpers.
+add_library(cmgp_test_support STATIC support/TestUtilities.cpp)
+target_include_directories(cmgp_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(cmgp_test_support PUBLIC cmgp::core GTest::gtest)
+target_compile_definitions(cmgp_test_support PUBLIC
+  CMGP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CMGP_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/examples/problems"
+  CMGP_EXECUTABLE="$<TARGET_FILE:cmgp>")
+
+add_library(cmgp_ompl_test_main STATIC support/OmplTestMain.cpp)
+target_link_libraries(cmgp_ompl_test_main PUBLIC cmgp::ompl GTest::gtest)
+
+# cmgp_add_test(<Name> SOURCES <files> [OMPL]): one executable per test file, discovered by ctest.
+function(cmgp_add_test name)
+  cmake_parse_arguments(ARG "OMPL" "" "SOURCES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE cmgp_test_support cmgp_warnings)
+  if(ARG_OMPL)
+    target_link_libraries(${name} PRIVATE cmgp_ompl_test_main)
+  else()
+    target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+# Every tests/<module>/<Name>Test.cpp is a test; spaces/, planners/ and cli/ need OMPL.
+file(GLOB_RECURSE CMGP_TEST_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp")
+foreach(test_file IN LISTS CMGP_TEST_FILES)
+  get_filename_component(test_name "${test_file}" NAME_WE)
+  file(RELATIVE_PATH rel "${CMAKE_CURRENT_SOURCE_DIR}" "${test_file}")
+  if(rel MATCHES "^(spaces|planners|cli)/")
+    cmgp_add_test(${test_name} SOURCES "${test_file}" OMPL)
+    if(rel MATCHES "^cli/")
+      add_dependencies(${test_name} cmgp)
+    endif()
+  else()
+    cmgp_add_test(${test_name} SOURCES "${test_file}")
+  endif()
+endforeach()

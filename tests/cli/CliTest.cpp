@@ -1,0 +1,155 @@
+// The cmgp executable end to end: `contacts`, `modes` and `plan` answers, exit codes and the
+// one-line error format of spec/cli.md, determinism across processes, and that every plan
+// `cmgp plan` writes passes `cmgp check`.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "support/TestUtilities.h"
+
+namespace cmgp {
+namespace {
+
+using test::problemPath;
+using test::runCmgp;
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+// The plan without its wall-clock time, the one field that differs between identical runs.
+std::string withoutTime(std::string json) {
+    return std::regex_replace(json, std::regex("\"time_s\": *[-0-9.eE+]+"), "\"time_s\":0");
+}
+
+TEST(CmgpContacts, Problem01StartHasTheTwoBottomCorners) {
+    // contacts.md section 4, CLI: the block's two bottom corners (1, 0) and (3, 0), n = (0, 1), d = 0.
+    const auto r = runCmgp("contacts " + quoted(problemPath("01_move_and_pivot_block")) + " --pose 2,1,0");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto json = nlohmann::json::parse(r.out);
+    ASSERT_EQ(json.at("contacts").size(), 2u);
+    std::vector<double> xs;
+    for (const auto& c : json["contacts"]) {
+        EXPECT_NEAR(c["point"][1].get<double>(), 0.0, 1e-12);
+        EXPECT_NEAR(c["normal"][0].get<double>(), 0.0, 1e-12);
+        EXPECT_NEAR(c["normal"][1].get<double>(), 1.0, 1e-12);
+        EXPECT_NEAR(c["distance"].get<double>(), 0.0, 1e-12);
+        xs.push_back(c["point"][0].get<double>());
+    }
+    std::sort(xs.begin(), xs.end());
+    EXPECT_NEAR(xs[0], 1.0, 1e-12);
+    EXPECT_NEAR(xs[1], 3.0, 1e-12);
+}
+
+TEST(CmgpContacts, AnswersForEveryReferenceProblemStart) {
+    for (const std::string& path : test::referenceProblemPaths()) {
+        const std::string yaml = test::readFile(path);
+        std::smatch m;
+        ASSERT_TRUE(std::regex_search(yaml, m, std::regex("start: \\[([^\\]]*)\\]"))) << path;
+        const std::string pose = std::regex_replace(m[1].str(), std::regex(" "), "");
+        const auto r = runCmgp("contacts " + quoted(path) + " --pose " + pose);
+        EXPECT_EQ(r.exitCode, 0) << path << ": " << r.err;
+        EXPECT_NO_THROW((void)nlohmann::json::parse(r.out).at("contacts")) << path;
+    }
+}
+
+TEST(CmgpModes, BlockOnTheTableHasTheTenModesOfE2) {
+    // mechanics.md E2: ff fs ll ls rr rs sf sl sr ss (contact order may differ; count and
+    // membership of the symmetric ones are order-independent).
+    const auto r = runCmgp("modes " + quoted(problemPath("01_move_and_pivot_block")) + " --pose 2,1,0");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto json = nlohmann::json::parse(r.out);
+    EXPECT_EQ(json.at("contacts").size(), 2u);
+    std::set<std::vector<std::string>> modes;
+    for (const auto& mode : json.at("modes")) modes.insert(mode.get<std::vector<std::string>>());
+    EXPECT_EQ(modes.size(), 10u);
+    for (const auto& expected : std::vector<std::vector<std::string>>{{"fixed", "fixed"},
+                                                                      {"left-slide", "left-slide"},
+                                                                      {"right-slide", "right-slide"},
+                                                                      {"separate", "separate"}}) {
+        EXPECT_EQ(modes.count(expected), 1u);
+    }
+    EXPECT_EQ(modes.count({"right-slide", "left-slide"}), 0u);  // the face slides rigidly
+}
+
+TEST(CmgpCli, BadUsageIsOneErrorLineAndExitOne) {
+    const std::string p = quoted(problemPath("01_move_and_pivot_block"));
+    struct Case {
+        std::string arguments;
+        std::string message;
+    };
+    const std::vector<Case> cases = {
+        {"contacts " + p + " --pose 1,2", "cmgp: error: --pose: expected X,Y,THETA"},
+        {"contacts " + p + " --pose 1,2,x", "cmgp: error: --pose: \"x\" is not a finite number"},
+        {"contacts " + p, "cmgp: error: --pose: required"},
+        {"contacts /nonexistent.yaml --pose 0,0,0", "cmgp: error: /nonexistent.yaml: "},
+        {"modes " + p + " --pose 0,0,0 --bogus", "cmgp: error: --bogus: unknown option"},
+        {"frobnicate", "cmgp: error: frobnicate: unknown subcommand"},
+        {"plan " + p + " --set goal_bais=0.1", "cmgp: error: --set goal_bais: ContactModeRRT has no parameter"},
+        {"plan " + p + " --set goal_bias", "cmgp: error: --set: expected KEY=VALUE"},
+        {"plan " + p + " --planner Nope", "cmgp: error: --planner: unknown planner \"Nope\""},
+        {"plan " + p + " --out " + p, "refusing to overwrite an input"},
+        {"plan " + p + " --seed 0", "cmgp: error: --seed: must be >= 1"},
+    };
+    for (const Case& c : cases) {
+        const auto r = runCmgp(c.arguments);
+        EXPECT_EQ(r.exitCode, 1) << c.arguments << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << c.arguments << "\nstderr: " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.arguments << "\nstderr: " << r.err;
+    }
+}
+
+TEST(CmgpCli, EverySubcommandHasHelp) {
+    for (const char* command : {"plan", "check", "contacts", "modes", "render", "bench"}) {
+        const auto r = runCmgp(std::string(command) + " --help");
+        EXPECT_EQ(r.exitCode, 0) << command;
+        EXPECT_NE(r.out.find(std::string("usage: cmgp ") + command), std::string::npos) << command;
+    }
+    EXPECT_EQ(runCmgp("--help").exitCode, 0);
+    EXPECT_EQ(runCmgp("").exitCode, 1);
+}
+
+TEST(CmgpPlan, SolvesProblem01DeterministicallyAndThePlanPassesCheck) {
+    const std::string dir = test::makeTempDir();
+    const std::string problem = quoted(problemPath("01_move_and_pivot_block"));
+    const std::string args = "plan " + problem + " --seed 7 --max-iterations 400 --quiet --out ";
+    const auto first = runCmgp(args + quoted(dir + "/a.json"));
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    const auto second = runCmgp(args + quoted(dir + "/b.json"));
+    ASSERT_EQ(second.exitCode, 0) << second.err;
+    const std::string a = test::readFile(dir + "/a.json");
+    EXPECT_EQ(withoutTime(a), withoutTime(test::readFile(dir + "/b.json")));
+    const auto json = nlohmann::json::parse(a);
+    EXPECT_EQ(json.at("format"), "cmgp-plan/1");
+    EXPECT_EQ(json.at("problem"), "move_and_pivot_block");
+    EXPECT_TRUE(json.at("solved").get<bool>());
+    EXPECT_EQ(json.at("planner").at("seed"), 7);
+    EXPECT_EQ(json.at("steps").front().at("event"), "start");
+    const auto check = runCmgp("check " + problem + " " + quoted(dir + "/a.json"));
+    EXPECT_EQ(check.exitCode, 0) << check.out << check.err;
+}
+
+TEST(CmgpPlan, UnsolvedRunsWriteAPartialPlanAndExitTwo) {
+    const std::string dir = test::makeTempDir();
+    const std::string problem = quoted(problemPath("06_inhand_t_shape"));
+    const auto r = runCmgp("plan " + problem + " --seed 3 --max-iterations 1 --quiet --out " + quoted(dir + "/p.json"));
+    ASSERT_EQ(r.exitCode, 2) << r.err;
+    const auto json = nlohmann::json::parse(test::readFile(dir + "/p.json"));
+    EXPECT_FALSE(json.at("solved").get<bool>());
+    EXPECT_GE(json.at("steps").size(), 1u);
+    const auto check = runCmgp("check " + problem + " " + quoted(dir + "/p.json"));
+    EXPECT_EQ(check.exitCode, 0) << check.out << check.err;
+}
+
+TEST(CmgpPlan, WritesTheFigureAndTheViewer) {
+    const std::string dir = test::makeTempDir();
+    const auto r = runCmgp("plan " + quoted(problemPath("01_move_and_pivot_block")) +
+                           " --seed 2 --max-iterations 400 --quiet --out " + quoted(dir + "/p.json") + " --svg " +
+                           quoted(dir + "/p.svg") + " --html " + quoted(dir + "/p.html"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(test::readFile(dir + "/p.svg").find("<svg"), std::string::npos);
+    EXPECT_NE(test::readFile(dir + "/p.html").find("<html"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cmgp

@@ -1,0 +1,360 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cmgp/io/Plan.h"
+#include "cmgp/io/PlanChecker.h"
+#include "cmgp/io/Problem.h"
+#include "cmgp/io/ProblemLoader.h"
+#include "cmgp/math/Pose2.h"
+#include "support/TestUtilities.h"
+
+namespace cmgp {
+namespace {
+
+using Fingers = std::vector<std::optional<Vector2>>;
+
+constexpr double kPi = 3.14159265358979323846;
+
+PlanStep makeStep(const Pose2& pose, const Fingers& fingers, PlanEvent event = PlanEvent::kMove) {
+    PlanStep step;
+    step.pose = pose;
+    step.fingers = fingers;
+    step.event = event;
+    return step;
+}
+
+Plan makePlan(const Problem& problem, std::vector<PlanStep> steps, bool solved = false) {
+    Plan plan;
+    plan.problemName = problem.name;
+    plan.solved = solved;
+    plan.planner.name = "hand-made";
+    plan.steps = std::move(steps);
+    return plan;
+}
+
+/// Every violation, one per line, for failure messages.
+std::string describe(const PlanCheckReport& report) {
+    std::string text;
+    for (const PlanViolation& violation : report.violations) text += formatViolation(violation) + "\n";
+    return text.empty() ? "(no violations)\n" : text;
+}
+
+bool reported(const PlanCheckReport& report, std::size_t step, const std::string& rule) {
+    for (const PlanViolation& violation : report.violations) {
+        if (violation.step == step && violation.rule == rule) return true;
+    }
+    return false;
+}
+
+const Problem& blockProblem() {
+    static const Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
+    return problem;
+}
+
+/// Problem 01: the 2 x 2 block on the table (top at y = 0) pushed along +x in `steps` steps of `dx`
+/// by finger 0 at the middle of its left face; finger 1 is off the object.
+Plan pushPlan(int steps, double dx = 0.05) {
+    const Problem& problem = blockProblem();
+    const Fingers fingers{Vector2(-1.0, 0.0), std::nullopt};
+    std::vector<PlanStep> plan{makeStep(problem.start, fingers, PlanEvent::kStart)};
+    for (int k = 1; k <= steps; ++k) {
+        plan.push_back(makeStep(Pose2(problem.start.x() + k * dx, problem.start.y(), 0.0), fingers));
+    }
+    return makePlan(problem, plan);
+}
+
+TEST(PlanChecker, PushAlongTheTableIsValid) {
+    // Sliding right, each floor corner carries tangential -0.3 N per newton of normal force: the
+    // floor resists with 0.3 * 10 = 3 N, which the finger supplies with normal force 3 N < 6 N; at
+    // the face's mid-height the torque balances with floor normals 3.5 N (left) and 6.5 N (right).
+    const PlanCheckReport report = checkPlan(blockProblem(), pushPlan(6));
+    EXPECT_TRUE(report.valid()) << describe(report);
+    EXPECT_EQ(report.steps, 7u);
+    EXPECT_EQ(formatSummary(report), "valid: 7 steps, 0 violations");
+}
+
+TEST(PlanChecker, PivotAboutTheRightCornerIsValid) {
+    // Rotate clockwise about the bottom-right corner (body (1, -1)), which sticks while the left
+    // corner lifts: body twist xi = (-omega J c, omega), c = (1, -1), omega = -0.05 per step. At
+    // theta = 0 a left-face finger alone cannot do it (it needs a floor friction ratio of 0.36 > 0.3);
+    // a second finger on the top face near the pivot, pushing down and left, adds the normal force
+    // the pivot's friction needs (e.g. finger forces (3.67, 2.93) and (1.6, 2) N).
+    const Problem& problem = blockProblem();
+    const Fingers fingers{Vector2(-1.0, 0.9), Vector2(0.8, 1.0)};
+    const double omega = -0.05;
+    const Vector2 pivot(1.0, -1.0);
+    const Twist2 xi(-omega * perpendicular(pivot).x(), -omega * perpendicular(pivot).y(), omega);
+    std::vector<PlanStep> steps{makeStep(problem.start, fingers, PlanEvent::kStart)};
+    for (int k = 1; k <= 6; ++k) steps.push_back(makeStep(exponential(steps.back().pose, xi), fingers));
+    // The pivot corner stays at the world point (3, 0).
+    EXPECT_TRUE(test::matricesNear(steps.back().pose.transformPoint(pivot), Vector2(3.0, 0.0), 1e-12));
+    const PlanCheckReport report = checkPlan(problem, makePlan(problem, steps));
+    EXPECT_TRUE(report.valid()) << describe(report);
+}
+
+TEST(PlanChecker, RelocationOfARestingBlockIsValid) {
+    // The block rests on the floor (two sticking corners carry 5 N each), so it stays in
+    // equilibrium whatever the fingers do.
+    const Problem& problem = blockProblem();
+    const std::vector<PlanStep> steps{
+        makeStep(problem.start, {Vector2(-1.0, 0.0), std::nullopt}, PlanEvent::kStart),
+        makeStep(problem.start, {Vector2(-1.0, 0.0), Vector2(1.0, 0.5)}, PlanEvent::kRelocate),
+        makeStep(problem.start, {std::nullopt, Vector2(1.0, 0.5)}, PlanEvent::kRelocate),
+    };
+    const PlanCheckReport report = checkPlan(problem, makePlan(problem, steps));
+    EXPECT_TRUE(report.valid()) << describe(report);
+}
+
+TEST(PlanChecker, ObjectPenetrationIsReported) {
+    Plan plan = pushPlan(6);
+    plan.steps[3].pose.translation.y() -= 0.01;  // 0.01 m into the table, limit 0.002 m
+    const PlanCheckReport report = checkPlan(blockProblem(), plan);
+    EXPECT_TRUE(reported(report, 3, "penetration")) << describe(report);
+    EXPECT_EQ(report.count("penetration"), 1u) << describe(report);
+}
+
+TEST(PlanChecker, FingerDiskInsideTheTableIsReported) {
+    // Finger at body (-1, -0.95) = world (1, 0.05): its 0.15 m disk reaches 0.1 m into the table.
+    const Problem& problem = blockProblem();
+    const Plan plan =
+        makePlan(problem, {makeStep(problem.start, {Vector2(-1.0, -0.95), std::nullopt}, PlanEvent::kStart)});
+    const PlanCheckReport report = checkPlan(problem, plan);
+    EXPECT_TRUE(reported(report, 0, "finger-penetration")) << describe(report);
+    EXPECT_EQ(report.violations.size(), 1u) << describe(report);
+}
+
+TEST(PlanChecker, LiftingWithWeakFingersIsNotQuasistatic) {
+    // Two fingers squeezing the side faces hold at most 2 * 0.8 * 6 = 9.6 N of friction < 10 N weight,
+    // and the floor separates when the block moves up.
+    const Problem& problem = blockProblem();
+    const Fingers pinch{Vector2(-1.0, 0.0), Vector2(1.0, 0.0)};
+    const Plan plan =
+        makePlan(problem, {makeStep(problem.start, pinch, PlanEvent::kStart), makeStep(Pose2(2.0, 1.05, 0.0), pinch)});
+    const PlanCheckReport report = checkPlan(problem, plan);
+    EXPECT_TRUE(reported(report, 1, "quasistatic")) << describe(report);
+    EXPECT_EQ(report.violations.size(), 1u) << describe(report);
+}
+
+TEST(PlanChecker, TeleportIsNotDense) {
+    Plan plan = pushPlan(3);
+    plan.steps.push_back(makeStep(Pose2(plan.steps.back().pose.x() + 0.3, 1.0, 0.0), plan.steps.back().fingers));
+    const PlanCheckReport report = checkPlan(blockProblem(), plan);
+    EXPECT_TRUE(reported(report, 4, "dense")) << describe(report);
+    EXPECT_EQ(report.count("dense"), 1u);
+}
+
+TEST(PlanChecker, FingersChangedDuringAMoveAreReported) {
+    Plan plan = pushPlan(4);
+    plan.steps[2].fingers[0] = Vector2(-1.0, 0.1);  // slid along the face while moving
+    plan.steps[3].fingers[0] = Vector2(-1.0, 0.1);
+    plan.steps[4].fingers[0] = Vector2(-1.0, 0.1);
+    const PlanCheckReport report = checkPlan(blockProblem(), plan);
+    EXPECT_TRUE(reported(report, 2, "fingers-changed")) << describe(report);
+    EXPECT_EQ(report.count("fingers-changed"), 1u) << describe(report);
+}
+
+TEST(PlanChecker, UnsupportedRelocationIsReported) {
+    // Problem 03 (max normal force 100 N) with the object held in mid-air, well above the blocks, by
+    // two fingers pinching its side faces: lifting it is feasible (each finger carries 5 N of
+    // friction), but relocating finger 1 leaves one finger alone, whose friction cone cannot hold
+    // the 10 N weight.
+    Problem problem = loadProblem(test::problemPath("03_unpacking"));
+    problem.start = Pose2(0.5, 3.0, 0.0);
+    const Fingers pinch{Vector2(-0.39, 0.0), Vector2(0.39, 0.0)};
+    const Fingers moved{Vector2(-0.39, 0.0), Vector2(0.39, 0.5)};
+    const Plan plan =
+        makePlan(problem, {makeStep(problem.start, pinch, PlanEvent::kStart), makeStep(Pose2(0.5, 3.05, 0.0), pinch),
+                           makeStep(Pose2(0.5, 3.05, 0.0), moved, PlanEvent::kRelocate)});
+    const PlanCheckReport report = checkPlan(problem, plan);
+    EXPECT_TRUE(reported(report, 2, "relocate-equilibrium")) << describe(report);
+    EXPECT_EQ(report.violations.size(), 1u) << describe(report);
+}
+
+TEST(PlanChecker, RelocationThatMovesTheObjectIsReported) {
+    const Problem& problem = blockProblem();
+    const Plan plan = makePlan(
+        problem, {makeStep(problem.start, {Vector2(-1.0, 0.0), std::nullopt}, PlanEvent::kStart),
+                  makeStep(Pose2(2.01, 1.0, 0.0), {Vector2(-1.0, 0.0), Vector2(1.0, 0.0)}, PlanEvent::kRelocate)});
+    const PlanCheckReport report = checkPlan(problem, plan);
+    EXPECT_TRUE(reported(report, 1, "relocate-pose")) << describe(report);
+}
+
+TEST(PlanChecker, WrongStartIsReported) {
+    Plan plan = pushPlan(2);
+    plan.steps[0].pose.translation.x() += 1e-3;  // limit 1e-6
+    const PlanCheckReport report = checkPlan(blockProblem(), plan);
+    EXPECT_TRUE(reported(report, 0, "start")) << describe(report);
+    EXPECT_EQ(report.count("start"), 1u);
+}
+
+TEST(PlanChecker, StartEventOnlyOnTheFirstStep) {
+    Plan plan = pushPlan(2);
+    plan.steps[0].event = PlanEvent::kMove;
+    plan.steps[2].event = PlanEvent::kStart;
+    const PlanCheckReport report = checkPlan(blockProblem(), plan);
+    EXPECT_TRUE(reported(report, 0, "event")) << describe(report);
+    EXPECT_TRUE(reported(report, 2, "event")) << describe(report);
+    EXPECT_EQ(report.violations.size(), 2u) << describe(report);
+}
+
+TEST(PlanChecker, EmptyPlanHasNoStart) {
+    const PlanCheckReport report = checkPlan(blockProblem(), makePlan(blockProblem(), {}));
+    EXPECT_TRUE(reported(report, 0, "start")) << describe(report);
+}
+
+TEST(PlanChecker, SolvedPlanOutsideTheGoalIsReported) {
+    // The goal of problem 01 is the block pivoted by -90 degrees; a push leaves theta = 0.
+    Plan plan = pushPlan(3);
+    const PlanCheckReport unsolved = checkPlan(blockProblem(), plan);
+    EXPECT_TRUE(unsolved.valid()) << describe(unsolved);
+    plan.solved = true;
+    const PlanCheckReport report = checkPlan(blockProblem(), plan);
+    EXPECT_TRUE(reported(report, 3, "goal")) << describe(report);
+    EXPECT_EQ(report.violations.size(), 1u) << describe(report);
+}
+
+TEST(PlanChecker, FingerOffTheOutlineIsReported) {
+    const Problem& problem = blockProblem();
+    const Plan plan =
+        makePlan(problem, {makeStep(problem.start, {Vector2(-0.9, 0.0), std::nullopt}, PlanEvent::kStart)});
+    const PlanCheckReport report = checkPlan(problem, plan);
+    EXPECT_TRUE(reported(report, 0, "finger-off-outline")) << describe(report);
+    EXPECT_EQ(report.violations.size(), 1u) << describe(report);
+}
+
+TEST(PlanChecker, FingerCountMustMatchTheProblem) {
+    const Problem& problem = blockProblem();
+    const Plan plan = makePlan(problem, {makeStep(problem.start, {Vector2(-1.0, 0.0)}, PlanEvent::kStart)});
+    const PlanCheckReport report = checkPlan(problem, plan);
+    EXPECT_TRUE(reported(report, 0, "finger-count")) << describe(report);
+}
+
+TEST(PlanChecker, FingerOnAForbiddenSegmentIsReported) {
+    // Problem 02: the blade's short edges x = +-1 are forbidden; the long top edge is allowed.
+    const Problem problem = loadProblem(test::problemPath("02_pick_up_blade"));
+    const Plan allowed =
+        makePlan(problem, {makeStep(problem.start, {Vector2(0.9, 0.2), Vector2(-0.5, 0.2)}, PlanEvent::kStart)});
+    const PlanCheckReport allowedReport = checkPlan(problem, allowed);
+    EXPECT_TRUE(allowedReport.valid()) << describe(allowedReport);
+
+    const Plan forbidden =
+        makePlan(problem, {makeStep(problem.start, {Vector2(1.0, 0.0), Vector2(-0.5, 0.2)}, PlanEvent::kStart)});
+    const PlanCheckReport report = checkPlan(problem, forbidden);
+    EXPECT_TRUE(reported(report, 0, "finger-forbidden")) << describe(report);
+    EXPECT_EQ(report.violations.size(), 1u) << describe(report);
+}
+
+TEST(PlanChecker, FingerOutsideItsWorkspaceIsReported) {
+    // Problem 06: finger 0 must stay in the left half (x <= 0), finger 1 in the right half.
+    const Problem problem = loadProblem(test::problemPath("06_inhand_t_shape"));
+    const Fingers initial{problem.initialFingers[0], problem.initialFingers[1]};
+    const PlanCheckReport initialReport =
+        checkPlan(problem, makePlan(problem, {makeStep(problem.start, initial, PlanEvent::kStart)}));
+    EXPECT_TRUE(initialReport.valid()) << describe(initialReport);
+
+    const Fingers swapped{problem.initialFingers[1], problem.initialFingers[0]};
+    const PlanCheckReport report =
+        checkPlan(problem, makePlan(problem, {makeStep(problem.start, swapped, PlanEvent::kStart)}));
+    EXPECT_TRUE(reported(report, 0, "finger-workspace")) << describe(report);
+    ASSERT_EQ(report.violations.size(), 1u) << describe(report);  // one per (step, rule), both fingers named
+    EXPECT_NE(report.violations[0].message.find("finger 0"), std::string::npos);
+    EXPECT_NE(report.violations[0].message.find("finger 1"), std::string::npos);
+}
+
+TEST(PlanChecker, NonFiniteNumbersAreReported) {
+    Plan plan = pushPlan(2);
+    plan.steps[1].pose.theta = std::numeric_limits<double>::quiet_NaN();
+    const PlanCheckReport report = checkPlan(blockProblem(), plan);
+    EXPECT_TRUE(reported(report, 1, "finite")) << describe(report);
+}
+
+/// The push plan with the forces of its analytic solution written at every step: finger [3, 0],
+/// floor corners [3.5, -1.05] (left) and [6.5, -1.95] (right), right-sliding.
+Plan pushPlanWithForces(double fingerNormal, double tangentialSign) {
+    Plan plan = pushPlan(4);
+    for (PlanStep& step : plan.steps) {
+        step.fingerForces = {Vector2(fingerNormal, 0.0), std::nullopt};
+        const double x = step.pose.x();
+        step.envContacts = {
+            PlanContact{Vector2(x - 1.0, 0.0), Vector2(0.0, 1.0), ContactState::kRightSlide,
+                        Vector2(3.5, -tangentialSign * 1.05)},
+            PlanContact{Vector2(x + 1.0, 0.0), Vector2(0.0, 1.0), ContactState::kRightSlide,
+                        Vector2(6.5, -tangentialSign * 1.95)},
+        };
+    }
+    return plan;
+}
+
+TEST(PlanChecker, WrittenForcesThatBalancePass) {
+    const PlanCheckReport report = checkPlan(blockProblem(), pushPlanWithForces(3.0, 1.0));
+    EXPECT_TRUE(report.valid()) << describe(report);
+}
+
+TEST(PlanChecker, WrittenForcesThatDoNotBalanceAreReported) {
+    // A 1 N finger push leaves 2 N of the 3 N floor friction unbalanced.
+    const PlanCheckReport weak = checkPlan(blockProblem(), pushPlanWithForces(1.0, 1.0));
+    EXPECT_TRUE(reported(weak, 0, "forces")) << describe(weak);
+    EXPECT_EQ(weak.count("forces"), 5u) << describe(weak);
+    EXPECT_EQ(weak.violations.size(), 5u) << describe(weak);  // the motion itself is feasible
+
+    // Friction pointing along the slip instead of against it: the wrong cone edge.
+    const PlanCheckReport wrongEdge = checkPlan(blockProblem(), pushPlanWithForces(3.0, -1.0));
+    EXPECT_TRUE(reported(wrongEdge, 0, "forces")) << describe(wrongEdge);
+    EXPECT_NE(wrongEdge.violations[0].message.find("slides"), std::string::npos) << describe(wrongEdge);
+}
+
+TEST(PlanChecker, PlanarCentredPushIsValidAndOffCentreTranslationIsNot) {
+    // Problem 07 (planar, f_max = 1 N): pushing the 1 x 2 block at the middle of its left face
+    // translates it along +x against the support force (1, 0, 0) N; from 0.8 m above the middle
+    // a pure translation would need a torque the support does not supply.
+    const Problem problem = loadProblem(test::problemPath("07_narrow_passage_pushing"));
+    for (const double height : {0.0, 0.8}) {
+        const Fingers fingers{Vector2(-0.5, height)};
+        std::vector<PlanStep> steps{makeStep(problem.start, fingers, PlanEvent::kStart)};
+        for (int k = 1; k <= 3; ++k) {
+            steps.push_back(makeStep(Pose2(problem.start.x() + 0.05 * k, problem.start.y(), 0.0), fingers));
+        }
+        const PlanCheckReport report = checkPlan(problem, makePlan(problem, steps));
+        if (height == 0.0) {
+            EXPECT_TRUE(report.valid()) << describe(report);
+        } else {
+            EXPECT_TRUE(reported(report, 1, "quasistatic")) << describe(report);
+            EXPECT_EQ(report.count("quasistatic"), 3u) << describe(report);
+        }
+    }
+}
+
+TEST(PlanChecker, PlanarRotationAboutTheFingerIsNotQuasistatic) {
+    // Problem 07: a pure rotation about the finger point c = (-0.5, 0). The finger's force has no
+    // moment about c, while the support's friction (limit-surface wrench about the COM, which moves
+    // along +y) has the moment -f_max omega (c_s^2 + 0.25) / |xi_G|_D about c: nothing balances it.
+    const Problem problem = loadProblem(test::problemPath("07_narrow_passage_pushing"));
+    const Fingers fingers{Vector2(-0.5, 0.0)};
+    const double omega = 0.05;
+    const Vector2 c(-0.5, 0.0);
+    const Twist2 xi(-omega * perpendicular(c).x(), -omega * perpendicular(c).y(), omega);
+    std::vector<PlanStep> steps{makeStep(problem.start, fingers, PlanEvent::kStart)};
+    steps.push_back(makeStep(exponential(problem.start, xi), fingers));
+    const PlanCheckReport report = checkPlan(problem, makePlan(problem, steps));
+    EXPECT_TRUE(reported(report, 1, "quasistatic")) << describe(report);
+}
+
+TEST(PlanChecker, FormatsViolationsAndSummaries) {
+    const PlanViolation violation{12, "penetration", "the object penetrates the environment by 0.0031 m"};
+    EXPECT_EQ(formatViolation(violation), "step 12: penetration: the object penetrates the environment by 0.0031 m");
+    PlanCheckReport report;
+    report.steps = 234;
+    EXPECT_EQ(formatSummary(report), "valid: 234 steps, 0 violations");
+    report.violations = {violation, violation, violation};
+    EXPECT_EQ(formatSummary(report), "invalid: 3 violations in 234 steps");
+    report.violations.resize(1);
+    EXPECT_EQ(formatSummary(report), "invalid: 1 violation in 234 steps");
+}
+
+}  // namespace
+}  // namespace cmgp

@@ -1,0 +1,421 @@
+// Tests of FORWARD-INTEGRATE (cmgp::ForwardIntegrator, docs/mechanics.md 7): stopping on contact
+// boundaries, pivots, infeasible pushes, the projection property, planar pushing, finger
+// collisions, and on every path the plan-validity invariants (penetration, step size, balanced
+// forces in their cones) and exact replay.
+
+#include "cmgp/mechanics/ForwardIntegrator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cmgp/io/ProblemLoader.h"
+#include "cmgp/modes/ModeEnumeration.h"
+#include "support/TestUtilities.h"
+
+namespace cmgp {
+namespace {
+
+using test::matricesNear;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kWindow = 1e-4;  // ForwardIntegratorParameters::backoffWindow
+
+Polygon box(double xmin, double ymin, double xmax, double ymax) {
+    return {Vector2(xmin, ymin), Vector2(xmax, ymin), Vector2(xmax, ymax), Vector2(xmin, ymax)};
+}
+
+Contact finger(double px, double py, double nx, double ny) {
+    Contact c;
+    c.point = Vector2(px, py);
+    c.normal = Vector2(nx, ny);
+    return c;
+}
+
+// A 2 x 1 block (half-size (1, 1/2)) resting on a floor at y = 0, with extra obstacles.
+Problem blockOnFloor(const std::vector<Polygon>& obstacles) {
+    Problem problem;
+    problem.name = "block_on_floor";
+    problem.worldType = WorldType::kVertical;
+    problem.gravity = Vector2(0.0, -10.0);
+    problem.objectPieces = {box(-1.0, -0.5, 1.0, 0.5)};
+    problem.objectOutline = Outline(problem.objectPieces.front());
+    problem.mass = 1.0;
+    problem.environment.push_back({"floor", box(-10.0, -1.0, 10.0, 0.0)});
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+        problem.environment.push_back({"obstacle" + std::to_string(i), obstacles[i]});
+    }
+    problem.muEnvironment = 0.3;
+    problem.muManipulator = 0.8;
+    problem.fingerCount = 2;
+    problem.fingerRadius = 0.15;
+    problem.start = Pose2(0.0, 0.5, 0.0);
+    return problem;
+}
+
+std::vector<Polygon> environmentOf(const Problem& problem) {
+    std::vector<Polygon> pieces;
+    for (const Obstacle& obstacle : problem.environment) pieces.push_back(obstacle.polygon);
+    return pieces;
+}
+
+// The mode with state `pick(contact_W)` per start contact.
+template <typename Pick>
+ContactMode modeAt(const ContactDetector& detector, const Pose2& X, Pick pick) {
+    std::vector<ContactState> states;
+    for (const Contact& c : detector.contacts(X)) states.push_back(pick(c));
+    return ContactMode(states);
+}
+
+// Equilibrium and cones of one recorded state: its contacts (world frame, moved into the object
+// frame), its fingers, the recorded forces, gravity or the support wrench of the motion V.
+::testing::AssertionResult stateIsBalanced(const MechanicsModel& model, const IntegrationState& state,
+                                           const std::vector<Contact>& fingers_O, const Twist2& V) {
+    if (state.mode.size() != state.contacts_W.size() || state.environmentForces.size() != state.contacts_W.size() ||
+        state.fingerForces.size() != fingers_O.size()) {
+        return ::testing::AssertionFailure() << "state sizes disagree";
+    }
+    const std::vector<Contact> contacts_O = toObjectFrame(state.contacts_W, state.pose);
+    Wrench2 total = model.worldType == WorldType::kVertical ? gravityWrench(model, state.pose)
+                                                            : supportWrench(model, V);
+    const double tol = 1e-8 * model.forceScale;
+    for (std::size_t j = 0; j < fingers_O.size(); ++j) {
+        const Vector2 f = state.fingerForces[j];
+        total += contactWrench(fingers_O[j], f);
+        if (f.x() < -tol || std::abs(f.y()) > model.muManipulator * f.x() + tol ||
+            (model.fingerMaxNormalForce && f.x() > *model.fingerMaxNormalForce + tol)) {
+            return ::testing::AssertionFailure() << "finger " << j << " force " << f.transpose();
+        }
+    }
+    for (std::size_t i = 0; i < contacts_O.size(); ++i) {
+        const Vector2 f = state.environmentForces[i];
+        total += contactWrench(contacts_O[i], f);
+        const double mu = model.muEnvironment;
+        bool ok = f.x() >= -tol;
+        switch (state.mode[i]) {
+            case ContactState::kFixed:
+                ok = ok && std::abs(f.y()) <= mu * f.x() + tol;
+                break;
+            case ContactState::kRightSlide:
+                ok = ok && std::abs(f.y() + mu * f.x()) <= tol;
+                break;
+            case ContactState::kLeftSlide:
+                ok = ok && std::abs(f.y() - mu * f.x()) <= tol;
+                break;
+            case ContactState::kSeparate:
+                ok = f.norm() <= tol;
+                break;
+        }
+        if (!ok) {
+            return ::testing::AssertionFailure() << "contact " << i << " " << contactStateLetter(state.mode[i])
+                                                 << " force " << f.transpose();
+        }
+    }
+    total.z() /= model.characteristicLength;
+    if (total.norm() > 1e-8 * model.forceScale) {
+        return ::testing::AssertionFailure() << "unbalanced wrench " << total.transpose();
+    }
+    return ::testing::AssertionSuccess();
+}
+
+// Every state: penetration at most the back-off window, every step within the plan limit, every
+// contact pairing within the band, forces balanced in their cones.
+void expectValidPath(const Problem& problem, const ContactDetector& detector, const IntegrationResult& result,
+                     const std::vector<Contact>& fingers_O) {
+    const MechanicsModel model = MechanicsModel::fromProblem(problem);
+    ASSERT_FALSE(result.path.empty());
+    for (std::size_t k = 0; k < result.path.size(); ++k) {
+        const IntegrationState& state = result.path[k];
+        EXPECT_LE(detector.penetrationDepth(state.pose), kWindow + 1e-9) << "state " << k;
+        for (const Contact& c : state.contacts_W) EXPECT_LE(c.distance, detector.parameters().contactBand);
+        // A start where the mode QP is infeasible has no balancing forces at all.
+        const bool unbalanceable = result.steps() == 0 && result.stop == IntegrationStop::kNoFeasibleMotion;
+        Twist2 V = Twist2::Zero();
+        if (k + 1 < result.path.size()) {
+            const Pose2& a = state.pose;
+            const Pose2& b = result.path[k + 1].pose;
+            EXPECT_LE(std::abs(b.x() - a.x()) + std::abs(b.y() - a.y()) + std::abs(b.theta - a.theta), 0.2 + 1e-9)
+                << "step " << k;
+            V = logarithm(a, b);
+        }
+        if (!unbalanceable) {
+            EXPECT_TRUE(stateIsBalanced(model, state, fingers_O, V)) << "state " << k << " of " << result.path.size();
+        }
+    }
+}
+
+// integrate() with the recorded step count, and step() applied that many times, reproduce the path.
+void expectExactReplay(ForwardIntegrator& integrator, const IntegrationResult& original,
+                       const std::vector<Contact>& fingers_O) {
+    const Pose2 start = original.path.front().pose;
+    const IntegrationResult replay = integrator.integrate(start, fingers_O, original.command, original.steps());
+    ASSERT_EQ(replay.path.size(), original.path.size());
+    for (std::size_t k = 0; k < replay.path.size(); ++k) {
+        EXPECT_EQ(replay.path[k].pose.translation, original.path[k].pose.translation) << k;
+        EXPECT_EQ(replay.path[k].pose.theta, original.path[k].pose.theta) << k;
+        EXPECT_EQ(replay.path[k].mode, original.path[k].mode) << k;
+        EXPECT_EQ(replay.path[k].environmentForces, original.path[k].environmentForces) << k;
+        EXPECT_EQ(replay.path[k].fingerForces, original.path[k].fingerForces) << k;
+    }
+    Pose2 X = start;
+    for (std::size_t k = 0; k < original.steps(); ++k) {
+        const StepResult step = integrator.step(X, fingers_O, original.command);
+        ASSERT_TRUE(step.moved) << k;
+        X = step.next;
+        EXPECT_EQ(X.translation, original.path[k + 1].pose.translation) << k;
+        EXPECT_EQ(X.theta, original.path[k + 1].pose.theta) << k;
+    }
+}
+
+// Pushed right along the floor (mode rr, finger on the left face) the block stops at a wall at
+// x = wall: its right face ends on the wall within the back-off window, the wall contacts are in
+// the final state. Several wall positions make the contact appear both at a small gap and already
+// penetrating after a full step.
+TEST(ForwardIntegrator, SlidingBlockStopsOnTheWall) {
+    for (const double wall : {3.0, 3.037, 3.061, 3.1}) {
+        const Problem problem = blockOnFloor({box(wall, 0.0, wall + 1.0, 3.0)});
+        const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+        ForwardIntegrator integrator(problem, detector);
+        const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
+        const ContactMode mode = ContactMode::fromString("rr");
+        ASSERT_EQ(detector.contacts(problem.start).size(), 2u);
+        const IntegrationResult result = integrator.integrate(problem.start, mode, fingers, Pose2(6.0, 0.5, 0.0));
+        EXPECT_EQ(result.stop, IntegrationStop::kNewContact) << integrationStopName(result.stop);
+        const IntegrationState& last = result.path.back();
+        EXPECT_NEAR(last.pose.x(), wall - 1.0, kWindow) << "wall " << wall;
+        EXPECT_NEAR(last.pose.y(), 0.5, 1e-9);
+        EXPECT_NEAR(last.pose.theta, 0.0, 1e-9);
+        int onWall = 0;
+        for (const Contact& c : last.contacts_W) {
+            if (c.normal.x() < -0.99) {
+                ++onWall;
+                EXPECT_LE(std::abs(c.distance), kWindow);
+            }
+        }
+        EXPECT_EQ(onWall, 2);
+        // While sliding the floor contacts right-slide and carry friction against the motion.
+        EXPECT_EQ(result.path.front().mode.toString(), "rr");
+        expectValidPath(problem, detector, result, fingers);
+        expectExactReplay(integrator, result, fingers);
+    }
+}
+
+// Problem 01: pivoting the 2 x 2 block about its bottom-right corner (that contact fixed, the
+// other separating) with a finger on the left face and one on top. The target lies beyond the
+// quarter turn, so the pivot runs until the right face lands on the table: theta = -pi/2, centre
+// (4, 1), the new contact on the boundary. The table's friction is raised from 0.3 to 0.8 (as in
+// problem 06): with 0.3 the corner cannot take the fingers' horizontal push in the first and last
+// tenths of the turn (checked with the mode QP along the pivot), so the quasi-static pivot would
+// stop early with kNoFeasibleMotion.
+TEST(ForwardIntegrator, PivotStopsWhenTheNextFaceLands) {
+    Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
+    problem.muEnvironment = 0.8;
+    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+    ForwardIntegrator integrator(problem, detector);
+    const std::vector<Contact> fingers{finger(-1.0, 0.9, 1.0, 0.0), finger(0.5, 1.0, 0.0, -1.0)};
+    const ContactMode mode = modeAt(detector, problem.start, [](const Contact& c) {
+        return c.point.x() > 2.5 ? ContactState::kFixed : ContactState::kSeparate;
+    });
+    const IntegrationResult result = integrator.integrate(problem.start, mode, fingers, Pose2(4.5, 1.0, -2.2));
+    EXPECT_EQ(result.stop, IntegrationStop::kNewContact) << integrationStopName(result.stop);
+    const Pose2& last = result.path.back().pose;
+    EXPECT_NEAR(last.theta, -kPi / 2.0, 1e-3);
+    EXPECT_TRUE(matricesNear(last.translation, Vector2(4.0, 1.0), 2e-3));
+    // The pivot corner never moved.
+    for (const IntegrationState& state : result.path) {
+        EXPECT_TRUE(matricesNear(state.pose.transformPoint(Vector2(1.0, -1.0)), Vector2(3.0, 0.0), 1e-9));
+    }
+    EXPECT_GT(result.steps(), 5u);
+    expectValidPath(problem, detector, result, fingers);
+    expectExactReplay(integrator, result, fingers);
+}
+
+// A finger limited to 2 N cannot push the 10 N block (the floor friction alone needs 3 N): the
+// mode QP is infeasible at the start and the integration stops there.
+TEST(ForwardIntegrator, WeakFingerCannotPush) {
+    Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
+    problem.fingerMaxNormalForce = 2.0;
+    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+    ForwardIntegrator integrator(problem, detector);
+    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
+    const ContactMode mode(std::vector<ContactState>(detector.contacts(problem.start).size(), ContactState::kRightSlide));
+    const IntegrationResult result = integrator.integrate(problem.start, mode, fingers, Pose2(3.0, 1.0, 0.0));
+    EXPECT_EQ(result.stop, IntegrationStop::kNoFeasibleMotion);
+    EXPECT_EQ(result.steps(), 0u);
+    EXPECT_EQ(result.path.front().pose.translation, problem.start.translation);
+}
+
+// Property 1 (projection): a start on the mode manifold that is the target, or the closest point
+// of the manifold to it, is returned unchanged with zero steps.
+TEST(ForwardIntegrator, ProjectionFixesPointsOfTheManifold) {
+    const Problem problem = blockOnFloor({});
+    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+    ForwardIntegrator integrator(problem, detector);
+    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
+    const ContactMode rr = ContactMode::fromString("rr");
+    const IntegrationResult atTarget = integrator.integrate(problem.start, rr, fingers, problem.start);
+    EXPECT_EQ(atTarget.stop, IntegrationStop::kReachedTarget);
+    EXPECT_EQ(atTarget.steps(), 0u);
+    // Sliding right cannot approach a target on the left: the start is its projection.
+    const IntegrationResult behind = integrator.integrate(problem.start, rr, fingers, Pose2(-2.0, 0.5, 0.0));
+    EXPECT_EQ(behind.stop, IntegrationStop::kFixedPoint);
+    EXPECT_EQ(behind.steps(), 0u);
+    EXPECT_EQ(behind.path.front().pose.translation, problem.start.translation);
+    expectValidPath(problem, detector, behind, fingers);
+    // A reachable target on the floor is reached.
+    const IntegrationResult ahead = integrator.integrate(problem.start, rr, fingers, Pose2(1.5, 0.5, 0.0));
+    EXPECT_EQ(ahead.stop, IntegrationStop::kReachedTarget);
+    EXPECT_NEAR(ahead.path.back().pose.x(), 1.5, 1e-3 * problem.characteristicLength());
+    expectValidPath(problem, detector, ahead, fingers);
+}
+
+// Problem 07 (planar): one finger under the block pushes it up the left corridor toward a target
+// straight ahead; the weighted distance to the target decreases at every step and it is reached.
+TEST(ForwardIntegrator, PlanarPushMovesTowardTheTarget) {
+    const Problem problem = loadProblem(test::problemPath("07_narrow_passage_pushing"));
+    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+    ForwardIntegrator integrator(problem, detector);
+    ASSERT_TRUE(detector.contacts(problem.start).empty());
+    const std::vector<Contact> fingers{finger(0.0, -1.0, 0.0, 1.0)};
+    const Pose2 target(-2.0, -0.25, 0.0);
+    const IntegrationResult result = integrator.integrate(problem.start, ContactMode(), fingers, target);
+    EXPECT_EQ(result.stop, IntegrationStop::kReachedTarget) << integrationStopName(result.stop);
+    double previous = std::numeric_limits<double>::infinity();
+    for (const IntegrationState& state : result.path) {
+        const double distance = weightedDistance(state.pose, target, problem.characteristicLength());
+        EXPECT_LT(distance, previous);
+        previous = distance;
+    }
+    EXPECT_LE(previous, 2e-3 * problem.characteristicLength());
+    // Pushing through the centre: the finger force is the support's f_max, straight up.
+    EXPECT_TRUE(matricesNear(result.path.front().fingerForces[0], Vector2(problem.supportMaxForce, 0.0), 1e-6));
+    expectValidPath(problem, detector, result, fingers);
+    expectExactReplay(integrator, result, fingers);
+}
+
+// Two fingers push the block right; a ceiling starting at x = 3, 5 cm above the block, leaves the
+// block through but not the disk of the finger on its top face (radius 0.15): the integration
+// stops before the step that would collide it, with that finger still clear.
+TEST(ForwardIntegrator, FingerCollisionStopsBeforeTheStep) {
+    const Problem problem = blockOnFloor({box(3.0, 1.05, 6.0, 2.0)});
+    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+    ForwardIntegrator integrator(problem, detector);
+    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0), finger(0.0, 0.5, 0.0, -1.0)};
+    const IntegrationResult result =
+        integrator.integrate(problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
+    EXPECT_EQ(result.stop, IntegrationStop::kFingerCollision) << integrationStopName(result.stop);
+    const Pose2& last = result.path.back().pose;
+    const double tolerance = integrator.parameters().fingerTolerance;
+    for (const Contact& f : fingers) {
+        EXPECT_GE(detector.fingerClearance(last.transformPoint(f.point), problem.fingerRadius), -tolerance);
+    }
+    // The disk touches the ceiling when its centre passes x = 3 - sqrt(0.15^2 - 0.05^2) ~ 2.859;
+    // the last pose is within one step of that.
+    const double touch = 3.0 - std::sqrt(0.15 * 0.15 - 0.05 * 0.05);
+    EXPECT_LT(last.x(), touch + tolerance);
+    EXPECT_GT(last.x(), touch - 0.1 * problem.characteristicLength() - 1e-9);
+    expectValidPath(problem, detector, result, fingers);
+}
+
+// A finger that would leave its workspace box stops the motion as a collision does.
+TEST(ForwardIntegrator, FingerWorkspaceBoundsTheMotion) {
+    Problem problem = blockOnFloor({});
+    problem.fingerWorkspaces = {Box2{Vector2(-5.0, -5.0), Vector2(1.0, 5.0)}, Box2{Vector2(-5.0, -5.0), Vector2(5.0, 5.0)}};
+    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+    ForwardIntegrator integrator(problem, detector);
+    // Both fingers are on the object (fingers_O[i] is finger i): finger 0 is confined to x <= 1.
+    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0), finger(0.0, 0.5, 0.0, -1.0)};
+    const IntegrationResult result =
+        integrator.integrate(problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
+    EXPECT_EQ(result.stop, IntegrationStop::kFingerCollision);
+    // Finger 0 sits at x - 1 and must stay at or below 1.
+    EXPECT_LE(result.path.back().pose.x() - 1.0, 1.0);
+    EXPECT_GT(result.path.back().pose.x() - 1.0, 1.0 - 0.2);
+}
+
+// The step budget bounds the path; terminate() stops it at once.
+TEST(ForwardIntegrator, BudgetAndTermination) {
+    const Problem problem = blockOnFloor({});
+    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+    ForwardIntegrator integrator(problem, detector);
+    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
+    const ContactMode rr = ContactMode::fromString("rr");
+    const IntegrationResult limited = integrator.integrate(problem.start, rr, fingers, Pose2(6.0, 0.5, 0.0), 3);
+    EXPECT_EQ(limited.stop, IntegrationStop::kStepLimit);
+    EXPECT_EQ(limited.steps(), 3u);
+    const IntegrationResult stopped =
+        integrator.integrate(problem.start, rr, fingers, Pose2(6.0, 0.5, 0.0), 0, [] { return true; });
+    EXPECT_EQ(stopped.stop, IntegrationStop::kTerminated);
+    EXPECT_EQ(stopped.steps(), 0u);
+    EXPECT_STREQ(integrationStopName(IntegrationStop::kChattering), "chattering");
+}
+
+// A mode with more states than contacts is rejected.
+TEST(ForwardIntegrator, RejectsAModeOfTheWrongSize) {
+    const Problem problem = blockOnFloor({});
+    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+    ForwardIntegrator integrator(problem, detector);
+    CMGP_EXPECT_THROW_WITH(integrator.integrate(problem.start, ContactMode::fromString("rrr"), {}, Pose2()),
+                           "3 states");
+    ForwardIntegratorParameters bad;
+    bad.maxStepL1 = 0.3;
+    CMGP_EXPECT_THROW_WITH(ForwardIntegrator(problem, detector, bad), "maxStepL1");
+}
+
+// Random integrations in the planar corridor scene of problem 07 and on the floor of problem 01:
+// random start contacts (the block dropped onto a wall or the floor at a random angle), every
+// enumerated mode, random fingers on the outline and random targets. Every path satisfies the
+// invariants and replays exactly.
+TEST(ForwardIntegrator, RandomIntegrationsKeepTheInvariants) {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    int moved = 0;
+    for (const char* stem : {"07_narrow_passage_pushing", "01_move_and_pivot_block"}) {
+        const Problem problem = loadProblem(test::problemPath(stem));
+        const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+        ForwardIntegrator integrator(problem, detector);
+        const double l = problem.characteristicLength();
+        for (int trial = 0; trial < 12; ++trial) {
+            // Move the tilted block until it touches (the left wall of the corridor, or the table):
+            // bisection on the signed distance from a clear pose.
+            const bool planar = problem.worldType == WorldType::kPlanar;
+            Pose2 X(problem.start.x() + (planar ? 0.0 : 0.3 * unit(rng)), problem.start.y(), 0.3 * unit(rng));
+            const Vector2 drop = planar ? Vector2(-1.0, 0.0) : Vector2(0.0, -1.0);
+            double lo = planar ? 0.0 : -0.5;
+            double hi = 1.5;
+            for (int it = 0; it < 60; ++it) {
+                const double mid = 0.5 * (lo + hi);
+                const Pose2 trialPose(X.translation + mid * drop, X.theta);
+                (detector.signedDistance(trialPose, 1.0) < -0.5 * kWindow ? hi : lo) = mid;
+            }
+            X = Pose2(X.translation + lo * drop, X.theta);
+            const std::vector<Contact> contacts_O = toObjectFrame(detector.contacts(X), X);
+            ModeEnumerationParameters enumeration;
+            enumeration.characteristicLength = l;
+            const std::vector<EnumeratedMode> modes = enumerateContactModes(contacts_O, enumeration);
+            const EnumeratedMode& pick = modes[static_cast<std::size_t>(trial) % modes.size()];
+            std::vector<Contact> fingers;
+            for (int f = 0; f < problem.fingerCount; ++f) {
+                const Outline::Point p =
+                    problem.objectOutline.at(0.5 * (unit(rng) + 1.0) * problem.objectOutline.perimeter());
+                Contact c;
+                c.point = p.point;
+                c.normal = p.inwardNormal;
+                if (detector.fingerClearance(X.transformPoint(c.point), problem.fingerRadius) > 0.0) fingers.push_back(c);
+            }
+            const Pose2 target(X.x() + unit(rng), X.y() + unit(rng), X.theta + unit(rng));
+            const IntegrationResult result = integrator.integrate(X, pick.mode, fingers, target);
+            if (result.steps() > 0) ++moved;
+            expectValidPath(problem, detector, result, fingers);
+            expectExactReplay(integrator, result, fingers);
+        }
+    }
+    EXPECT_GT(moved, 5);
+}
+
+}  // namespace
+}  // namespace cmgp

@@ -1,0 +1,185 @@
+// ContactModeRRT and ContactModeTree as OMPL planners: the solve / clear / solve-again contract of
+// OMPL's PlannerTest, planner data with modes on the edges, parameters and progress properties,
+// termination from another thread, invalid starts, and solutions that OMPL's own re-propagation
+// check and cmgp's plan checker both accept. Exact assertions use iteration limits (the test main
+// seeds ompl::RNG once).
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/PlannerData.h>
+
+#include <chrono>
+#include <thread>
+
+#include "cmgp/io/PlanChecker.h"
+#include "cmgp/io/ProblemLoader.h"
+#include "cmgp/planners/ContactModeRRT.h"
+#include "cmgp/planners/ManipulationSetup.h"
+#include "cmgp/planners/PlanBuilder.h"
+#include "support/TestUtilities.h"
+
+namespace cmgp {
+namespace {
+
+using ControlType = ContactModeControlSpace::ControlType;
+using Kind = ContactModeControlSpace::Kind;
+
+// Enough iterations for problem 01 with the default parameters (it typically needs a few dozen).
+constexpr std::size_t kIterationBudget = 400;
+
+ompl::base::PlannerTerminationCondition iterationLimit(const ContactModeRRT& planner, std::size_t limit) {
+    return ompl::base::PlannerTerminationCondition([&planner, limit] { return planner.iterations() >= limit; });
+}
+
+void expectValidSolution(ManipulationSetup& setup) {
+    ASSERT_TRUE(setup.haveExactSolutionPath());
+    auto& path = setup.getSolutionPath();
+    EXPECT_TRUE(path.check()) << "OMPL's re-propagation of the solution disagrees with the tree";
+    const Plan plan = buildPlan(*setup.manipulationSpace(), &path, PlanPlannerInfo{});
+    EXPECT_TRUE(plan.solved);
+    const PlanCheckReport report = checkPlan(setup.model().problem(), plan);
+    for (const PlanViolation& v : report.violations) ADD_FAILURE() << v.step << " " << v.rule << ": " << v.message;
+}
+
+class ContactModePlannerTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ContactModePlannerTest, SolvesProblem01WithAValidPlan) {
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")), {}, GetParam());
+    setup.setup();
+    const auto& planner = dynamic_cast<const ContactModeRRT&>(*setup.getPlanner());
+    EXPECT_EQ(setup.solve(iterationLimit(planner, kIterationBudget)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    expectValidSolution(setup);
+}
+
+TEST_P(ContactModePlannerTest, SolveClearSolveFollowsOmplsContract) {
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")), {}, GetParam());
+    setup.setup();
+    auto planner = setup.getPlanner();
+    const auto& rrt = dynamic_cast<const ContactModeRRT&>(*planner);
+    ompl::base::PlannerData before(setup.getSpaceInformation());
+    planner->getPlannerData(before);
+    EXPECT_EQ(before.numVertices(), 0u);
+
+    EXPECT_EQ(setup.solve(iterationLimit(rrt, kIterationBudget)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const std::size_t nodes = rrt.treeNodes();
+    planner->clear();
+    EXPECT_EQ(rrt.treeNodes(), 0u);
+    planner->clear();  // idempotent
+    setup.getProblemDefinition()->clearSolutionPaths();
+    EXPECT_EQ(setup.solve(iterationLimit(rrt, kIterationBudget)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GT(rrt.treeNodes(), 0u);
+    EXPECT_GT(nodes, 0u);
+
+    // A condition that is already true: no iteration runs; the root alone is an approximate answer.
+    planner->clear();
+    setup.getProblemDefinition()->clearSolutionPaths();
+    const ompl::base::PlannerStatus immediate = planner->solve(ompl::base::plannerAlwaysTerminatingCondition());
+    EXPECT_EQ(immediate, ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_EQ(rrt.iterations(), 0u);
+    // Short timed solves keep working after that.
+    EXPECT_NE(planner->solve(0.001), ompl::base::PlannerStatus::CRASH);
+    EXPECT_NE(planner->solve(0.01), ompl::base::PlannerStatus::CRASH);
+}
+
+TEST_P(ContactModePlannerTest, PlannerDataCarriesEveryEdgeWithItsControl) {
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")), {}, GetParam());
+    setup.setup();
+    const auto& rrt = dynamic_cast<const ContactModeRRT&>(*setup.getPlanner());
+    setup.solve(iterationLimit(rrt, kIterationBudget));
+    ompl::control::PlannerData data(setup.getSpaceInformation());
+    setup.getPlannerData(data);
+    EXPECT_EQ(data.numVertices(), rrt.treeNodes());
+    EXPECT_EQ(data.numEdges(), rrt.treeNodes() - 1);
+    EXPECT_EQ(data.numStartVertices(), 1u);
+    EXPECT_EQ(data.numGoalVertices(), 1u);
+    EXPECT_EQ(data.properties.at("tree nodes INTEGER"), std::to_string(rrt.treeNodes()));
+    EXPECT_GT(std::stoul(data.properties.at("path nodes INTEGER")), 1u);
+    EXPECT_GT(std::stoul(data.properties.at("path contact modes INTEGER")), 0u);
+    for (unsigned int v = 0; v < data.numVertices(); ++v) {
+        std::map<unsigned int, const ompl::base::PlannerDataEdge*> edges;
+        data.getEdges(v, edges);
+        for (const auto& [to, edge] : edges) {
+            const auto* controlEdge = dynamic_cast<const ompl::control::PlannerDataEdgeControl*>(edge);
+            ASSERT_NE(controlEdge, nullptr);
+            const auto* control = controlEdge->getControl()->as<ControlType>();
+            EXPECT_TRUE(control->kind == Kind::kMove || control->kind == Kind::kRelocate);
+            EXPECT_GE(controlEdge->getDuration(), 1.0);
+            if (control->kind == Kind::kMove) {
+                EXPECT_EQ(control->move.mode.size(),
+                          setup.model().contacts(ManipulationStateSpace::pose(data.getVertex(v).getState())).size());
+            }
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, ContactModePlannerTest, ::testing::Values("ContactModeRRT", "ContactModeTree"));
+
+TEST(ContactModeRRT, ParametersAreSettableByNameWithinTheirRanges) {
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    auto planner = setup.getPlanner();
+    auto& rrt = dynamic_cast<ContactModeRRT&>(*planner);
+    EXPECT_TRUE(planner->params().setParam("goal_bias", "0.3"));
+    EXPECT_DOUBLE_EQ(rrt.getGoalBias(), 0.3);
+    EXPECT_TRUE(planner->params().setParam("relocation_attempts", "3"));
+    EXPECT_EQ(rrt.getRelocationAttempts(), 3u);
+    EXPECT_THROW(rrt.setGoalBias(1.5), std::runtime_error);
+    EXPECT_THROW(rrt.setRotationWeight(0.0), std::runtime_error);
+    for (const char* name : {"goal_bias", "rotation_weight", "relocation_attempts", "stability_margin_threshold",
+                             "duplicate_distance"}) {
+        EXPECT_TRUE(planner->params().hasParam(name)) << name;
+        EXPECT_FALSE(planner->params()[name].getRangeSuggestion().empty()) << name;
+    }
+    for (const char* name : {"iterations INTEGER", "tree nodes INTEGER", "relocations INTEGER",
+                             "integration steps INTEGER"}) {
+        ASSERT_EQ(planner->getPlannerProgressProperties().count(name), 1u) << name;
+        EXPECT_EQ(planner->getPlannerProgressProperties().at(name)(), "0") << name;
+    }
+}
+
+TEST(ContactModeRRT, SetupParametersRouteToPlannerAndPhysics) {
+    const Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
+    ManipulationSetup setup(problem, {{"goal_bias", "0.4", "--set goal_bias"}, {"step_size", "0.05", "--set step_size"}});
+    EXPECT_DOUBLE_EQ(dynamic_cast<ContactModeRRT&>(*setup.getPlanner()).getGoalBias(), 0.4);
+    EXPECT_DOUBLE_EQ(setup.model().parameters().integrator.stepLength, 0.05);
+    CMGP_EXPECT_THROW_WITH(ManipulationSetup(problem, {{"goal_bais", "0.4", "--set goal_bais"}}),
+                           "--set goal_bais: ContactModeRRT has no parameter \"goal_bais\"");
+    CMGP_EXPECT_THROW_WITH(ManipulationSetup(problem, {{"contact_band", "0.5", "p.yaml: planner.contact_band"}}),
+                           "p.yaml: planner.contact_band: must be in");
+    CMGP_EXPECT_THROW_WITH(ManipulationSetup(problem, {}, "RRTStar"), "--planner: unknown planner \"RRTStar\"");
+}
+
+TEST(ContactModeRRT, HonoursATerminationFiredFromAnotherThread) {
+    // Problem 06 is the hardest reference problem: the search is still running when another thread
+    // terminates it; solve() must return promptly (the 50 ms bound is measured in benchmarks/; this
+    // test only guards against ignoring the request).
+    ManipulationSetup setup(loadProblem(test::problemPath("06_inhand_t_shape")));
+    setup.setup();
+    ompl::base::PlannerTerminationCondition ptc(ompl::base::plannerNonTerminatingCondition());
+    std::thread stopper([&ptc] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        ptc.terminate();
+    });
+    const auto start = std::chrono::steady_clock::now();
+    const ompl::base::PlannerStatus status = setup.getPlanner()->solve(ptc);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stopper.join();
+    EXPECT_NE(status, ompl::base::PlannerStatus::CRASH);
+    EXPECT_LT(seconds, 5.0);
+}
+
+TEST(ContactModeRRT, ReportsAnInvalidStart) {
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    ompl::base::ScopedState<> start(setup.manipulationSpace());
+    ManipulationStateSpace::setPose(start.get(), setup.model().problem().start);
+    // A finger in the middle of the bottom face: its disk is inside the table.
+    ManipulationStateSpace::setFinger(start.get(), 0,
+                                      setup.model().problem().objectOutline.project(Vector2(0.0, -1.0)));
+    setup.setStartState(start);
+    setup.setup();
+    EXPECT_EQ(setup.getPlanner()->solve(0.1), ompl::base::PlannerStatus::INVALID_START);
+}
+
+}  // namespace
+}  // namespace cmgp

@@ -1,0 +1,114 @@
+#include "cmgp/render/HtmlRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "cmgp/io/ProblemLoader.h"
+#include "render/HandMadePlan.h"
+#include "support/TestUtilities.h"
+
+namespace cmgp {
+namespace {
+
+class HtmlRendererTest : public ::testing::Test {
+protected:
+    Problem problem_{loadProblem(test::problemPath("01_move_and_pivot_block"))};
+    Plan plan_{test::handMadePlan()};
+};
+
+// The JSON embedded in <script type="application/json" id="plan-data">.
+nlohmann::json embeddedData(const std::string& html) {
+    const std::string open = "<script type=\"application/json\" id=\"plan-data\">";
+    const std::size_t begin = html.find(open);
+    EXPECT_NE(begin, std::string::npos);
+    const std::size_t start = begin + open.size();
+    const std::size_t end = html.find("</script>", start);
+    return nlohmann::json::parse(html.substr(start, end - start));
+}
+
+bool hasId(const std::string& html, const std::string& id) {
+    return html.find("id=\"" + id + "\"") != std::string::npos;
+}
+
+TEST_F(HtmlRendererTest, PageIsSelfContained) {
+    const std::string html = renderHtml(problem_, &plan_);
+    EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+    // No external resources: no src/href attributes, stylesheets, imports, fonts or fetches. The
+    // only URL is the SVG namespace name, which is never fetched.
+    EXPECT_FALSE(std::regex_search(html, std::regex("\\b(src|href)\\s*=")));
+    EXPECT_EQ(html.find("<link"), std::string::npos);
+    EXPECT_EQ(html.find("@import"), std::string::npos);
+    EXPECT_EQ(html.find("@font-face"), std::string::npos);
+    EXPECT_EQ(html.find("url("), std::string::npos);
+    EXPECT_EQ(html.find("fetch("), std::string::npos);
+    EXPECT_EQ(html.find("XMLHttpRequest"), std::string::npos);
+    std::string withoutNamespace = std::regex_replace(html, std::regex("http://www\\.w3\\.org/2000/svg"), "");
+    EXPECT_EQ(withoutNamespace.find("http"), std::string::npos);
+    EXPECT_EQ(withoutNamespace.find("//cdn"), std::string::npos);
+}
+
+TEST_F(HtmlRendererTest, HasTheControlsAndPanelAndEmbedsThePlan) {
+    const std::string html = renderHtml(problem_, &plan_);
+    for (const char* id : {"play", "step-back", "step-forward", "slider", "speed", "show-path", "panel", "step-index",
+                           "step-count", "event", "pose", "env-contacts", "fingers", "legend", "object"}) {
+        EXPECT_TRUE(hasId(html, id)) << id;
+    }
+    EXPECT_FALSE(hasId(html, "show-tree"));  // no tree given
+    EXPECT_NE(html.find("<body data-step=\"0\""), std::string::npos);
+    EXPECT_NE(html.find("max=\"7\""), std::string::npos);  // the slider spans steps 0..7
+
+    const nlohmann::json data = embeddedData(html);
+    EXPECT_EQ(data["format"], "cmgp-viewer/1");
+    EXPECT_EQ(data["plan"]["format"], "cmgp-plan/1");
+    EXPECT_EQ(data["plan"]["problem"], "move_and_pivot_block");
+    ASSERT_EQ(data["plan"]["steps"].size(), plan_.steps.size());
+    EXPECT_EQ(data["plan"]["steps"][4]["event"], "relocate");
+    EXPECT_EQ(data["plan"]["steps"][4]["env_contacts"][0]["mode"], "separate");
+    EXPECT_EQ(data["derived"]["key_steps"], nlohmann::json::parse("[0, 3, 4, 5, 7]"));
+    EXPECT_EQ(data["derived"]["new_fingers"][4], nlohmann::json::parse("[false, true]"));
+    // Finger 1 at the relocation is on the top face: inward normal (0, -1) in the body frame.
+    EXPECT_DOUBLE_EQ(data["derived"]["finger_normals"][4][1][1].get<double>(), -1.0);
+    for (const char* mode : {"fixed", "left-slide", "right-slide", "separate"}) {
+        EXPECT_TRUE(data["style"]["colors"].contains(mode)) << mode;
+    }
+}
+
+TEST_F(HtmlRendererTest, TreeLayerAndCheckboxOnlyWithATree) {
+    PlanningTree tree;
+    tree.nodes = {Pose2(2.0, 1.0, 0.0), Pose2(2.6, 1.0, 0.0)};
+    tree.edges = {{0, 1}};
+    const std::string html = renderHtml(problem_, &plan_, &tree);
+    EXPECT_TRUE(hasId(html, "show-tree"));
+    EXPECT_NE(html.find("<g id=\"tree-layer\" style=\"display:none\">\n<path class=\"tree\""), std::string::npos);
+}
+
+TEST_F(HtmlRendererTest, SceneOnlyPageHasNoPlan) {
+    const std::string html = renderHtml(problem_, nullptr);
+    EXPECT_TRUE(embeddedData(html)["plan"].is_null());
+    EXPECT_NE(html.find("scene only"), std::string::npos);
+    EXPECT_NE(html.find("<span id=\"step-count\">0</span>"), std::string::npos);
+}
+
+TEST_F(HtmlRendererTest, NamesCannotBreakOutOfTheScript) {
+    Problem problem = problem_;
+    problem.name = "x</script><script>alert(1)</script>";
+    Plan plan = plan_;
+    plan.problemName = problem.name;
+    const std::string html = renderHtml(problem, &plan);
+    // The only closing script tags are the two of the page itself.
+    std::size_t closings = 0;
+    for (std::size_t at = html.find("</script>"); at != std::string::npos; at = html.find("</script>", at + 1)) {
+        ++closings;
+    }
+    EXPECT_EQ(closings, 2u);
+    EXPECT_EQ(embeddedData(html)["problem"]["name"], problem.name);
+}
+
+TEST_F(HtmlRendererTest, OutputIsDeterministic) {
+    EXPECT_EQ(renderHtml(problem_, &plan_), renderHtml(problem_, &plan_));
+}
+
+}  // namespace
+}  // namespace cmgp

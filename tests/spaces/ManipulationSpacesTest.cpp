@@ -1,0 +1,170 @@
+// The manipulation state space, control space, propagator and validity checker on the reference
+// problems: OMPL's sanity checks, the eq. (8) metric, workspace-respecting sampling, control
+// serialization, and step-wise propagation reproducing the forward integrator exactly.
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "cmgp/io/ProblemLoader.h"
+#include "cmgp/planners/ManipulationSetup.h"
+#include "cmgp/spaces/QuasistaticPropagator.h"
+#include "support/TestUtilities.h"
+
+namespace cmgp {
+namespace {
+
+using ControlType = ContactModeControlSpace::ControlType;
+using Kind = ContactModeControlSpace::Kind;
+
+TEST(ManipulationStateSpace, PassesOmplSanityChecksOnEveryReferenceProblem) {
+    for (const std::string& path : test::referenceProblemPaths()) {
+        ManipulationSetup setup(loadProblem(path));
+        setup.setup();
+        EXPECT_NO_THROW(setup.getStateSpace()->sanityChecks()) << path;
+        EXPECT_EQ(setup.getStateSpace()->getDefaultProjection()->getDimension(), 2u) << path;
+    }
+}
+
+TEST(ManipulationStateSpace, DistanceIsTheWeightedSe2MetricPlusFingers) {
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    const auto& space = setup.manipulationSpace();
+    ompl::base::ScopedState<> a(space);
+    ompl::base::ScopedState<> b(space);
+    ManipulationStateSpace::setPose(a.get(), Pose2(0.0, 0.0, 0.0));
+    ManipulationStateSpace::setPose(b.get(), Pose2(3.0, 4.0, 3.0));
+    for (unsigned int i = 0; i < space->fingerCount(); ++i) {
+        ManipulationStateSpace::setFinger(a.get(), i, 1.0);
+        ManipulationStateSpace::setFinger(b.get(), i, 1.0);
+    }
+    // |dp| = 5 and w_r |dtheta| with the state space's w_r = 1: 5 + 3.
+    EXPECT_NEAR(space->distance(a.get(), b.get()), 8.0, 1e-12);
+    // theta wraps: 3 and -3 are 2 pi - 6 apart.
+    ManipulationStateSpace::setPose(b.get(), Pose2(0.0, 0.0, -3.0));
+    ManipulationStateSpace::setPose(a.get(), Pose2(0.0, 0.0, 3.0));
+    EXPECT_NEAR(space->distance(a.get(), b.get()), 2.0 * M_PI - 6.0, 1e-12);
+}
+
+TEST(ManipulationStateSpace, SamplingRespectsWorkspacesAndForbiddenSegments) {
+    // Problem 06 confines finger 1 to x <= 0 and finger 2 to x >= 0 (world frame); problem 02
+    // forbids the blade's short edges.
+    for (const char* name : {"06_inhand_t_shape", "02_pick_up_blade"}) {
+        ManipulationSetup setup(loadProblem(test::problemPath(name)));
+        setup.setup();
+        const auto& space = setup.manipulationSpace();
+        const Problem& problem = setup.model().problem();
+        auto sampler = space->allocStateSampler();
+        ompl::base::ScopedState<> s(space);
+        for (int k = 0; k < 5000; ++k) {
+            sampler->sampleUniform(s.get());
+            const Pose2 X = ManipulationStateSpace::pose(s.get());
+            for (unsigned int i = 0; i < space->fingerCount(); ++i) {
+                const double f = ManipulationStateSpace::finger(s.get(), i);
+                if (!PerimeterStateSpace::isOnObject(f)) continue;
+                ASSERT_TRUE(space->perimeterSpace().isAllowed(f)) << name;
+                if (!problem.fingerWorkspaces.empty()) {
+                    ASSERT_TRUE(problem.fingerWorkspaces[i].contains(
+                        X.transformPoint(problem.objectOutline.at(f).point), 1e-12))
+                        << name;
+                }
+            }
+        }
+    }
+}
+
+TEST(ContactModeControlSpace, SerializationRoundTripsEveryKind) {
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    setup.setup();
+    const auto& cs = setup.getControlSpace();
+    ompl::control::Control* move = cs->allocControl();
+    ompl::control::Control* back = cs->allocControl();
+    auto* m = move->as<ControlType>();
+    m->kind = Kind::kMove;
+    m->move.target = Pose2(1.25, -0.5, 7.0);
+    FeatureMode fm;
+    fm.feature.kind = ContactFeature::Kind::kEnvironmentVertex;
+    fm.feature.objectIndex = 3;
+    fm.feature.environmentRing = 1;
+    fm.feature.environmentIndex = 7;
+    fm.state = ContactState::kLeftSlide;
+    m->move.mode = {fm, fm};
+    m->move.mode[1].state = ContactState::kSeparate;
+    std::vector<unsigned char> buffer(cs->getSerializationLength());
+    cs->serialize(buffer.data(), move);
+    cs->deserialize(back, buffer.data());
+    EXPECT_TRUE(cs->equalControls(move, back));
+
+    m->kind = Kind::kRelocate;
+    m->fingers = {0.5, PerimeterStateSpace::kOffObject};
+    cs->serialize(buffer.data(), move);
+    cs->deserialize(back, buffer.data());
+    EXPECT_TRUE(cs->equalControls(move, back));
+    EXPECT_EQ(back->as<ControlType>()->fingers[1], PerimeterStateSpace::kOffObject);
+
+    cs->nullControl(back);
+    EXPECT_EQ(back->as<ControlType>()->kind, Kind::kHold);
+    EXPECT_FALSE(cs->equalControls(move, back));
+    cs->copyControl(back, move);
+    EXPECT_TRUE(cs->equalControls(move, back));
+    cs->freeControl(move);
+    cs->freeControl(back);
+}
+
+TEST(QuasistaticPropagator, StepwisePropagationReproducesTheIntegrator) {
+    // Problem 01: push the block along the table with both fingers on its left face; OMPL
+    // propagates one step per call, which must give bit-identical poses to integrate().
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    setup.setup();
+    const auto& space = setup.manipulationSpace();
+    const ManipulationModel& model = setup.model();
+    const Problem& problem = model.problem();
+    ompl::base::ScopedState<> start(space);
+    ManipulationStateSpace::setPose(start.get(), problem.start);
+    const double left = problem.objectOutline.project(Vector2(-1.0, -0.5));
+    ManipulationStateSpace::setFinger(start.get(), 0, left);
+    ManipulationStateSpace::setFinger(start.get(), 1, problem.objectOutline.project(Vector2(-1.0, 0.0)));
+    const std::vector<Contact> contacts = model.contacts(problem.start);
+    ASSERT_EQ(contacts.size(), 2u);
+    const Pose2 target(3.0, 1.0, 0.0);
+    auto integrator = model.leaseIntegrator();
+    const IntegrationResult result = integrator->integrate(problem.start, ContactMode::fromString("rr"),
+                                                           space->fingerContacts(start.get()), target);
+    ASSERT_GT(result.steps(), 0u);
+
+    ompl::control::Control* control = setup.getControlSpace()->allocControl();
+    control->as<ControlType>()->kind = Kind::kMove;
+    control->as<ControlType>()->move = result.command;
+    QuasistaticPropagator propagator(setup.getSpaceInformation());
+    ompl::base::ScopedState<> state(start);
+    for (std::size_t k = 1; k <= result.steps(); ++k) {
+        propagator.propagate(state.get(), control, 1.0, state.get());
+        const Pose2 expected = result.path[k].pose;
+        const Pose2 actual = ManipulationStateSpace::pose(state.get());
+        EXPECT_NEAR(actual.x(), expected.x(), 1e-12) << k;
+        EXPECT_NEAR(actual.y(), expected.y(), 1e-12) << k;
+        EXPECT_NEAR(wrapAngle(actual.theta - expected.theta), 0.0, 1e-12) << k;
+    }
+    EXPECT_GT(ManipulationStateSpace::pose(state.get()).x(), problem.start.x());
+    setup.getControlSpace()->freeControl(control);
+}
+
+TEST(ManipulationValidityChecker, RejectsPenetrationAndCollidingFingers) {
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    setup.setup();
+    const auto& space = setup.manipulationSpace();
+    const Problem& problem = setup.model().problem();
+    ompl::base::ScopedState<> s(space);
+    ManipulationStateSpace::setPose(s.get(), problem.start);
+    EXPECT_TRUE(setup.getSpaceInformation()->isValid(s.get()));  // fingers off the object
+    ManipulationStateSpace::setPose(s.get(), Pose2(2.0, 0.99, 0.0));  // 1 cm into the table
+    EXPECT_FALSE(setup.getSpaceInformation()->isValid(s.get()));
+    ManipulationStateSpace::setPose(s.get(), problem.start);
+    // A finger at the bottom face's middle: its 0.15 m disk overlaps the table.
+    ManipulationStateSpace::setFinger(s.get(), 0, problem.objectOutline.project(Vector2(0.0, -1.0)));
+    EXPECT_FALSE(setup.getSpaceInformation()->isValid(s.get()));
+    ManipulationStateSpace::setFinger(s.get(), 0, problem.objectOutline.project(Vector2(-1.0, 0.5)));
+    EXPECT_TRUE(setup.getSpaceInformation()->isValid(s.get()));
+}
+
+}  // namespace
+}  // namespace cmgp

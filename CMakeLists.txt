@@ -8,6 +8,8 @@ endif()
 option(CMGP_BUILD_TESTS "Build the unit tests" ${PROJECT_IS_TOP_LEVEL})
 option(CMGP_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(CMGP_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ${PROJECT_IS_TOP_LEVEL})
+option(CMGP_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+set(CMGP_SANITIZE "" CACHE STRING "Sanitizers for every cmgp target, e.g. address,undefined or thread (empty: none)")
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(cmgpDependencies)
@@ -15,6 +17,11 @@ include(cmgpDependencies)
 # Warnings for cmgp's own code only; linked PRIVATE so consumers never inherit them.
 add_library(cmgp_warnings INTERFACE)
 target_compile_options(cmgp_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# Sanitizer builds (scripts/sanitize.sh, scripts/fuzz.sh): every target that links cmgp_warnings.
+if(CMGP_SANITIZE)
+  target_compile_options(cmgp_warnings INTERFACE -fsanitize=${CMGP_SANITIZE} -fno-omit-frame-pointer)
+  target_link_options(cmgp_warnings INTERFACE -fsanitize=${CMGP_SANITIZE})
+endif()
 
 # ---- cmgp::core: geometry, contacts, modes, QP, mechanics, I/O, rendering. No OMPL. ----
 file(GLOB_RECURSE CMGP_CORE_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/*.cpp")
@@ -54,6 +61,9 @@ if(CMGP_BUILD_BENCHMARKS)
 endif()
 if(CMGP_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(CMGP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 include(cmgpInstall)

@@ -461,6 +461,26 @@ std::vector<Contact> ContactDetector::contacts(const Pose2& X_WO) const {
     return merged;
 }
 
+bool ContactDetector::sameCorner(const ContactFeature& a, const ContactFeature& b) const {
+    if (a.kind == b.kind || a.environmentRing != b.environmentRing || a.environmentRing < 0 ||
+        static_cast<std::size_t>(a.environmentRing) >= impl_->environmentRings.size()) {
+        return false;
+    }
+    const ContactFeature& vertexOnEdge = a.kind == ContactFeature::Kind::kObjectVertex ? a : b;
+    const ContactFeature& edgeOnVertex = a.kind == ContactFeature::Kind::kObjectVertex ? b : a;
+    const auto objectCount = static_cast<int>(impl_->objectRing.vertices.size());
+    const auto ringCount = static_cast<int>(impl_->environmentRings[a.environmentRing].vertices.size());
+    // Object vertex i is an end of object edge e = (e, e + 1), environment vertex k an end of
+    // environment edge j = (j, j + 1).
+    const int i = vertexOnEdge.objectIndex;
+    const int e = edgeOnVertex.objectIndex;
+    const int j = vertexOnEdge.environmentIndex;
+    const int k = edgeOnVertex.environmentIndex;
+    const bool objectEnds = i == e || i == (e + 1) % objectCount;
+    const bool environmentEnds = k == j || k == (j + 1) % ringCount;
+    return objectEnds && environmentEnds;
+}
+
 double ContactDetector::signedDistance(const Pose2& X_WO, double cap) const {
     const Impl& impl = *impl_;
     const std::vector<Polygon> posed = impl.posedObjectPieces(X_WO);

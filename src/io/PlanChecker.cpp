@@ -18,6 +18,9 @@ namespace cmgp {
 
 namespace {
 
+// Written and detected contact points closer than this [m] are the same point.
+constexpr double kSamePointDistance = 1e-9;
+
 constexpr const char* kRuleStart = "start";
 constexpr const char* kRuleEvent = "event";
 constexpr const char* kRuleGoal = "goal";
@@ -503,16 +506,24 @@ private:
 
     /// The detected contact (index into contacts at step k) that a written contact stands for.
     std::optional<std::size_t> matchContact(std::size_t k, const PlanContact& written) const {
+        // Several contacts can share a point (a corner on a corner) with nearly parallel normals:
+        // take the closest point, and among points equally close the best-aligned normal.
         std::optional<std::size_t> best;
         double bestDistance = tolerances_.pairingBand;
+        double bestCosine = tolerances_.normalMatchCosine;
         const double normalNorm = written.normal.norm();
+        if (normalNorm == 0.0) return best;
         for (std::size_t i = 0; i < contacts_W_[k].size(); ++i) {
             const Contact& detected = contacts_W_[k][i];
             const double distance = (detected.point - written.point).norm();
-            if (distance > bestDistance || normalNorm == 0.0) continue;
-            if (detected.normal.dot(written.normal) / normalNorm < tolerances_.normalMatchCosine) continue;
+            const double cosine = detected.normal.dot(written.normal) / normalNorm;
+            if (distance > tolerances_.pairingBand || cosine < tolerances_.normalMatchCosine) continue;
+            const bool closer = distance < bestDistance - kSamePointDistance;
+            const bool asClose = std::abs(distance - bestDistance) <= kSamePointDistance;
+            if (best && !closer && !(asClose && cosine > bestCosine)) continue;
             best = i;
             bestDistance = distance;
+            bestCosine = cosine;
         }
         return best;
     }

@@ -6,7 +6,6 @@
 #include <utility>
 
 #include "cmgp/common/Exception.h"
-#include "cmgp/modes/ModeEnumeration.h"
 
 namespace cmgp {
 
@@ -25,11 +24,10 @@ constexpr int kMaxBackoffIterations = 40;
 constexpr double kMaintainedGapFraction = 0.5;
 // Round-off allowed on the drift bounds [m].
 constexpr double kDriftSlack = 1e-12;
-// Corrector passes on a drifting step: the mode QP is re-solved with each maintained contact's
-// measured second-order residual folded into its distance (a Newton step on the end-of-step gap).
-constexpr int kMaxCorrections = 2;
 // Rescaling passes that bring a step's |dx| + |dy| + |dtheta| under the bound.
 constexpr int kMaxL1Rescales = 4;
+// A projection shorter than this fraction of h is re-solved with a longer desired displacement.
+constexpr double kShortStepFraction = 0.5;
 // The default step budget is ceil(kBudgetPerStep * dist / h) + kBudgetSlack (docs/mechanics.md 7.3).
 constexpr double kBudgetPerStep = 10.0;
 constexpr std::size_t kBudgetSlack = 10;
@@ -38,11 +36,26 @@ double l1Displacement(const Pose2& a, const Pose2& b) {
     return std::abs(b.x() - a.x()) + std::abs(b.y() - a.y()) + std::abs(b.theta - a.theta);
 }
 
-int findFeature(const MoveCommand& command, const ContactFeature& feature) {
+// The command entry of a detected contact: the same features, or else the other description of the
+// same corner (a contact sliding past a vertex hands over from "object vertex on environment edge"
+// to "environment vertex on object edge", or back, and keeps its state).
+int findFeature(const MoveCommand& command, const ContactFeature& feature, const ContactDetector& detector) {
     for (std::size_t j = 0; j < command.mode.size(); ++j) {
         if (command.mode[j].feature == feature) return static_cast<int>(j);
     }
+    for (std::size_t j = 0; j < command.mode.size(); ++j) {
+        if (detector.sameCorner(command.mode[j].feature, feature)) return static_cast<int>(j);
+    }
     return -1;
+}
+
+// True when command entry j, missing from `contacts_W`, lives on in the other description of its
+// corner (both descriptions coexist for a moment while a contact slides past a vertex).
+bool handedOver(const MoveCommand& command, std::size_t j, const std::vector<Contact>& contacts_W,
+                const ContactDetector& detector) {
+    return std::any_of(contacts_W.begin(), contacts_W.end(), [&](const Contact& contact) {
+        return detector.sameCorner(command.mode[j].feature, contact.feature);
+    });
 }
 
 }  // namespace
@@ -56,7 +69,6 @@ struct ForwardIntegrator::PoseContacts {
     std::vector<Contact> tracked_O;   ///< contacts with a command state (the mode QP's contacts)
     ContactMode trackedMode;
     std::vector<std::size_t> trackedIndex;  ///< their indices in contacts_W
-    std::vector<int> trackedOf;       ///< per contact: its index in tracked_O, -1 if none
     bool lostContacting{false};       ///< a contacting command entry has no contact here
     double minUnmatchedDistance{kInfinity};  ///< smallest distance of a contact without a command state
 };
@@ -66,7 +78,6 @@ struct ForwardIntegrator::Candidate {
     Pose2 pose;
     bool vanished{false};            ///< a contacting contact of the mode is gone (or is another contact)
     double driftExcess{0.0};         ///< how far maintained contacts end beyond their bounds [m]
-    std::vector<double> trackedDistance;  ///< per tracked contact of the start pose, NaN when gone
     bool penetrating{false};         ///< a contact outside the mode (or anything) penetrates too deeply
     double minUnmatchedDistance{kInfinity};
 
@@ -161,15 +172,13 @@ ForwardIntegrator::PoseContacts ForwardIntegrator::analyse(const Pose2& X_WO, co
     here.contacts_W = detector_.contacts(X_WO);
     here.contacts_O = toObjectFrame(here.contacts_W, X_WO);
     here.commandIndex.assign(here.contacts_W.size(), -1);
-    here.trackedOf.assign(here.contacts_W.size(), -1);
     here.contactOf.assign(command.mode.size(), -1);
     std::vector<ContactState> states;
     for (std::size_t i = 0; i < here.contacts_W.size(); ++i) {
-        const int j = findFeature(command, here.contacts_W[i].feature);
+        const int j = findFeature(command, here.contacts_W[i].feature, detector_);
         if (j >= 0 && here.contactOf[static_cast<std::size_t>(j)] < 0) {
             here.commandIndex[i] = j;
             here.contactOf[static_cast<std::size_t>(j)] = static_cast<int>(i);
-            here.trackedOf[i] = static_cast<int>(here.tracked_O.size());
             here.tracked_O.push_back(here.contacts_O[i]);
             here.trackedIndex.push_back(i);
             states.push_back(command.mode[static_cast<std::size_t>(j)].state);
@@ -178,7 +187,10 @@ ForwardIntegrator::PoseContacts ForwardIntegrator::analyse(const Pose2& X_WO, co
         }
     }
     for (std::size_t j = 0; j < command.mode.size(); ++j) {
-        if (here.contactOf[j] < 0 && isContacting(command.mode[j].state)) here.lostContacting = true;
+        if (here.contactOf[j] < 0 && isContacting(command.mode[j].state) &&
+            !handedOver(command, j, here.contacts_W, detector_)) {
+            here.lostContacting = true;
+        }
     }
     here.trackedMode = ContactMode(std::move(states));
     return here;
@@ -191,11 +203,10 @@ ForwardIntegrator::Candidate ForwardIntegrator::evaluate(const Pose2& X_WO, cons
     const double matchDistance = parameters_.contactMatchDistance * l_;
     Candidate candidate;
     candidate.pose = X_WO;
-    candidate.trackedDistance.assign(from.tracked_O.size(), std::numeric_limits<double>::quiet_NaN());
     const std::vector<Contact> contacts_W = detector_.contacts(X_WO);
     std::vector<char> present(command.mode.size(), 0);
     for (const Contact& contact_W : contacts_W) {
-        const int j = findFeature(command, contact_W.feature);
+        const int j = findFeature(command, contact_W.feature, detector_);
         if (j < 0 || present[static_cast<std::size_t>(j)]) {
             candidate.minUnmatchedDistance = std::min(candidate.minUnmatchedDistance, contact_W.distance);
             continue;
@@ -221,7 +232,6 @@ ForwardIntegrator::Candidate ForwardIntegrator::evaluate(const Pose2& X_WO, cons
                 candidate.vanished = candidate.vanished || isContacting(state);
                 continue;
             }
-            candidate.trackedDistance[static_cast<std::size_t>(from.trackedOf[k])] = contact_W.distance;
             lower = std::min(lower, from.contacts_W[k].distance);
             if (isContacting(state)) upper = std::max(gapLimit, from.contacts_W[k].distance);
         }
@@ -229,7 +239,9 @@ ForwardIntegrator::Candidate ForwardIntegrator::evaluate(const Pose2& X_WO, cons
             std::max({candidate.driftExcess, lower - contact_W.distance, contact_W.distance - upper});
     }
     for (std::size_t j = 0; j < command.mode.size(); ++j) {
-        if (!present[j] && isContacting(command.mode[j].state)) candidate.vanished = true;
+        if (!present[j] && isContacting(command.mode[j].state) && !handedOver(command, j, contacts_W, detector_)) {
+            candidate.vanished = true;
+        }
     }
     candidate.penetrating = candidate.minUnmatchedDistance < -window ||
                             detector_.penetrationDepth(X_WO) > detector_.parameters().maxPenetration;
@@ -317,7 +329,6 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
     const double distance = weightedNorm(V_full);
     if (distance <= parameters_.reachedTolerance * l_) return hold(IntegrationStop::kReachedTarget);
     const Twist2 V_desired = limitL1(pose, V_full * std::min(1.0, h_ / distance));
-    out.V_desired = V_desired;
 
     ModeQpResult qp = modeQp_.closestFeasibleVelocity(pose, here.tracked_O, here.trackedMode, fingers_O, V_desired);
     if (!qp.feasible()) return hold(IntegrationStop::kNoFeasibleMotion);
@@ -328,38 +339,30 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
         weightedDot(qp.V_O, V_desired) <= parameters_.fixedPointRatio * speed * desiredSpeed) {
         return hold(IntegrationStop::kFixedPoint);
     }
-    Twist2 xi = limitL1(pose, qp.V_O);
+    // Near a fixed point (or for a target far off the manifold) the projection of the clipped v_d is
+    // much shorter than h and the iteration would creep. The projection is positively homogeneous
+    // in v_d (up to the depth terms), so ask again with v_d lengthened until its projection is
+    // about h long, never beyond the full displacement to the target (the linearised optimum).
+    Twist2 V_query = V_desired;
+    if (speed < kShortStepFraction * h_) {
+        const double factor = std::min(distance / desiredSpeed, h_ / speed);
+        if (factor > 1.0 / kShortStepFraction) {
+            ModeQpResult longer =
+                modeQp_.closestFeasibleVelocity(pose, here.tracked_O, here.trackedMode, fingers_O, factor * V_desired);
+            if (longer.feasible() && weightedDot(longer.V_O, V_desired) > 0.0) {
+                qp = std::move(longer);
+                V_query = factor * V_desired;
+            }
+        }
+    }
+    out.V_desired = V_query;
+    const Twist2 xi = limitL1(pose, qp.V_O);
     Candidate candidate = evaluate(exponential(pose, xi), here, command);
 
-    // Maintained contacts drift at second order along a curved motion (a contact sliding about a
-    // centre of rotation below the surface penetrates by ~h^2 / 2R): re-solve with the measured
-    // residuals r = d' - d - a.xi folded into the distances, so the step ends on the surfaces.
-    const double beta = modeQp_.parameters().depthGain;
-    for (int pass = 0; pass < kMaxCorrections && beta > 0.0 && !candidate.vanished &&
-                       candidate.driftExcess > kDriftSlack;
-         ++pass) {
-        std::vector<Contact> corrected = here.tracked_O;
-        for (std::size_t t = 0; t < corrected.size(); ++t) {
-            const double end = candidate.trackedDistance[t];
-            if (std::isnan(end)) continue;
-            const double d = here.tracked_O[t].distance;
-            const double residual = end - d - normalRow(here.tracked_O[t]).dot(xi);
-            corrected[t].distance = (d + residual) / beta;
-        }
-        ModeQpResult retry = modeQp_.closestFeasibleVelocity(pose, corrected, here.trackedMode, fingers_O, V_desired);
-        if (!retry.feasible()) break;
-        const Twist2 retryXi = limitL1(pose, retry.V_O);
-        Candidate retryCandidate = evaluate(exponential(pose, retryXi), here, command);
-        if (retryCandidate.vanished || retryCandidate.driftExcess >= candidate.driftExcess ||
-            weightedDot(retryXi, V_desired) <= 0.0) {
-            break;
-        }
-        qp = std::move(retry);
-        xi = retryXi;
-        candidate = std::move(retryCandidate);
-    }
-
-    // Shorten while a maintained contact vanishes or still drifts out of tolerance.
+    // Shorten while a maintained contact vanishes or drifts out of tolerance: along a curved motion
+    // a contact sliding about a centre of rotation below the surface dips into it by ~s^2 h^2 / 2R.
+    // (Folding that residual into the depth terms would end the step on the surface but give the
+    // contact a first-order separating velocity: the motion would no longer be the mode's.)
     double s = 1.0;
     for (int halving = 0; candidate.maintainedViolated() && halving < kMaxHalvings; ++halving) {
         s *= 0.5;

@@ -113,11 +113,11 @@ const QpResult& ActiveSetQpSolver::solve(const QpProblem& problem, const std::ve
     mI_ = static_cast<int>(problem.A_I.rows());
     reserveWorkspace();
     resetResult();
-    if (normaliseRows(problem) && reduceEqualities()) {
+    if (normaliseRows(problem)) {
         if (!factorHessian(problem)) {
             result_.status = QpStatus::kNotConvex;
             x_.head(n_).setZero();
-        } else {
+        } else if (reduceEqualities(problem)) {
             runDualActiveSet(problem, warmStart);
         }
     }
@@ -139,6 +139,7 @@ void ActiveSetQpSolver::reserveWorkspace() {
     J_.resize(n, n);
     R_.resize(n, n);
     bE_.resize(capacityE_);
+    eqScale_.resize(capacityE_);
     columnNorms_.resize(capacityE_);
     referenceNorms_.resize(capacityE_);
     scaleE_.resize(capacityE_);
@@ -158,6 +159,7 @@ void ActiveSetQpSolver::reserveWorkspace() {
     preferred_.resize(capacityI_);
     active_.resize(n + 1);
     nonZeros_.resize(n);
+    householder_.resize(n);
     result_.activeSet.reserve(n);
 }
 
@@ -176,6 +178,7 @@ void ActiveSetQpSolver::resetResult() {
     qE_ = 0;
     candidate_ = -1;
     rankE_ = 0;
+    rNorm_ = 0.0;
 }
 
 // Scales every row and its right-hand side to unit norm and drops zero rows: 0 x = b with b != 0
@@ -231,27 +234,34 @@ bool ActiveSetQpSolver::normaliseRows(const QpProblem& problem) {
     return true;
 }
 
-// Rank-revealing pre-pass: column-pivoted Householder QR of the unit equality rows (as columns),
-// N_E P = Q [R11 R12; 0 ~0]. The first rankE_ pivots are kept; every dropped row j satisfies
-// a_j = N_K c_j up to the rank tolerance, so it is consistent iff b_j = c_j' b_K, checked at the
-// minimum-norm particular solution of the kept rows: b_j - W_j' R11^-T b_K.
-bool ActiveSetQpSolver::reduceEqualities() {
+// Equality pre-pass and the equality part of the active set in one factorisation. The unit
+// equality rows are mapped to the metric of H^-1 (columns of M = J0' N_E, J0 = U^-1, normalised);
+// a column-pivoted Householder QR M P = Q [R11 R12; 0 ~0] (threshold rankTolerance) keeps an
+// independent subset K. Every dropped row j is M_K c_j up to the tolerance, hence consistent iff
+// b_j = c_j' b_K, checked at the minimum-norm particular solution x_p = J0 Q1 R11^-T b_K. The kept
+// rows become the first active constraints of Goldfarb-Idnani with J = J0 Q and R = R11 (the
+// invariant J = L^-T Q, L^-1 N_A = Q [R; 0]), and x, u follow from the factors.
+bool ActiveSetQpSolver::reduceEqualities(const QpProblem& problem) {
     if (mEc_ == 0) return true;
     const int n = n_;
     const int m = mEc_;
     for (int j = 0; j < m; ++j) {
-        QR_.col(j).head(n) = NE_.col(j).head(n);
+        auto column = QR_.col(j).head(n);
+        column.noalias() = J_.topLeftCorner(n, n).transpose() * NE_.col(j).head(n);
+        const double norm = column.norm();
+        column /= norm;
+        bE_[j] /= norm;
+        eqScale_[j] = scaleE_[eqRow_[j]] * norm;
         pivot_[j] = j;
+        columnNorms_[j] = 1.0;
+        referenceNorms_[j] = 1.0;
     }
-    // Partial column norms |QR(k:n, j)|, downdated after every step (LAPACK xGEQP3), recomputed when
-    // cancellation has eaten half the digits.
-    for (int j = 0; j < m; ++j) {
-        columnNorms_[j] = QR_.col(j).head(n).norm();
-        referenceNorms_[j] = columnNorms_[j];
-    }
+
+    // Partial column norms |QR(k:n, j)| are downdated after every step (LAPACK xGEQP3) and
+    // recomputed when cancellation has eaten half the digits.
     const double recomputeThreshold = std::sqrt(std::numeric_limits<double>::epsilon());
     const int steps = std::min(n, m);
-    double firstNorm = 0.0;
+    int rank = 0;
     for (int k = 0; k < steps; ++k) {
         const int tail = n - k - 1;
         int best = k;
@@ -259,8 +269,7 @@ bool ActiveSetQpSolver::reduceEqualities() {
             if (columnNorms_[j] > columnNorms_[best]) best = j;
         }
         const double bestNorm = QR_.col(best).segment(k, n - k).norm();
-        if (k == 0) firstNorm = bestNorm;
-        if (bestNorm <= parameters_.rankTolerance * firstNorm) break;
+        if (bestNorm <= parameters_.rankTolerance) break;
         if (best != k) {
             for (int i = 0; i < n; ++i) std::swap(QR_(i, k), QR_(i, best));
             std::swap(pivot_[k], pivot_[best]);
@@ -273,6 +282,7 @@ bool ActiveSetQpSolver::reduceEqualities() {
         const double tau = (beta - alpha) / beta;
         QR_.col(k).segment(k + 1, tail) /= (alpha - beta);
         QR_(k, k) = beta;
+        householder_[k] = tau;
         for (int j = k + 1; j < m; ++j) {
             const double projection =
                 tau * (QR_(k, j) + QR_.col(k).segment(k + 1, tail).dot(QR_.col(j).segment(k + 1, tail)));
@@ -289,35 +299,57 @@ bool ActiveSetQpSolver::reduceEqualities() {
                 columnNorms_[j] *= std::sqrt(remaining);
             }
         }
-        rankE_ = k + 1;
+        rank = k + 1;
     }
-    if (rankE_ == m) return true;
+    rankE_ = rank;
 
-    // w = R11^-T b_K (forward substitution); |w| = |x_p| of the minimum-norm particular solution.
-    const int rank = rankE_;
-    for (int i = 0; i < rank; ++i) {
-        w_[i] = (bE_[pivot_[i]] - QR_.col(i).head(i).dot(w_.head(i))) / QR_(i, i);
+    // J = J0 H_0 H_1 ... H_{rank-1}: each reflector acts on columns k..n-1 of J.
+    for (int k = 0; k < rank; ++k) {
+        const double beta = QR_(k, k);
+        QR_(k, k) = 1.0;
+        const auto v = QR_.col(k).segment(k, n - k);
+        z_.head(n).noalias() = J_.block(0, k, n, n - k) * v;
+        for (int c = 0; c < n - k; ++c) J_.col(k + c).head(n) -= (householder_[k] * v[c]) * z_.head(n);
+        QR_(k, k) = beta;
     }
-    const double consistency = parameters_.feasibilityTolerance * (1.0 + w_.head(rank).lpNorm<Eigen::Infinity>());
-    for (int j = rank; j < m; ++j) {
-        const double residual = bE_[pivot_[j]] - QR_.col(j).head(rank).dot(w_.head(rank));
-        if (std::abs(residual) <= consistency) continue;
-        // Certificate y = sign(residual) (e_j - N_K c), c = R11^-1 W_j: A_E' y ~ 0, b_E' y = |residual|.
-        r_.head(rank) = QR_.col(j).head(rank);
-        for (int k = rank - 1; k >= 0; --k) {
-            r_[k] /= QR_(k, k);
-            r_.head(k) -= r_[k] * QR_.col(k).head(k);
-        }
-        const double sign = residual > 0.0 ? 1.0 : -1.0;
-        const int dropped = eqRow_[pivot_[j]];
-        result_.certificateE[dropped] = sign / scaleE_[dropped];
-        for (int k = 0; k < rank; ++k) {
-            const int row = eqRow_[pivot_[k]];
-            result_.certificateE[row] = -sign * r_[k] / scaleE_[row];
-        }
-        result_.status = QpStatus::kInconsistentEqualities;
-        return false;
+    for (int j = 0; j < rank; ++j) {
+        R_.col(j).head(j + 1) = QR_.col(j).head(j + 1);
+        rNorm_ = std::max(rNorm_, std::abs(R_(j, j)));
+        active_[j] = pivot_[j];
     }
+    q_ = rank;
+    qE_ = rank;
+
+    if (rank < m) {
+        // w = R11^-T b_K (forward substitution) and x_p = J1 w.
+        for (int i = 0; i < rank; ++i) {
+            w_[i] = (bE_[pivot_[i]] - QR_.col(i).head(i).dot(w_.head(i))) / QR_(i, i);
+        }
+        x_.head(n).noalias() = J_.leftCols(rank).topRows(n) * w_.head(rank);
+        const double consistency =
+            parameters_.feasibilityTolerance * (1.0 + x_.head(n).lpNorm<Eigen::Infinity>());
+        for (int j = rank; j < m; ++j) {
+            const int dropped = pivot_[j];
+            // The residual in units of the unit-norm row (the metric normalisation undone).
+            const double residual = (bE_[dropped] - QR_.col(j).head(rank).dot(w_.head(rank))) * eqScale_[dropped] /
+                                    scaleE_[eqRow_[dropped]];
+            if (std::abs(residual) <= consistency) continue;
+            // Certificate y = sign(residual) (e_j - c), c = R11^-1 W_j: A_E' y ~ 0, b_E' y > 0.
+            r_.head(rank) = QR_.col(j).head(rank);
+            for (int k = rank - 1; k >= 0; --k) {
+                r_[k] /= QR_(k, k);
+                r_.head(k) -= r_[k] * QR_.col(k).head(k);
+            }
+            const double sign = residual > 0.0 ? 1.0 : -1.0;
+            result_.certificateE[eqRow_[dropped]] = sign / eqScale_[dropped];
+            for (int k = 0; k < rank; ++k) {
+                result_.certificateE[eqRow_[pivot_[k]]] = -sign * r_[k] / eqScale_[pivot_[k]];
+            }
+            result_.status = QpStatus::kInconsistentEqualities;
+            return false;
+        }
+    }
+    polishActiveSet(problem);
     return true;
 }
 
@@ -444,47 +476,9 @@ void ActiveSetQpSolver::removeFromFactors(int position) {
     }
 }
 
-// Adds the kept equalities (full steps of unrestricted sign). A row the GI factors find dependent
-// despite the pre-pass is dropped if consistent, otherwise the problem is inconsistent.
-bool ActiveSetQpSolver::addEqualities() {
-    const int n = n_;
-    for (int e = 0; e < rankE_; ++e) {
-        const int row = pivot_[e];
-        const auto a = NE_.col(row).head(n);
-        bool dependent = false;
-        computeDirections(a.data(), &dependent);
-        const double residual = bE_[row] - a.dot(x_.head(n));
-        if (dependent) {
-            const double consistency =
-                parameters_.feasibilityTolerance * (1.0 + x_.head(n).lpNorm<Eigen::Infinity>());
-            if (std::abs(residual) <= consistency) continue;
-            // a = N_A r, so y = sign (e_row - r) has A_E' y = 0 and b_E' y = |residual|.
-            const double sign = residual > 0.0 ? 1.0 : -1.0;
-            const int original = eqRow_[row];
-            result_.certificateE[original] = sign / scaleE_[original];
-            for (int k = 0; k < q_; ++k) {
-                const int other = eqRow_[active_[k]];
-                result_.certificateE[other] = -sign * r_[k] / scaleE_[other];
-            }
-            result_.status = QpStatus::kInconsistentEqualities;
-            return false;
-        }
-        const double step = residual / d_.segment(q_, n - q_).squaredNorm();
-        x_.head(n) += step * z_.head(n);
-        u_.head(q_) -= step * r_.head(q_);
-        u_[q_] = step;
-        active_[q_] = row;
-        addToFactors();
-    }
-    qE_ = q_;
-    return true;
-}
-
 // The Goldfarb-Idnani dual active-set loop (mechanics.md 6.2) on the unit-norm rows.
 void ActiveSetQpSolver::runDualActiveSet(const QpProblem& problem, const std::vector<int>* warmStart) {
     const int n = n_;
-    rNorm_ = 0.0;
-    if (!addEqualities()) return;
 
     std::fill(isActive_.begin(), isActive_.begin() + mIc_, 0);
     std::fill(preferred_.begin(), preferred_.begin() + mIc_, 0);
@@ -519,7 +513,7 @@ void ActiveSetQpSolver::runDualActiveSet(const QpProblem& problem, const std::ve
         if (p < 0) {
             result_.status = QpStatus::kOptimal;
             result_.iterations = iterations;
-            polishActiveSet(problem);
+            if (iterations > 0) polishActiveSet(problem);
             return;
         }
 
@@ -575,8 +569,7 @@ void ActiveSetQpSolver::writeInfeasibilityCertificate(int violated) {
     result_.certificateI[row] = 1.0 / scaleI_[row];
     for (int k = 0; k < q_; ++k) {
         if (k < qE_) {
-            const int original = eqRow_[active_[k]];
-            result_.certificateE[original] = -r_[k] / scaleE_[original];
+            result_.certificateE[eqRow_[active_[k]]] = -r_[k] / eqScale_[active_[k]];
         } else {
             const int original = ineqRow_[active_[k]];
             result_.certificateI[original] = std::max(0.0, -r_[k]) / scaleI_[original];
@@ -615,8 +608,7 @@ void ActiveSetQpSolver::finishResult(const QpProblem& problem) {
     if (withMultipliers) {
         for (int k = 0; k < q_; ++k) {
             if (k < qE_) {
-                const int row = eqRow_[active_[k]];
-                result_.y[row] = u_[k] / scaleE_[row];
+                result_.y[eqRow_[active_[k]]] = u_[k] / eqScale_[active_[k]];
             } else {
                 const int row = ineqRow_[active_[k]];
                 result_.lambda[row] = std::max(0.0, u_[k]) / scaleI_[row];

@@ -7,12 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "cmgp/io/PlanChecker.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/modes/ModeEnumeration.h"
 #include "support/TestUtilities.h"
@@ -122,6 +125,8 @@ ContactMode modeAt(const ContactDetector& detector, const Pose2& X, Pick pick) {
     return ::testing::AssertionSuccess();
 }
 
+void expectCheckerAccepts(Problem problem, const IntegrationResult& result, const std::vector<Contact>& fingers_O);
+
 // Every state: penetration at most the back-off window, every step within the plan limit, every
 // contact pairing within the band, forces balanced in their cones.
 void expectValidPath(const Problem& problem, const ContactDetector& detector, const IntegrationResult& result,
@@ -146,6 +151,36 @@ void expectValidPath(const Problem& problem, const ContactDetector& detector, co
             EXPECT_TRUE(stateIsBalanced(model, state, fingers_O, V)) << "state " << k << " of " << result.path.size();
         }
     }
+    if (result.steps() > 0) expectCheckerAccepts(problem, result, fingers_O);
+}
+
+// The path as a plan (start, then moves), checked by the independent plan checker, which
+// re-detects contacts, derives every twist and re-solves the quasi-static feasibility itself.
+void expectCheckerAccepts(Problem problem, const IntegrationResult& result, const std::vector<Contact>& fingers_O) {
+    problem.start = result.path.front().pose;
+    Plan plan;
+    plan.problemName = problem.name;
+    for (std::size_t k = 0; k < result.path.size(); ++k) {
+        const IntegrationState& state = result.path[k];
+        PlanStep step;
+        step.pose = state.pose;
+        step.event = k == 0 ? PlanEvent::kStart : PlanEvent::kMove;
+        for (int f = 0; f < problem.fingerCount; ++f) {
+            const auto i = static_cast<std::size_t>(f);
+            step.fingers.push_back(i < fingers_O.size() ? std::optional<Vector2>(fingers_O[i].point) : std::nullopt);
+            step.fingerForces.push_back(i < fingers_O.size() ? std::optional<Vector2>(state.fingerForces[i])
+                                                             : std::nullopt);
+        }
+        for (std::size_t i = 0; i < state.contacts_W.size(); ++i) {
+            step.envContacts.push_back(
+                {state.contacts_W[i].point, state.contacts_W[i].normal, state.mode[i], state.environmentForces[i]});
+        }
+        plan.steps.push_back(std::move(step));
+    }
+    const PlanCheckReport report = checkPlan(problem, plan);
+    std::string violations;
+    for (const PlanViolation& violation : report.violations) violations += formatViolation(violation) + "\n";
+    EXPECT_TRUE(report.valid()) << formatSummary(report) << "\n" << violations;
 }
 
 // integrate() with the recorded step count, and step() applied that many times, reproduce the path.
@@ -364,6 +399,50 @@ TEST(ForwardIntegrator, RejectsAModeOfTheWrongSize) {
     ForwardIntegratorParameters bad;
     bad.maxStepL1 = 0.3;
     CMGP_EXPECT_THROW_WITH(ForwardIntegrator(problem, detector, bad), "maxStepL1");
+}
+
+// Planar: the 1 x 2 block of problem 07 tilted on one corner against a straight wall (the floor
+// box seen from above) slides that corner along it while turning. The exact motion of a contact
+// sliding about a centre of rotation below the surface dips into it by ~h^2 / 2R per step (above
+// it, lifts off as much); the step's corrector and halving keep the sliding corner on the wall:
+// penetration at most 1e-4 and a gap at most half the contact band (5 mm) at every state.
+TEST(ForwardIntegrator, CurvedSlidingKeepsTheContactOnTheSurface) {
+    Problem problem = loadProblem(test::problemPath("07_narrow_passage_pushing"));
+    problem.environment = {{"wall", box(-10.0, -1.0, 10.0, 0.0)}};
+    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+    ForwardIntegrator integrator(problem, detector);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    int longRuns = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        const double theta = 0.5 * unit(rng);
+        double lowest = std::numeric_limits<double>::infinity();
+        for (const Vector2& v : problem.objectPieces.front()) {
+            lowest = std::min(lowest, Pose2(0.0, 0.0, theta).transformPoint(v).y());
+        }
+        const Pose2 X(0.0, -lowest, theta);
+        const Outline::Point p = problem.objectOutline.at(0.5 * (unit(rng) + 1.0) * problem.objectOutline.perimeter());
+        const std::vector<Contact> fingers{finger(p.point.x(), p.point.y(), p.inwardNormal.x(), p.inwardNormal.y())};
+        if (detector.contacts(X).size() != 1 ||
+            detector.fingerClearance(X.transformPoint(fingers[0].point), problem.fingerRadius) < 0.0) {
+            continue;
+        }
+        for (const char* slide : {"r", "l"}) {
+            const Pose2 target(X.x() + 2.0 * unit(rng), X.y() + unit(rng), X.theta + unit(rng));
+            const IntegrationResult result = integrator.integrate(X, ContactMode::fromString(slide), fingers, target);
+            if (result.steps() >= 3) ++longRuns;
+            for (const IntegrationState& state : result.path) {
+                ASSERT_FALSE(state.contacts_W.empty());
+                double closest = std::numeric_limits<double>::infinity();
+                for (const Contact& c : state.contacts_W) closest = std::min(closest, c.distance);
+                EXPECT_GE(closest, -kWindow);
+                EXPECT_LE(closest, 0.5 * detector.parameters().contactBand);
+            }
+            expectValidPath(problem, detector, result, fingers);
+            expectExactReplay(integrator, result, fingers);
+        }
+    }
+    EXPECT_GE(longRuns, 10);
 }
 
 // Random integrations in the planar corridor scene of problem 07 and on the floor of problem 01:

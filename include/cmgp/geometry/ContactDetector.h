@@ -72,6 +72,13 @@ public:
      */
     double signedDistance(const Pose2& X_WO, double cap) const;
 
+    /**
+     * \brief True when `a` and `b` are the two descriptions of one corner contact: object vertex i
+     * on environment edge j, and environment vertex k on object edge e, with i an end of e and k an
+     * end of j (the same ring). A contact sliding past a corner hands over from one to the other.
+     */
+    bool sameCorner(const ContactFeature& a, const ContactFeature& b) const;
+
     /// Largest penetration depth of the object into any environment piece [m], 0 when clear.
     double penetrationDepth(const Pose2& X_WO) const;
 

@@ -133,10 +133,11 @@ public:
      * leave its workspace holds with kFingerCollision.
      *
      * Details: contacts outside the mode farther than backoffWindow are carried along with zero
-     * force (labelled separate) until the motion reaches them; when maintained contacts drift (the
-     * curvature of the exact motion) the mode QP is re-solved with the measured second-order
-     * residuals folded into the contact distances (up to twice), and a step whose maintained
-     * contacts still drift, or vanish, is halved up to 8 times before holding with kContactLost;
+     * force (labelled separate) until the motion reaches them; a step whose maintained contacts
+     * vanish or drift (the curvature of the exact motion: penetration beyond backoffWindow, or a
+     * gap beyond half the contact band) is halved up to 8 times before holding with kContactLost;
+     * a projection shorter than h / 2 is asked again with v_d lengthened (at most to the full
+     * displacement to the target), which keeps the convergence to a fixed point fast;
      * a step whose motion makes no progress toward the target (|V|_W <=
      * fixedPointRatio |V_d|_W, or V . W V_d <= fixedPointRatio |V|_W |V_d|_W) holds with
      * kFixedPoint. fingers_O lists the on-object fingers in finger order; with fewer fingers than

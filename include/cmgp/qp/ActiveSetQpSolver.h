@@ -89,10 +89,9 @@ private:
     void reserveWorkspace();
     void resetResult();
     bool normaliseRows(const QpProblem& problem);
-    bool reduceEqualities();
     bool factorHessian(const QpProblem& problem);
+    bool reduceEqualities(const QpProblem& problem);
     void runDualActiveSet(const QpProblem& problem, const std::vector<int>* warmStart);
-    bool addEqualities();
     void computeDirections(const double* normal, bool* dependent);
     void addToFactors();
     void removeFromFactors(int position);
@@ -114,10 +113,14 @@ private:
 
     // Preallocated workspace, reused across solves (grown on demand, never shrunk).
     MatrixX NE_, NI_;  // unit-norm equality / inequality rows stored as columns (n x m)
-    MatrixX QR_;       // column-pivoted Householder QR of NE_ (equality pre-pass)
+    MatrixX QR_;       // column-pivoted Householder QR of the equality rows in the H^-1 metric
     MatrixX U_;        // Cholesky factor H = U'U, upper triangular
     MatrixX J_, R_;    // Goldfarb-Idnani factors: J = U^-1 Q, upper-triangular R (q x q)
-    VectorX bE_, bI_, scaleE_, scaleI_, columnNorms_, referenceNorms_, x_, d_, z_, r_, u_, w_;
+    VectorX bE_, bI_;          // right-hand sides of the scaled rows (compact indices)
+    VectorX scaleE_, scaleI_;  // Euclidean norms of the user's rows (original indices)
+    VectorX eqScale_;          // user's equality row = eqScale_ * metric-normalised row (compact)
+    VectorX columnNorms_, referenceNorms_, householder_;  // pivoted-QR bookkeeping
+    VectorX x_, d_, z_, r_, u_, w_;
     std::vector<int> eqRow_, ineqRow_, compactIneq_, pivot_, active_, nonZeros_;
     std::vector<char> isActive_, preferred_;
 };

@@ -9,9 +9,9 @@
  * `<g transform="scale(1,-1)">` so that +y points up, and all text (the legend) lives outside that
  * group so it is not mirrored. The view is fitted around everything drawn (object poses, goal region,
  * fingers, contacts, force arrows, finger workspaces, tree nodes, and the environment cut to the
- * problem's x-y sampling bounds grown by the object's size) with a margin; stroke widths, dot sizes
- * and the font scale with the scene. Numbers are printed with a fixed number of decimals chosen from
- * the scene size, so the output is deterministic.
+ * problem's x-y sampling bounds grown by half the object's characteristic length) with a margin, and
+ * the scene is clipped to it; stroke widths, dot sizes and the font scale with the scene. Numbers are
+ * printed with a fixed number of decimals chosen from the scene size, so the output is deterministic.
  *
  * Elements carry classes a reader (or a test) can select on: `environment`, `environment-outline`,
  * `workspace`, `goal-region`, `start`, `goal`, `tree`, `center-path`, `intermediate-pose`,

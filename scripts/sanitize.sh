@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Sanitizer jobs:
+#   scripts/sanitize.sh [asan|tsan|all] [TEST...]
+#   asan  builds the unit test executables with -fsanitize=address,undefined (CMGP_SANITIZE) and runs
+#         each one (all of tests/**/<Name>Test.cpp except the headless-browser test, or the TEST
+#         executables named, e.g. ModeQpTest PlanCheckerTest)
+#   tsan  builds ConcurrencyTest with -fsanitize=thread and runs it (suppressions:
+#         scripts/tsan.supp, documented there)
+#   all   both (default)
+# Environment: CMGP_ASAN_BUILD_DIR (default <repo>/build-asan), CMGP_TSAN_BUILD_DIR (default
+# <repo>/build-tsan), CMGP_JOBS (build and test jobs, default 2).
+# Any sanitizer report aborts the test executable that triggered it (halt_on_error), which counts as
+# a failure. Logs are kept in <build dir>/sanitize-logs/. Exit status 0 when every executable passed.
+set -euo pipefail
+
+mode="${1:-all}"
+[ "$#" -gt 0 ] && shift
+requested=("$@")
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+jobs="${CMGP_JOBS:-2}"
+# -O1 keeps the instrumented Eigen code fast enough; Debug keeps CMGP_ASSERT on.
+common=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" -DCMGP_BUILD_TESTS=ON
+        -DCMGP_BUILD_BENCHMARKS=OFF -DCMGP_BUILD_EXAMPLES=OFF)
+
+run_asan() {
+  local build="${CMGP_ASAN_BUILD_DIR:-$repo/build-asan}" tests
+  if [ "${#requested[@]}" -gt 0 ]; then
+    tests=("${requested[@]}")
+  else
+    mapfile -t tests < <(find "$repo/tests" -name '*Test.cpp' -printf '%f\n' | sed 's/\.cpp$//' |
+                         grep -v '^HtmlViewerBrowserTest$' | sort)
+  fi
+  cmake -S "$repo" -B "$build" "${common[@]}" -DCMGP_SANITIZE=address,undefined >/dev/null
+  cmake --build "$build" --target cmgp "${tests[@]}" -j"$jobs"
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+  local logs="$build/sanitize-logs"
+  mkdir -p "$logs"
+  export build logs
+  printf '%s\n' "${tests[@]}" | xargs -P "$jobs" -I{} bash -c \
+    'if "$build/tests/$1" >"$logs/$1.log" 2>&1; then echo "PASS $1"; else echo "FAIL $1 ($logs/$1.log)"; fi' _ {} |
+    tee "$logs/summary.txt"
+  local passed failed
+  passed=$(grep -c '^PASS' "$logs/summary.txt" || true)
+  failed=$(grep -c '^FAIL' "$logs/summary.txt" || true)
+  echo "asan+ubsan: $passed passed, $failed failed"
+  [ "$failed" -eq 0 ]
+}
+
+run_tsan() {
+  local build="${CMGP_TSAN_BUILD_DIR:-$repo/build-tsan}"
+  cmake -S "$repo" -B "$build" "${common[@]}" -DCMGP_SANITIZE=thread >/dev/null
+  cmake --build "$build" --target ConcurrencyTest -j"$jobs"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$repo/scripts/tsan.supp"
+  # TSan needs a non-randomised address space on kernels with large mmap randomisation.
+  setarch "$(uname -m)" -R "$build/tests/ConcurrencyTest"
+}
+
+case "$mode" in
+  asan) run_asan ;;
+  tsan) run_tsan ;;
+  all) run_asan; run_tsan ;;
+  *) echo "usage: scripts/sanitize.sh [asan|tsan|all] [CTEST_REGEX]" >&2; exit 1 ;;
+esac

@@ -1,0 +1,192 @@
+// `cmgp bench`: a tiny benchmark end to end through Debian's ompl_benchmark_statistics (log ->
+// SQLite, read back with the sqlite3 shell), the per-problem log names, the shard partition of the
+// (problem, planner, run) matrix with distinct per-shard seeds, and one-line usage errors.
+// Runs are time-limited, so assertions never depend on how many runs succeed, only on what every
+// run must record.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "support/TestUtilities.h"
+
+namespace cmgp {
+namespace {
+
+/// Runs a shell command, capturing both streams.
+test::CommandResult runShell(const std::string& command) {
+    const std::string dir = test::makeTempDir();
+    const std::string outPath = dir + "/stdout";
+    const std::string errPath = dir + "/stderr";
+    const int status = std::system((command + " >'" + outPath + "' 2>'" + errPath + "' </dev/null").c_str());
+    test::CommandResult result;
+    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = test::readFile(outPath);
+    result.err = test::readFile(errPath);
+    return result;
+}
+
+/// Converts logs into a fresh database with ompl_benchmark_statistics; fails the test if it fails.
+void makeDatabase(const std::string& logs, const std::string& database) {
+    const test::CommandResult result = runShell("ompl_benchmark_statistics " + logs + " -d '" + database + "'");
+    ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
+    ASSERT_TRUE(std::filesystem::exists(database));
+}
+
+/// The sqlite3 shell's answer to one query (rows on lines, columns separated by '|').
+std::string query(const std::string& database, const std::string& sql) {
+    const test::CommandResult result = runShell("sqlite3 '" + database + "' \"" + sql + "\"");
+    EXPECT_EQ(result.exitCode, 0) << result.err;
+    return result.out;
+}
+
+std::string quoted(const std::string& path) { return "'" + path + "'"; }
+
+TEST(BenchCommand, TinyBenchmarkGoesThroughOmplBenchmarkStatistics) {
+    const std::string dir = test::makeTempDir();
+    const std::string log = dir + "/tiny.log";
+    const test::CommandResult result =
+        test::runCmgp("bench " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                      " --runs 2 --time-limit 1 --planners ContactModeRRT,RRT --seed 7 --log " + quoted(log));
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_TRUE(result.out.empty()) << result.out;
+    EXPECT_NE(result.err.find("cmgp: bench move_and_pivot_block ContactModeRRT: "), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("cmgp: wrote " + log), std::string::npos) << result.err;
+
+    // A complete OMPL log: both planners, ending with the terminating "." of the last planner.
+    const std::string text = test::readFile(log);
+    EXPECT_NE(text.find("Experiment move_and_pivot_block\n"), std::string::npos);
+    EXPECT_NE(text.find("\n7 is the random seed\n"), std::string::npos);
+    EXPECT_NE(text.find("\n2 planners\ncontrol_ContactModeRRT\n"), std::string::npos);
+    EXPECT_NE(text.find("\ncontrol_RRT\n"), std::string::npos);
+    ASSERT_GE(text.size(), 3u);
+    EXPECT_EQ(text.substr(text.size() - 3), "\n.\n");
+
+    const std::string database = dir + "/tiny.db";
+    makeDatabase(quoted(log), database);
+    EXPECT_EQ(query(database, "SELECT name, problem, world, fingers, obstacles, ompl_version, seed FROM experiments"),
+              "move_and_pivot_block|move_and_pivot_block|vertical|2|1|1.5.2|7\n");
+    EXPECT_EQ(query(database, "SELECT p.name, count(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid "
+                              "GROUP BY p.name ORDER BY p.name"),
+              "control_ContactModeRRT|2\ncontrol_RRT|2\n");
+    // Our columns exist (a missing column is an SQL error, hence an empty answer).
+    EXPECT_EQ(query(database, "SELECT count(*) FROM runs WHERE run_index IN (0, 1) AND tree_nodes >= 1 AND "
+                              "time > 0 AND status IS NOT NULL"),
+              "4\n");
+    EXPECT_EQ(query(database, "SELECT count(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE "
+                              "p.name = 'control_ContactModeRRT' AND iterations >= 0 AND mode_enumerations >= 0 "
+                              "AND integrations >= 0 AND integration_steps >= 0 AND relocations >= 0 AND "
+                              "enumeration_time >= 0 AND integration_time >= 0 AND relocation_time >= 0"),
+              "2\n");
+    // Every run with a path (approximate ones included) has its plan checked; ContactModeRRT always
+    // reports a path (at worst the approximate one of the root alone).
+    EXPECT_EQ(query(database, "SELECT count(*) FROM runs WHERE path_nodes IS NOT NULL AND (plan_valid IS NULL OR "
+                              "path_contact_modes IS NULL OR plan_steps < path_nodes)"),
+              "0\n");
+    EXPECT_EQ(query(database, "SELECT count(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE "
+                              "p.name = 'control_ContactModeRRT' AND path_nodes >= 1"),
+              "2\n");
+    // ContactModeRRT's exact solutions are valid plans that reach the goal and that OMPL re-propagates.
+    // (Stock RRT relocates fingers without an equilibrium test, so its plans may legitimately fail.)
+    EXPECT_EQ(query(database, "SELECT count(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE "
+                              "p.name = 'control_ContactModeRRT' AND solved = 1 AND NOT (plan_valid = 1 AND "
+                              "plan_reaches_goal = 1 AND correct_solution = 1)"),
+              "0\n");
+}
+
+TEST(BenchCommand, ShardsPartitionTheRunMatrixWithDistinctSeeds) {
+    // 1 problem x 2 planners x 3 runs = cells 0..5; shard 1/2 takes the even cells: ContactModeRRT
+    // runs 0 and 2, RRT run 1; shard 2/2 the odd ones. Together every run exactly once.
+    const std::string dir = test::makeTempDir();
+    const std::string common = "bench " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                               " --runs 3 --time-limit 0.2 --planners ContactModeRRT,RRT --seed 5 --quiet";
+    for (const std::string shard : {"1", "2"}) {
+        const test::CommandResult result =
+            test::runCmgp(common + " --shard " + shard + "/2 --log " + quoted(dir + "/shard" + shard + ".log"));
+        ASSERT_EQ(result.exitCode, 0) << result.err;
+        EXPECT_TRUE(result.err.empty()) << result.err;
+    }
+    const std::string database = dir + "/all.db";
+    makeDatabase(quoted(dir + "/shard1.log") + " " + quoted(dir + "/shard2.log"), database);
+    EXPECT_EQ(query(database, "SELECT e.shard, p.name, r.run_index FROM runs r JOIN plannerConfigs p ON "
+                              "p.id = r.plannerid JOIN experiments e ON e.id = r.experimentid "
+                              "ORDER BY e.shard, p.name, r.run_index"),
+              "1|control_ContactModeRRT|0\n1|control_ContactModeRRT|2\n1|control_RRT|1\n"
+              "2|control_ContactModeRRT|1\n2|control_RRT|0\n2|control_RRT|2\n");
+    // Shard K seeds with 5 + (K - 1) * 7919.
+    EXPECT_EQ(query(database, "SELECT shard, shards, seed FROM experiments ORDER BY shard"), "1|2|5\n2|2|7924\n");
+}
+
+TEST(BenchCommand, SeveralProblemsGetOneLogEach) {
+    const std::string dir = test::makeTempDir();
+    const test::CommandResult result = test::runCmgp(
+        "bench " + quoted(test::problemPath("01_move_and_pivot_block")) + " " +
+        quoted(test::problemPath("02_pick_up_blade")) +
+        " --runs 1 --time-limit 0.2 --planners ContactModeRRT --quiet --log " + quoted(dir + "/all.log"));
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/all.move_and_pivot_block.log"));
+    EXPECT_TRUE(std::filesystem::exists(dir + "/all.pick_up_blade.log"));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/all.log"));
+    EXPECT_NE(test::readFile(dir + "/all.pick_up_blade.log").find("Experiment pick_up_blade\n"), std::string::npos);
+}
+
+TEST(BenchCommand, AShardWithoutRunsWritesNothing) {
+    // One cell (1 problem, 1 planner, 1 run) belongs to shard 1/2; shard 2/2 is empty.
+    const std::string dir = test::makeTempDir();
+    const std::string log = dir + "/empty.log";
+    const test::CommandResult result = test::runCmgp("bench " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                                                     " --runs 1 --planners RRT --shard 2/2 --log " + quoted(log));
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_FALSE(std::filesystem::exists(log));
+    EXPECT_NE(result.err.find("shard 2/2 has no runs"), std::string::npos) << result.err;
+}
+
+struct BadArguments {
+    std::string arguments;
+    std::string option;  ///< what the one error line must start with after "cmgp: error: "
+};
+
+class BenchCommandUsage : public ::testing::TestWithParam<BadArguments> {};
+
+TEST_P(BenchCommandUsage, ExitsOneWithOneLineNamingTheOption) {
+    const std::string dir = test::makeTempDir();
+    const std::string log = dir + "/never.log";
+    const test::CommandResult result = test::runCmgp("bench " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                                                     " " + GetParam().arguments + " --log " + quoted(log));
+    EXPECT_EQ(result.exitCode, 1) << result.err;
+    EXPECT_EQ(result.err.rfind("cmgp: error: " + GetParam().option, 0), 0u) << result.err;
+    EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << result.err;
+    EXPECT_FALSE(std::filesystem::exists(log));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Options, BenchCommandUsage,
+    ::testing::Values(BadArguments{"--runs 0", "--runs"}, BadArguments{"--runs many", "--runs"},
+                      BadArguments{"--time-limit 0", "--time-limit"}, BadArguments{"--time-limit soon", "--time-limit"},
+                      BadArguments{"--planners RRT,Dijkstra", "--planners"}, BadArguments{"--planners RRT,,SST", "--planners"},
+                      BadArguments{"--planners RRT,RRT", "--planners"}, BadArguments{"--shard 3/2", "--shard"},
+                      BadArguments{"--shard 0/2", "--shard"}, BadArguments{"--shard 1", "--shard"},
+                      BadArguments{"--seed 0", "--seed"}, BadArguments{"--seed 4294967296", "--seed"},
+                      BadArguments{"--frobnicate 1", "--frobnicate"}));
+
+TEST(BenchCommand, LogInAMissingDirectoryIsAUsageError) {
+    const test::CommandResult result = test::runCmgp("bench " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                                                     " --runs 1 --log /nonexistent-cmgp-dir/x.log");
+    EXPECT_EQ(result.exitCode, 1) << result.err;
+    EXPECT_EQ(result.err.rfind("cmgp: error: --log: ", 0), 0u) << result.err;
+}
+
+TEST(BenchCommand, MissingProblemFileIsBadInput) {
+    const std::string dir = test::makeTempDir();
+    const test::CommandResult result =
+        test::runCmgp("bench " + quoted(dir + "/missing.yaml") + " --log " + quoted(dir + "/x.log"));
+    EXPECT_EQ(result.exitCode, 1) << result.err;
+    EXPECT_NE(result.err.find("missing.yaml"), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace cmgp

@@ -13,6 +13,8 @@ set(CMGP_SANITIZE "" CACHE STRING "Sanitizers for every cmgp target, e.g. addres
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(cmgpDependencies)
+# Before the targets: their $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> needs the variable.
+include(GNUInstallDirs)
 
 # Warnings for cmgp's own code only; linked PRIVATE so consumers never inherit them.
 add_library(cmgp_warnings INTERFACE)

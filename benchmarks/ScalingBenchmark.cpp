@@ -4,7 +4,8 @@
 // 8 or 16 vertices resting on the floor. Reported per planner iteration and per kernel call:
 // ms_per_iteration (wall time / iterations), us_per_integration (FORWARD-INTEGRATE seconds /
 // integrations), us_per_enumeration (contact detection + mode enumeration seconds / enumerations),
-// plus tree nodes. The goal is unreachable (a 1 mm region), so every solve runs all its iterations.
+// plus tree nodes. The goal is unreachable (a 1 mm region inside the floor) and never drawn as a
+// target, so every solve runs all its iterations on uniformly random targets.
 // Run: build/benchmarks/ScalingBenchmark (add --benchmark_format=csv for a table).
 
 #include <benchmark/benchmark.h>
@@ -66,7 +67,7 @@ std::string sceneYaml(int obstacles, int vertices) {
     yaml << "friction: {environment: 0.3, manipulator: 0.8}\n"
          << "fingers: {count: 2, radius: 0.1}\n"
          << "start: [0.0, " << apothem << ", 0.0]\n"
-         << "goal: {pose: [4.0, " << apothem << ", 0.0], tolerance: [0.001, 0.001, null]}\n"
+         << "goal: {pose: [0.0, -2.0, 0.0], tolerance: [0.001, 0.001, null]}\n"
          << "bounds: [[-5.0, 5.0], [0.0, 5.0], [-3.14159, 3.14159]]\n";
     return yaml.str();
 }
@@ -74,7 +75,9 @@ std::string sceneYaml(int obstacles, int vertices) {
 void BM_ContactModeRRTScaling(benchmark::State& state) {
     const int obstacles = static_cast<int>(state.range(0));
     const int vertices = static_cast<int>(state.range(1));
-    ManipulationSetup setup(parseProblem(sceneYaml(obstacles, vertices), "scaling.yaml"));
+    // No goal draws: every target is uniform in the bounds (the goal, inside the floor, is unreachable).
+    ManipulationSetup setup(parseProblem(sceneYaml(obstacles, vertices), "scaling.yaml"),
+                            {{"goal_bias", "0", "ScalingBenchmark"}});
     setup.setup();
     auto planner = setup.getPlanner();
     const auto& rrt = dynamic_cast<const ContactModeRRT&>(*planner);

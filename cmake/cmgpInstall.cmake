@@ -16,12 +16,12 @@ set(CMGP_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/cmgp")
 
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/cmgp" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 # cmgp_warnings is linked PRIVATE; a static library still names it in its exported link interface
-# (as $<LINK_ONLY:...>, which carries no compile options), so it is part of the export set.
+# as $<LINK_ONLY:...>, so it is part of the export set. That passes on its link options only (the
+# sanitizer runtime of a CMGP_SANITIZE build), never its warning flags.
 install(TARGETS cmgp_core cmgp_ompl cmgp_warnings EXPORT cmgpTargets
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
-  INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(TARGETS cmgp RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/examples/problems" DESTINATION "${CMAKE_INSTALL_DATADIR}/cmgp"
   FILES_MATCHING PATTERN "*.yaml")

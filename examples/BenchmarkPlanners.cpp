@@ -19,21 +19,24 @@
 
 namespace {
 
+constexpr unsigned long kSeed = 1;
+constexpr unsigned int kDefaultRuns = 2;
+constexpr double kDefaultTimeLimitSeconds = 1.0;
 constexpr double kMemoryLimitMegabytes = 4096.0;
 constexpr double kProgressPeriodSeconds = 0.1;
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    ompl::RNG::setSeed(1);  // before any random number generator exists; Benchmark logs it
+    ompl::RNG::setSeed(kSeed);  // before any random number generator exists; Benchmark logs it
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     if (argc < 3 || argc > 5) {
         std::cerr << "usage: " << argv[0] << " PROBLEM.yaml LOG [RUNS] [TIME_LIMIT_S]\n";
         return 1;
     }
     try {
-        const unsigned int runs = argc > 3 ? std::stoul(argv[3]) : 2;
-        const double timeLimit = argc > 4 ? std::stod(argv[4]) : 1.0;  // per run [s]
+        const unsigned int runs = argc > 3 ? std::stoul(argv[3]) : kDefaultRuns;
+        const double timeLimit = argc > 4 ? std::stod(argv[4]) : kDefaultTimeLimitSeconds;  // per run
         const cmgp::Problem problem = cmgp::loadProblem(argv[1]);
         cmgp::ManipulationSetup setup(problem);
 

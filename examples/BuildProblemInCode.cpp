@@ -24,6 +24,8 @@
 namespace {
 
 constexpr double kPi = 3.141592653589793;
+constexpr double kDefaultTimeLimitSeconds = 10.0;
+constexpr unsigned long kSeed = 1;
 
 // Every field mirrors one of the problem format; build() validates it and derives the rest
 // (outline, centre of mass, box corners) exactly as loading the equivalent file would.
@@ -47,14 +49,14 @@ cmgp::ProblemBuilder boxOntoShelf() {
 }  // namespace
 
 int main(int argc, char** argv) {
-    ompl::RNG::setSeed(1);  // before any random number generator exists
+    ompl::RNG::setSeed(kSeed);  // before any random number generator exists
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     if (argc > 4) {
         std::cerr << "usage: " << argv[0] << " [TIME_LIMIT_S] [PROBLEM_OUT.yaml] [PLAN_OUT.json]\n";
         return 1;
     }
     try {
-        const double timeLimit = argc > 1 ? std::stod(argv[1]) : 10.0;  // seconds of wall time
+        const double timeLimit = argc > 1 ? std::stod(argv[1]) : kDefaultTimeLimitSeconds;  // wall time
         const cmgp::ProblemBuilder builder = boxOntoShelf();
         if (argc > 2) cmgp::writeFileAtomically(argv[2], builder.toYaml());
         const cmgp::Problem problem = builder.build();

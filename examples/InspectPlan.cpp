@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
             double fingerNormalForce = 0.0;
             for (std::size_t i = 0; i < step.fingers.size(); ++i) {
                 if (step.fingers[i]) ++touching;
-                if (i < step.fingerForces.size() && step.fingerForces[i]) fingerNormalForce += step.fingerForces[i]->x();
+                const bool hasForce = i < step.fingerForces.size() && step.fingerForces[i].has_value();
+                if (hasForce) fingerNormalForce += step.fingerForces[i]->x();
             }
             if (step.event == cmgp::PlanEvent::kRelocate) ++relocations;
             if (step.event == cmgp::PlanEvent::kMove && mode != previousMode) ++modeSwitches;

@@ -18,6 +18,13 @@
 #include "cmgp/planners/ManipulationSetup.h"
 #include "cmgp/planners/PlanBuilder.h"
 
+namespace {
+
+constexpr double kDefaultTimeLimitSeconds = 10.0;
+constexpr unsigned long kDefaultSeed = 1;
+
+}  // namespace
+
 int main(int argc, char** argv) {
     if (argc < 3 || argc > 5) {
         std::cerr << "usage: " << argv[0] << " PROBLEM.yaml PLAN.json [TIME_LIMIT_S] [SEED]\n";
@@ -25,9 +32,9 @@ int main(int argc, char** argv) {
     }
     try {
         // Seed OMPL before any of its random number generators exists: the same seed, the same tree.
-        ompl::RNG::setSeed(argc > 4 ? std::stoul(argv[4]) : 1);
+        ompl::RNG::setSeed(argc > 4 ? std::stoul(argv[4]) : kDefaultSeed);
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        const double timeLimit = argc > 3 ? std::stod(argv[3]) : 10.0;  // seconds of wall time
+        const double timeLimit = argc > 3 ? std::stod(argv[3]) : kDefaultTimeLimitSeconds;  // wall time
 
         // The problem's own `planner:` block overrides the defaults (as `cmgp plan` does).
         const cmgp::Problem problem = cmgp::loadProblem(argv[1]);

@@ -30,8 +30,13 @@ run_asan() {
     mapfile -t tests < <(find "$repo/tests" -name '*Test.cpp' -printf '%f\n' | sed 's/\.cpp$//' |
                          grep -v '^HtmlViewerBrowserTest$' | sort)
   fi
+  # The CLI tests run the (instrumented) cmgp executable; build it only when one of them runs.
+  local targets=("${tests[@]}") t
+  for t in "${tests[@]}"; do
+    if [ -e "$repo/tests/cli/$t.cpp" ]; then targets+=(cmgp); break; fi
+  done
   cmake -S "$repo" -B "$build" "${common[@]}" -DCMGP_SANITIZE=address,undefined >/dev/null
-  cmake --build "$build" --target cmgp "${tests[@]}" -j"$jobs"
+  cmake --build "$build" --target "${targets[@]}" -j"$jobs"
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   local logs="$build/sanitize-logs"

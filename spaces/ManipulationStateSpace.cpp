@@ -11,6 +11,14 @@ namespace cmgp {
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
+// OMPL's SO(2) range is [-pi, pi) (its satisfiesBounds asserts it), not wrapAngle's (-pi, pi].
+double so2Angle(double theta) {
+    const double wrapped = wrapAngle(theta);
+    return wrapped >= kPi ? wrapped - 2.0 * kPi : wrapped;
+}
+
 // Attempts to re-draw a finger that fell outside its workspace before sampling it off the object.
 constexpr int kWorkspaceRedraws = 20;
 // Projection cells: this many per bounds range in x and y.
@@ -55,7 +63,7 @@ Pose2 ManipulationStateSpace::pose(const ompl::base::State* state) {
 void ManipulationStateSpace::setPose(ompl::base::State* state, const Pose2& X_WO) {
     auto* se2 = state->as<StateType>()->se2();
     se2->setXY(X_WO.x(), X_WO.y());
-    se2->setYaw(wrapAngle(X_WO.theta));
+    se2->setYaw(so2Angle(X_WO.theta));
 }
 
 double ManipulationStateSpace::finger(const ompl::base::State* state, unsigned int i) {
@@ -136,7 +144,7 @@ void ManipulationStateSampler::sampleUniform(ompl::base::State* state) {
     auto* compound = state->as<ManipulationStateSpace::StateType>();
     se2Sampler_->sampleUniform(compound->se2());
     const auto& thetaBounds = manipulationSpace_->model().problem().bounds[2];
-    compound->se2()->setYaw(wrapAngle(rng_.uniformReal(thetaBounds.first, thetaBounds.second)));
+    compound->se2()->setYaw(so2Angle(rng_.uniformReal(thetaBounds.first, thetaBounds.second)));
     fingerSampler_.sampleUniform(compound->fingers());
     enforceWorkspaces(state);
 }

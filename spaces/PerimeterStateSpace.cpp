@@ -52,8 +52,10 @@ double PerimeterStateSpace::allowedArcCoordinate(double u) const {
 }
 
 bool PerimeterStateSpace::isAllowed(double s) const {
-    return std::any_of(allowedArcs_.begin(), allowedArcs_.end(),
-                       [s](const auto& arc) { return s >= arc.first && s <= arc.second; });
+    // The seam: s = 0 is also s = L, the end of an arc that reaches the end of the outline.
+    return std::any_of(allowedArcs_.begin(), allowedArcs_.end(), [this, s](const auto& arc) {
+        return (s >= arc.first && s <= arc.second) || (s + perimeter_ >= arc.first && s + perimeter_ <= arc.second);
+    });
 }
 
 double PerimeterStateSpace::wrap(double s) const {

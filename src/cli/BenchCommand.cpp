@@ -22,6 +22,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -241,6 +242,11 @@ void recordPlan(const Problem& problem, const ompl::base::Planner& planner, std:
         run["plan violations INTEGER"] = std::to_string(report.violations.size());
         run["plan steps INTEGER"] = std::to_string(plan.steps.size());
         run["plan reaches goal BOOLEAN"] = booleanValue(plan.solved);
+        std::set<std::string> rules;
+        for (const PlanViolation& violation : report.violations) rules.insert(violation.rule);
+        std::string broken;
+        for (const std::string& rule : rules) broken += (broken.empty() ? "" : ",") + rule;
+        run["plan broken rules VARCHAR"] = broken;
     } catch (const std::exception& error) {
         // A path the plan builder cannot replay is not a valid plan; the run itself stays recorded.
         std::cerr << "cmgp: warning: " << problem.name << ": " << planner.getName() << " run " << runIndex
@@ -522,7 +528,8 @@ const CommandRegistration registration({
     "                      N + (K - 1) * 7919 (mod 2^32) so shards differ (default: random, logged)\n"
     "  --quiet             no per-planner summary lines on standard error\n"
     "Each run records OMPL's columns plus: run index, tree nodes, path nodes, path contact modes,\n"
-    "plan valid (the plan passes `cmgp check`), plan violations, plan steps, plan reaches goal, and\n"
+    "plan valid (the plan passes `cmgp check`), plan violations, plan broken rules (the check's rule ids),\n"
+    "plan steps, plan reaches goal, and\n"
     "for ContactModeRRT/ContactModeTree iterations, relocations, mode enumerations, integrations,\n"
     "integration steps, enumeration/integration/relocation time.\n"
     "Exit status: 0 the logs were written, 1 bad input, 3 internal error.\n",

@@ -17,6 +17,7 @@
 
 #include "Command.h"
 #include "cmgp/io/AtomicFile.h"
+#include "cmgp/io/PlanChecker.h"
 #include "cmgp/io/PlanWriter.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/ContactModeRRT.h"
@@ -176,6 +177,12 @@ int runPlan(const std::vector<std::string>& arguments) {
 
     const bool havePath = setup.haveSolutionPath();
     const Plan plan = buildPlan(*setup.manipulationSpace(), havePath ? &setup.getSolutionPath() : nullptr, info);
+    const PlanCheckReport report = checkPlan(problem, plan);
+    if (!report.valid()) {
+        std::cerr << "cmgp: internal error: the plan fails its own check (" << formatViolation(report.violations.front())
+                  << "); not writing it\n";
+        return kInternalError;
+    }
     const std::string json = planToJson(plan);
     if (const auto out = parser.value("--out")) {
         writeFileAtomically(*out, json);

@@ -36,26 +36,55 @@ double l1Displacement(const Pose2& a, const Pose2& b) {
     return std::abs(b.x() - a.x()) + std::abs(b.y() - a.y()) + std::abs(b.theta - a.theta);
 }
 
-// The command entry of a detected contact: the same features, or else the other description of the
-// same corner (a contact sliding past a vertex hands over from "object vertex on environment edge"
-// to "environment vertex on object edge", or back, and keeps its state).
-int findFeature(const MoveCommand& command, const ContactFeature& feature, const ContactDetector& detector) {
-    for (std::size_t j = 0; j < command.mode.size(); ++j) {
-        if (command.mode[j].feature == feature) return static_cast<int>(j);
-    }
-    for (std::size_t j = 0; j < command.mode.size(); ++j) {
-        if (detector.sameCorner(command.mode[j].feature, feature)) return static_cast<int>(j);
-    }
-    return -1;
-}
+// matchToCommand() marks a contact without a command entry, and the second description of a
+// corner whose entry is already held.
+constexpr int kUnmatched = -1;
+constexpr int kSecondDescription = -2;
+// Two descriptions of one corner lie within this many contact bands of each other.
+constexpr double kCornerTwinBands = 2.0;
 
-// True when command entry j, missing from `contacts_W`, lives on in the other description of its
-// corner (both descriptions coexist for a moment while a contact slides past a vertex).
-bool handedOver(const MoveCommand& command, std::size_t j, const std::vector<Contact>& contacts_W,
-                const ContactDetector& detector) {
-    return std::any_of(contacts_W.begin(), contacts_W.end(), [&](const Contact& contact) {
-        return detector.sameCorner(command.mode[j].feature, contact.feature);
-    });
+// The command entry of every detected contact: the one with the same features, or else the other
+// description of the same corner (a contact sliding past a vertex hands over from "object vertex
+// on environment edge" to "environment vertex on object edge", or back, and keeps its state). Both
+// descriptions coexist for a moment: a contact describing the corner of an entry that is already
+// held by a contact near it is that same contact seen twice. ContactDetector::sameCorner is
+// topological, so for a face lying on an edge both of its ends qualify; only a free entry is
+// handed over.
+std::vector<int> matchToCommand(const std::vector<Contact>& contacts_W, const MoveCommand& command,
+                                const ContactDetector& detector) {
+    std::vector<int> entryOf(contacts_W.size(), kUnmatched);
+    std::vector<int> holder(command.mode.size(), -1);
+    for (std::size_t i = 0; i < contacts_W.size(); ++i) {
+        for (std::size_t j = 0; j < command.mode.size(); ++j) {
+            if (holder[j] < 0 && command.mode[j].feature == contacts_W[i].feature) {
+                entryOf[i] = static_cast<int>(j);
+                holder[j] = static_cast<int>(i);
+                break;
+            }
+        }
+    }
+    const double twinDistance = kCornerTwinBands * detector.parameters().contactBand;
+    for (std::size_t i = 0; i < contacts_W.size(); ++i) {
+        if (entryOf[i] != kUnmatched) continue;
+        int free = -1;
+        bool twin = false;
+        for (std::size_t j = 0; j < command.mode.size(); ++j) {
+            if (!detector.sameCorner(command.mode[j].feature, contacts_W[i].feature)) continue;
+            if (holder[j] >= 0) {
+                const Contact& held = contacts_W[static_cast<std::size_t>(holder[j])];
+                twin = twin || (held.point - contacts_W[i].point).norm() <= twinDistance;
+            } else if (free < 0) {
+                free = static_cast<int>(j);
+            }
+        }
+        if (twin) {
+            entryOf[i] = kSecondDescription;
+        } else if (free >= 0) {
+            entryOf[i] = free;
+            holder[static_cast<std::size_t>(free)] = static_cast<int>(i);
+        }
+    }
+    return entryOf;
 }
 
 }  // namespace
@@ -64,7 +93,6 @@ bool handedOver(const MoveCommand& command, std::size_t j, const std::vector<Con
 struct ForwardIntegrator::PoseContacts {
     std::vector<Contact> contacts_W;  ///< detector order
     std::vector<Contact> contacts_O;
-    std::vector<int> commandIndex;    ///< per contact: its entry in command.mode, -1 if none
     std::vector<int> contactOf;       ///< per command entry: its contact here, -1 if absent
     std::vector<Contact> tracked_O;   ///< contacts with a command state (the mode QP's contacts)
     ContactMode trackedMode;
@@ -171,26 +199,23 @@ ForwardIntegrator::PoseContacts ForwardIntegrator::analyse(const Pose2& X_WO, co
     PoseContacts here;
     here.contacts_W = detector_.contacts(X_WO);
     here.contacts_O = toObjectFrame(here.contacts_W, X_WO);
-    here.commandIndex.assign(here.contacts_W.size(), -1);
     here.contactOf.assign(command.mode.size(), -1);
     std::vector<ContactState> states;
+    const std::vector<int> entryOf = matchToCommand(here.contacts_W, command, detector_);
     for (std::size_t i = 0; i < here.contacts_W.size(); ++i) {
-        const int j = findFeature(command, here.contacts_W[i].feature, detector_);
-        if (j >= 0 && here.contactOf[static_cast<std::size_t>(j)] < 0) {
-            here.commandIndex[i] = j;
-            here.contactOf[static_cast<std::size_t>(j)] = static_cast<int>(i);
-            here.tracked_O.push_back(here.contacts_O[i]);
-            here.trackedIndex.push_back(i);
-            states.push_back(command.mode[static_cast<std::size_t>(j)].state);
-        } else {
+        const int j = entryOf[i];
+        if (j == kSecondDescription) continue;
+        if (j == kUnmatched) {
             here.minUnmatchedDistance = std::min(here.minUnmatchedDistance, here.contacts_W[i].distance);
+            continue;
         }
+        here.contactOf[static_cast<std::size_t>(j)] = static_cast<int>(i);
+        here.tracked_O.push_back(here.contacts_O[i]);
+        here.trackedIndex.push_back(i);
+        states.push_back(command.mode[static_cast<std::size_t>(j)].state);
     }
     for (std::size_t j = 0; j < command.mode.size(); ++j) {
-        if (here.contactOf[j] < 0 && isContacting(command.mode[j].state) &&
-            !handedOver(command, j, here.contacts_W, detector_)) {
-            here.lostContacting = true;
-        }
+        if (here.contactOf[j] < 0 && isContacting(command.mode[j].state)) here.lostContacting = true;
     }
     here.trackedMode = ContactMode(std::move(states));
     return here;
@@ -205,9 +230,12 @@ ForwardIntegrator::Candidate ForwardIntegrator::evaluate(const Pose2& X_WO, cons
     candidate.pose = X_WO;
     const std::vector<Contact> contacts_W = detector_.contacts(X_WO);
     std::vector<char> present(command.mode.size(), 0);
-    for (const Contact& contact_W : contacts_W) {
-        const int j = findFeature(command, contact_W.feature, detector_);
-        if (j < 0 || present[static_cast<std::size_t>(j)]) {
+    const std::vector<int> entryOf = matchToCommand(contacts_W, command, detector_);
+    for (std::size_t i = 0; i < contacts_W.size(); ++i) {
+        const Contact& contact_W = contacts_W[i];
+        const int j = entryOf[i];
+        if (j == kSecondDescription) continue;
+        if (j == kUnmatched) {
             candidate.minUnmatchedDistance = std::min(candidate.minUnmatchedDistance, contact_W.distance);
             continue;
         }
@@ -239,9 +267,7 @@ ForwardIntegrator::Candidate ForwardIntegrator::evaluate(const Pose2& X_WO, cons
             std::max({candidate.driftExcess, lower - contact_W.distance, contact_W.distance - upper});
     }
     for (std::size_t j = 0; j < command.mode.size(); ++j) {
-        if (!present[j] && isContacting(command.mode[j].state) && !handedOver(command, j, contacts_W, detector_)) {
-            candidate.vanished = true;
-        }
+        if (!present[j] && isContacting(command.mode[j].state)) candidate.vanished = true;
     }
     candidate.penetrating = candidate.minUnmatchedDistance < -window ||
                             detector_.penetrationDepth(X_WO) > detector_.parameters().maxPenetration;

@@ -247,7 +247,7 @@ bool ActiveSetQpSolver::reduceEqualities(const QpProblem& problem) {
     const int m = mEc_;
     for (int j = 0; j < m; ++j) {
         auto column = QR_.col(j).head(n);
-        column.noalias() = J_.topLeftCorner(n, n).transpose() * NE_.col(j).head(n);
+        multiplyJTranspose(NE_.col(j).data(), column.data());
         const double norm = column.norm();
         column /= norm;
         bE_[j] /= norm;
@@ -304,6 +304,7 @@ bool ActiveSetQpSolver::reduceEqualities(const QpProblem& problem) {
     rankE_ = rank;
 
     // J = J0 H_0 H_1 ... H_{rank-1}: each reflector acts on columns k..n-1 of J.
+    diagonalJ_ = diagonalJ_ && rank == 0;
     for (int k = 0; k < rank; ++k) {
         const double beta = QR_(k, k);
         QR_(k, k) = 1.0;
@@ -370,6 +371,7 @@ bool ActiveSetQpSolver::factorHessian(const QpProblem& problem) {
     const double minimumPivot = kCholeskyPivotTolerance * largestDiagonal;
     auto J = J_.topLeftCorner(n, n);
     J.setZero();
+    diagonalJ_ = diagonal;
     if (diagonal) {
         for (int j = 0; j < n; ++j) {
             if (!(H(j, j) > minimumPivot)) return false;
@@ -403,27 +405,40 @@ bool ActiveSetQpSolver::factorHessian(const QpProblem& problem) {
     return true;
 }
 
-// d = J' a, z = J2 d2 (primal direction), r = R^-1 d1 (dual direction). `dependent` tells that a
-// lies in the span of the active normals (|d2| <= tolerance |J|_F for a unit row): then z = 0.
-void ActiveSetQpSolver::computeDirections(const double* normal, bool* dependent) {
+// out = J' a for a unit row a. Contact rows are sparse (force bounds, twist rows): with few
+// non-zeros out_j = sum over them of a_i J(i, j); a diagonal J (diagonal H, before any update)
+// needs one product per entry.
+void ActiveSetQpSolver::multiplyJTranspose(const double* a, double* out) {
     const int n = n_;
-    const int q = q_;
-    // Contact rows are sparse (force bounds, twist rows): d_j = sum over the non-zeros a_i J(i, j).
+    if (diagonalJ_) {
+        for (int i = 0; i < n; ++i) out[i] = J_(i, i) * a[i];
+        return;
+    }
     int nonZeros = 0;
     for (int i = 0; i < n && nonZeros * kSparseRowFactor <= n; ++i) {
-        if (normal[i] != 0.0) nonZeros_[nonZeros++] = i;
+        if (a[i] != 0.0) nonZeros_[nonZeros++] = i;
     }
     if (nonZeros * kSparseRowFactor <= n) {
         for (int j = 0; j < n; ++j) {
             const double* column = &J_(0, j);
             double sum = 0.0;
-            for (int k = 0; k < nonZeros; ++k) sum += normal[nonZeros_[k]] * column[nonZeros_[k]];
-            d_[j] = sum;
+            for (int k = 0; k < nonZeros; ++k) sum += a[nonZeros_[k]] * column[nonZeros_[k]];
+            out[j] = sum;
         }
     } else {
-        const Eigen::Map<const VectorX> a(normal, n);
-        d_.head(n).noalias() = J_.topLeftCorner(n, n).transpose() * a;
+        Eigen::Map<VectorX>(out, n).noalias() = J_.topLeftCorner(n, n).transpose() * Eigen::Map<const VectorX>(a, n);
     }
+}
+
+// d = J' a, z = J2 d2 (primal direction), r = R^-1 d1 (dual direction). `dependent` tells that a
+// lies in the span of the active normals, |d2| <= degeneracyTolerance max(|J|_F, |R|) (|J|_F is
+// the scale of d for a unit row): then z = 0. The same |d2| becomes the new diagonal of R when
+// the row is added, so an addition can never produce a degenerate R: the exclude-and-restore
+// fallback of eiquadprog is unnecessary, and rows in the active span only take dual steps.
+void ActiveSetQpSolver::computeDirections(const double* normal, bool* dependent) {
+    const int n = n_;
+    const int q = q_;
+    multiplyJTranspose(normal, d_.data());
     const double d2 = d_.segment(q, n - q).norm();
     *dependent = d2 <= parameters_.degeneracyTolerance * std::max(jNorm_, rNorm_);
     if (*dependent) {
@@ -442,6 +457,7 @@ void ActiveSetQpSolver::computeDirections(const double* normal, bool* dependent)
 // j = n-1 .. q+1, and d_1..d_{q+1} becomes the new column of R.
 void ActiveSetQpSolver::addToFactors() {
     const int n = n_;
+    diagonalJ_ = false;
     Reflection reflection;
     for (int j = n - 1; j > q_; --j) {
         if (!makeReflection(d_[j - 1], d_[j], reflection)) continue;

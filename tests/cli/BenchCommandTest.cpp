@@ -134,6 +134,27 @@ TEST(BenchCommand, SeveralProblemsGetOneLogEach) {
     EXPECT_NE(test::readFile(dir + "/all.pick_up_blade.log").find("Experiment pick_up_blade\n"), std::string::npos);
 }
 
+TEST(BenchCommand, GeometricRunsGetTheirOwnLogUnderTheSameExperimentName) {
+    // Control and geometric setups cannot share a log; both logs go into one database and name the
+    // same experiment, so the runs of the problem group together.
+    const std::string dir = test::makeTempDir();
+    const std::string log = dir + "/mixed.log";
+    const test::CommandResult result =
+        test::runCmgp("bench " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                      " --runs 1 --time-limit 0.3 --planners ModeGuidedRRT,GeometricRRT --quiet --log " + quoted(log));
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const std::string geometricLog = dir + "/mixed.geometric.log";
+    ASSERT_TRUE(std::filesystem::exists(log));
+    ASSERT_TRUE(std::filesystem::exists(geometricLog));
+    const std::string database = dir + "/mixed.db";
+    makeDatabase(quoted(log) + " " + quoted(geometricLog), database);
+    EXPECT_EQ(query(database, "SELECT e.name, p.name, count(*) FROM runs r JOIN plannerConfigs p ON "
+                              "p.id = r.plannerid JOIN experiments e ON e.id = r.experimentid "
+                              "GROUP BY e.name, p.name ORDER BY p.name"),
+              "move_and_pivot_block|control_ModeGuidedRRT|1\nmove_and_pivot_block|geometric_RRT|1\n");
+    EXPECT_EQ(query(database, "SELECT count(*) FROM runs WHERE tree_nodes >= 1 AND run_index = 0"), "2\n");
+}
+
 TEST(BenchCommand, AShardWithoutRunsWritesNothing) {
     // One cell (1 problem, 1 planner, 1 run) belongs to shard 1/2; shard 2/2 is empty.
     const std::string dir = test::makeTempDir();

@@ -17,7 +17,7 @@ namespace {
 // Never reached by the iteration limits below (a wall-clock stop would break determinism).
 constexpr const char* kTimeLimit = "600";
 
-struct Run {
+struct PlanRun {
     const char* problem;
     const char* planner;
     unsigned seed;
@@ -30,7 +30,7 @@ std::string withoutWallTime(const std::string& json) {
     return std::regex_replace(json, timeField, "\"time_s\": null");
 }
 
-std::string plan(const Run& run, const std::string& out) {
+std::string plan(const PlanRun& run, const std::string& out) {
     const test::CommandResult result = test::runCmgp(
         "plan '" + test::problemPath(run.problem) + "' --planner " + run.planner + " --seed " + std::to_string(run.seed) +
         " --max-iterations " + std::to_string(run.iterations) + " --time-limit " + kTimeLimit + " --quiet --out '" +
@@ -39,10 +39,15 @@ std::string plan(const Run& run, const std::string& out) {
     return test::readFile(out);
 }
 
-class DeterminismTest : public ::testing::TestWithParam<Run> {};
+// Readable test names: "06_inhand_t_shape_ContactModeRRT".
+std::string runName(const ::testing::TestParamInfo<PlanRun>& info) {
+    return std::string(info.param.problem) + "_" + info.param.planner;
+}
+
+class DeterminismTest : public ::testing::TestWithParam<PlanRun> {};
 
 TEST_P(DeterminismTest, SameSeedAndIterationsGiveTheSamePlanInEveryProcess) {
-    const Run& run = GetParam();
+    const PlanRun& run = GetParam();
     const std::string dir = test::makeTempDir();
     const std::string first = plan(run, dir + "/first.json");
     const std::string second = plan(run, dir + "/second.json");
@@ -50,16 +55,18 @@ TEST_P(DeterminismTest, SameSeedAndIterationsGiveTheSamePlanInEveryProcess) {
     ASSERT_NE(first.find("\"time_s\""), std::string::npos) << "the plan records its wall time";
     EXPECT_NE(withoutWallTime(first), first) << "time_s was blanked";
     EXPECT_EQ(withoutWallTime(first), withoutWallTime(second)) << run.problem << " seed " << run.seed;
-    EXPECT_NE(first.find("\"seed\": " + std::to_string(run.seed)), std::string::npos) << "the seed is recorded";
+    EXPECT_TRUE(std::regex_search(first, std::regex("\"seed\": *" + std::to_string(run.seed) + "[,}]")))
+        << "the seed is recorded";
 }
 
 INSTANTIATE_TEST_SUITE_P(ReferenceProblems, DeterminismTest,
-                         ::testing::Values(Run{"01_move_and_pivot_block", "ContactModeRRT", 7, 60},
-                                           Run{"02_pick_up_blade", "ContactModeRRT", 11, 40},
-                                           Run{"04_block_up_cliff", "ContactModeRRT", 5, 40},
-                                           Run{"06_inhand_t_shape", "ContactModeRRT", 3, 30},
-                                           Run{"07_narrow_passage_pushing", "ContactModeRRT", 13, 60},
-                                           Run{"01_move_and_pivot_block", "ContactModeTree", 7, 3}));
+                         ::testing::Values(PlanRun{"01_move_and_pivot_block", "ContactModeRRT", 7, 60},
+                                           PlanRun{"02_pick_up_blade", "ContactModeRRT", 11, 40},
+                                           PlanRun{"04_block_up_cliff", "ContactModeRRT", 5, 40},
+                                           PlanRun{"06_inhand_t_shape", "ContactModeRRT", 3, 30},
+                                           PlanRun{"07_narrow_passage_pushing", "ContactModeRRT", 13, 60},
+                                           PlanRun{"01_move_and_pivot_block", "ContactModeTree", 7, 3}),
+                         runName);
 
 }  // namespace
 }  // namespace cmgp

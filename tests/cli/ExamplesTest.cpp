@@ -98,7 +98,8 @@ TEST_F(Examples, BuildProblemInCodeThenBenchmarkIt) {
                                                             quoted(plan));
     ASSERT_EQ(built.exitCode, 0) << built.out << built.err;
     // A 0.6 m square box of 0.5 kg: 4 outline vertices, centre of mass at the origin, weight 4.905 N.
-    EXPECT_TRUE(contains(built.out, "box_onto_shelf: object outline of 4 vertices, centre of mass (0 0), weight 4.905 N"))
+    EXPECT_TRUE(
+        contains(built.out, "box_onto_shelf: object outline of 4 vertices, centre of mass (0 0), weight 4.905 N"))
         << built.out;
     EXPECT_TRUE(contains(built.out, "box_onto_shelf: Exact solution, ")) << built.out;
     EXPECT_TRUE(contains(built.out, "on the shelf\n")) << built.out;

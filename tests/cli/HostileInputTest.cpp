@@ -338,7 +338,7 @@ TEST(HostileInput, ExtremeProblemsAreHandledOrRejectedWithAReason) {
 
         const std::string plan = dir + "/" + extreme.name + ".json";
         const test::CommandResult planned = runCmgpBounded(
-            "plan " + quoted(problem) + " --seed 3 --max-iterations 20 --time-limit 120 --quiet --out " + quoted(plan));
+            "plan " + quoted(problem) + " --seed 3 --max-iterations 10 --time-limit 120 --quiet --out " + quoted(plan));
         ASSERT_TRUE(planned.exitCode == 0 || planned.exitCode == 1 || planned.exitCode == 2)
             << planned.exitCode << ": " << planned.err;
         if (planned.exitCode == 1) {

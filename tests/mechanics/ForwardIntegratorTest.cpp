@@ -1,7 +1,8 @@
 // Tests of FORWARD-INTEGRATE (cmgp::ForwardIntegrator, docs/mechanics.md 7): stopping on contact
 // boundaries, pivots, infeasible pushes, the projection property, planar pushing, finger
-// collisions, and on every path the plan-validity invariants (penetration, step size, balanced
-// forces in their cones) and exact replay.
+// collisions, corner hand-over, curved sliding, and on every path the plan-validity invariants
+// (penetration, step size, balanced forces in their cones), acceptance by the independent plan
+// checker (cmgp::checkPlan) and exact replay.
 
 #include "cmgp/mechanics/ForwardIntegrator.h"
 
@@ -328,6 +329,28 @@ TEST(ForwardIntegrator, PlanarPushMovesTowardTheTarget) {
     EXPECT_LE(previous, 2e-3 * problem.characteristicLength());
     // Pushing through the centre: the finger force is the support's f_max, straight up.
     EXPECT_TRUE(matricesNear(result.path.front().fingerForces[0], Vector2(problem.supportMaxForce, 0.0), 1e-6));
+    expectValidPath(problem, detector, result, fingers);
+    expectExactReplay(integrator, result, fingers);
+}
+
+// Sliding past the end of a short table (x <= 3): the right corner's contact hands over from
+// "block corner on the table top" to "table corner under the block's bottom face" and keeps its
+// right-slide state, so the push goes on past x = 2 (neither a new nor a lost contact). It ends
+// once the weight no longer stays between the two supports (the block would tip off the table
+// corner around x = 3), with every state still balanced.
+TEST(ForwardIntegrator, SlidingPastATableCornerKeepsTheContact) {
+    Problem problem = blockOnFloor({});
+    problem.environment = {{"table", box(-10.0, -1.0, 3.0, 0.0)}};
+    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+    ForwardIntegrator integrator(problem, detector);
+    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
+    const IntegrationResult result =
+        integrator.integrate(problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
+    EXPECT_NE(result.stop, IntegrationStop::kNewContact) << integrationStopName(result.stop);
+    EXPECT_NE(result.stop, IntegrationStop::kContactLost) << integrationStopName(result.stop);
+    EXPECT_GT(result.path.back().pose.x(), 2.5) << integrationStopName(result.stop) << " after " << result.steps();
+    EXPECT_LT(result.path.back().pose.x(), 3.0 + 0.1);
+    for (const IntegrationState& state : result.path) EXPECT_NEAR(state.pose.theta, 0.0, 1e-9);
     expectValidPath(problem, detector, result, fingers);
     expectExactReplay(integrator, result, fingers);
 }

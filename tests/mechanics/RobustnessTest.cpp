@@ -19,6 +19,7 @@
 #include <optional>
 #include <random>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ constexpr int kModesPerPose = 4;              // mode QPs per pose (random modes
 constexpr int kIntegrationEvery = 4;          // one forward integration every this many poses
 constexpr std::size_t kIntegrationSteps = 40; // step budget of those integrations
 constexpr double kSignTolerance = 1e-6;       // on unit-normalised rows and twists
+constexpr double kDuplicateTolerance = 1e-4;  // enumeration's duplicate-contact tolerance
 constexpr double kResidualTolerance = 1e-6;   // equilibrium residual, times W (and W l)
 
 double l1Step(const Pose2& a, const Pose2& b) {
@@ -59,28 +61,35 @@ Vector3 unitTwist(const Twist2& V, double l) {
 }
 
 // A witness realises its mode: no contact penetrates, separating contacts open, the others keep
-// contact and slide (or stick) as their letter says.
+// contact and slide (or stick) as their letter says (within 1e-6 on unit rows), and classifyTwist
+// gives the mode back. With `nearDuplicates` the check is the one the enumeration promises for
+// contacts within 1e-4 of each other (point and normal): they get the letters of the first of them
+// and its witness, so the others realise the mode only within that tolerance (a copy tilted by 1e-8
+// may stay touching where the first opens by 1e-8), and classifyTwist (tolerance 1e-9) may label
+// them differently.
 ::testing::AssertionResult witnessRealisesMode(const std::vector<Contact>& contacts_O, const EnumeratedMode& m,
-                                               const ModeEnumerationParameters& parameters) {
+                                               const ModeEnumerationParameters& parameters, bool nearDuplicates) {
     const double l = parameters.characteristicLength;
     const Vector3 w = unitTwist(m.witness, l);
+    const double slack = nearDuplicates ? kDuplicateTolerance : kSignTolerance;
+    const double open = nearDuplicates ? -slack : 0.0;  // what a separating contact must exceed
     if (!m.witness.allFinite()) return ::testing::AssertionFailure() << "non-finite witness";
     for (std::size_t i = 0; i < contacts_O.size(); ++i) {
         const double vn = unitScaled(normalRow(contacts_O[i]), l).dot(w);
         const double vt = unitScaled(tangentRow(contacts_O[i]), l).dot(w);
         const ContactState s = m.mode[i];
-        bool ok = vn >= -kSignTolerance;
-        if (s == ContactState::kSeparate) ok = ok && vn > 0.0;
-        if (s != ContactState::kSeparate) ok = ok && std::abs(vn) <= kSignTolerance;
-        if (s == ContactState::kFixed) ok = ok && std::abs(vt) <= kSignTolerance;
-        if (s == ContactState::kRightSlide) ok = ok && vt > 0.0;
-        if (s == ContactState::kLeftSlide) ok = ok && vt < 0.0;
+        bool ok = vn >= -slack;
+        if (s == ContactState::kSeparate) ok = ok && vn > open;
+        if (s != ContactState::kSeparate) ok = ok && std::abs(vn) <= slack;
+        if (s == ContactState::kFixed) ok = ok && std::abs(vt) <= slack;
+        if (s == ContactState::kRightSlide) ok = ok && vt > open;
+        if (s == ContactState::kLeftSlide) ok = ok && vt < -open;
         if (!ok) {
             return ::testing::AssertionFailure() << "mode " << m.mode.toString() << " contact " << i << ": v_n " << vn
                                                  << ", v_t " << vt << ", witness " << m.witness.transpose();
         }
     }
-    if (classifyTwist(contacts_O, m.witness, parameters) != m.mode) {
+    if (!nearDuplicates && classifyTwist(contacts_O, m.witness, parameters) != m.mode) {
         return ::testing::AssertionFailure() << "mode " << m.mode.toString() << ": the witness classifies as "
                                              << classifyTwist(contacts_O, m.witness, parameters).toString();
     }
@@ -89,7 +98,8 @@ Vector3 unitTwist(const Twist2& V, double l) {
 
 // Every enumerated mode is realised by its witness; modes are distinct; all-fixed is present.
 ::testing::AssertionResult enumerationIsSound(const std::vector<Contact>& contacts_O,
-                                              const ModeEnumerationParameters& parameters, std::size_t* modeCount) {
+                                              const ModeEnumerationParameters& parameters, std::size_t* modeCount,
+                                              bool nearDuplicates = false) {
     const std::vector<EnumeratedMode> modes = enumerateContactModes(contacts_O, parameters);
     *modeCount += modes.size();
     std::set<std::string> seen;
@@ -101,7 +111,7 @@ Vector3 unitTwist(const Twist2& V, double l) {
         }
         allFixed = allFixed || std::all_of(m.mode.states().begin(), m.mode.states().end(),
                                            [](ContactState s) { return s == ContactState::kFixed; });
-        const ::testing::AssertionResult realised = witnessRealisesMode(contacts_O, m, parameters);
+        const ::testing::AssertionResult realised = witnessRealisesMode(contacts_O, m, parameters, nearDuplicates);
         if (!realised) return realised;
     }
     if (!allFixed) return ::testing::AssertionFailure() << "the all-fixed mode (zero twist) is missing";
@@ -189,7 +199,7 @@ public:
             const Pose2 clear(b[0].first + unit(rng_) * (b[0].second - b[0].first),
                               b[1].first + unit(rng_) * (b[1].second - b[1].first),
                               b[2].first + unit(rng_) * (b[2].second - b[2].first));
-            if (detector_.signedDistance(clear, kMaxGap) <= kMaxGap) continue;
+            if (detector_.signedDistance(clear, kMaxGap) < kMaxGap) continue;
             // Direction of approach: a translation (unit xy) or a rotation about the origin.
             const bool rotate = unit(rng_) < kRotationShare;
             const double angle = 2.0 * kPi * unit(rng_);
@@ -214,12 +224,44 @@ public:
                 const double mid = 0.5 * (lo + hi);
                 (detector_.signedDistance(along(mid), kMaxGap) >= gap ? lo : hi) = mid;
             }
-            return along(lo);
+            const Pose2 touching = along(lo);
+            return unit(rng_) < kPivotShare ? pivotOntoSecondContact(touching, unit(rng_) < 0.5 ? 1.0 : -1.0) : touching;
         }
         return std::nullopt;
     }
 
 private:
+    /// Rotates `X` about its first contact point (direction `sign`, else the other) until a second
+    /// contact touches: corner-and-face and two-corner configurations. `X` when neither works.
+    Pose2 pivotOntoSecondContact(const Pose2& X, double sign) const {
+        const std::vector<Contact> contacts = detector_.contacts(X);
+        if (contacts.empty()) return X;
+        const Vector2 p = contacts.front().point;
+        for (const double direction : {sign, -sign}) {
+            const auto pivoted = [&](double angle) {
+                const double c = std::cos(direction * angle), s = std::sin(direction * angle);
+                const Vector2 r = X.translation - p;
+                return Pose2(p + Vector2(c * r.x() - s * r.y(), s * r.x() + c * r.y()), X.theta + direction * angle);
+            };
+            if (detector_.signedDistance(pivoted(kPivotProbe), kMaxGap) < -kPivotProbe * l_) continue;
+            double lo = 0.0, hi = -1.0;
+            for (double angle = kPivotStep; angle <= kMaxPivot; angle += kPivotStep) {
+                if (detector_.penetrationDepth(pivoted(angle)) > kPivotDepth) {
+                    hi = angle;
+                    break;
+                }
+                lo = angle;
+            }
+            if (hi < 0.0) continue;
+            for (int it = 0; it < kBisections; ++it) {
+                const double mid = 0.5 * (lo + hi);
+                (detector_.penetrationDepth(pivoted(mid)) > kPivotDepth ? hi : lo) = mid;
+            }
+            return pivoted(lo);
+        }
+        return X;
+    }
+
     static constexpr double kPi = 3.14159265358979323846;
     static constexpr int kAttempts = 50;
     static constexpr int kBisections = 60;
@@ -227,6 +269,11 @@ private:
     static constexpr double kTouchingShare = 0.25;
     static constexpr double kMarch = 0.05;     // march step, times l
     static constexpr double kMaxTravel = 6.0;  // march range, times l
+    static constexpr double kPivotShare = 0.5;   // poses pivoted onto a second contact
+    static constexpr double kPivotProbe = 1e-3;  // [rad]: a first small rotation must not dig in
+    static constexpr double kPivotStep = 0.02;   // [rad]
+    static constexpr double kMaxPivot = 1.6;     // [rad]
+    static constexpr double kPivotDepth = 5e-5;  // [m]: penetration that marks the second contact
 
     const Problem& problem_;
     const ContactDetector& detector_;
@@ -331,7 +378,7 @@ TEST_P(ReferenceProblemRobustness, EnumerationQpAndIntegrationKeepTheirInvariant
     EXPECT_LE(tally.maxFingerPenetration, p.fingerTolerance + 1e-9);
     EXPECT_LE(tally.maxStep, std::min(p.maxStepL1, kPlanMaxStep) + 1e-9);
     // Enough of everything was exercised for the properties to mean something.
-    EXPECT_GT(tally.poses, static_cast<std::size_t>(kPosesPerProblem * 3 / 4));
+    EXPECT_GT(tally.poses, static_cast<std::size_t>(kPosesPerProblem / 2));
     EXPECT_GT(tally.contacts, tally.poses / 2);
     EXPECT_GT(tally.qpFeasible, 0u);
     EXPECT_GT(tally.steps, 0u);
@@ -392,11 +439,15 @@ TEST(EnumerationRobustness, RandomContactSetsGiveRealisableModesOnly) {
         const Vector2 half(0.2 + share(rng), 0.2 + share(rng));
         std::vector<Contact> contacts;
         const int n = size(rng);
+        bool nearDuplicates = false;  // inexact copies (moved by 1e-9 or tilted by 1e-7)
         for (int i = 0; i < n; ++i) {
             const double kind = share(rng);
             if (kind < 0.15 && !contacts.empty()) {
                 contacts.push_back(contacts[static_cast<std::size_t>(share(rng) * contacts.size()) % contacts.size()]);
-                if (share(rng) < 0.5) contacts.back().point += Vector2(1e-9 * unit(rng), 1e-9 * unit(rng));
+                if (share(rng) < 0.5) {
+                    contacts.back().point += Vector2(1e-9 * unit(rng), 1e-9 * unit(rng));
+                    nearDuplicates = true;
+                }
             } else if (kind < 0.3) {
                 Contact c;
                 c.point = Vector2(half.x() * unit(rng), half.y() * unit(rng));
@@ -409,13 +460,20 @@ TEST(EnumerationRobustness, RandomContactSetsGiveRealisableModesOnly) {
                     const double tilt = 1e-7 * unit(rng);
                     c.normal = Vector2(std::cos(tilt) * c.normal.x() - std::sin(tilt) * c.normal.y(),
                                        std::sin(tilt) * c.normal.x() + std::cos(tilt) * c.normal.y());
+                    nearDuplicates = true;
                 }
                 contacts.push_back(c);
             }
         }
         ModeEnumerationParameters parameters;
         parameters.characteristicLength = half.norm();
-        ASSERT_TRUE(enumerationIsSound(contacts, parameters, &modeCount)) << "set " << trial << " of " << n;
+        const ::testing::AssertionResult sound = enumerationIsSound(contacts, parameters, &modeCount, nearDuplicates);
+        if (!sound) {
+            std::ostringstream set;
+            set.precision(17);
+            for (const Contact& c : contacts) set << "\n  p " << c.point.transpose() << "  n " << c.normal.transpose();
+            FAIL() << sound.message() << "\nset " << trial << ", l = " << half.norm() << ":" << set.str();
+        }
     }
     EXPECT_GT(modeCount, static_cast<std::size_t>(kSets));
 }

@@ -32,9 +32,9 @@
 namespace cmgp {
 namespace {
 
-// Problem 01 is solved within this many iterations with the default parameters (see
-// ContactModeRRTTest); the bound only keeps the test short.
-constexpr std::size_t kIterationBudget = 400;
+// Problem 01 is solved within this many iterations with the default parameters, whatever the
+// planners' seeds (ContactModeRRTTest uses 400 for one seed); the bound only keeps the test short.
+constexpr std::size_t kIterationBudget = 3000;
 // A solve that has not returned this long after its termination is hung (not a latency bound).
 constexpr auto kHangBound = std::chrono::seconds(120);
 // Pause between two polls of the progress properties by the reader thread.
@@ -131,8 +131,8 @@ TEST(Concurrency, TwoPlannersShareOneSpaceInformationWhileProgressIsRead) {
     other.join();
     reader.stop();
 
-    EXPECT_EQ(statusA, ompl::base::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_EQ(statusB, ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(statusA, ompl::base::PlannerStatus::EXACT_SOLUTION) << a.iterations() << " iterations";
+    EXPECT_EQ(statusB, ompl::base::PlannerStatus::EXACT_SOLUTION) << b.iterations() << " iterations";
     EXPECT_GT(reader.reads(), 0u);
     EXPECT_EQ(reader.badValues(), 0u);
     for (const auto& pdef : pdefs) expectValidPlan(setup, pdef);

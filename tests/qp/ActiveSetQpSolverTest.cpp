@@ -1,3 +1,9 @@
+// Tests of the Goldfarb-Idnani solver following docs/mechanics.md 6.6: KKT residuals on
+// known-solution problems (plain and degenerate), Farkas certificates on infeasible ones, a
+// brute-force active-subset oracle, hand-made answers, the contact fixtures F1-F7 of 5.5 in the
+// reference formulation of 5.2, metamorphic relations, warm starts and the allocation-free hot
+// path. All random data comes from fixed-seed std::mt19937 generators.
+
 #include "cmgp/qp/ActiveSetQpSolver.h"
 
 #include <gtest/gtest.h>
@@ -64,9 +70,12 @@ enum class Scale { kAbsolute, kRelative };
     }
     if (qp.A_I.rows() > 0) {
         const VectorX slack = qp.A_I * x - qp.b_I;
-        const VectorX rowTerms = VectorX::Ones(slack.size()) + (relative ? VectorX(qp.A_I.rowwise().norm() * xNorm)
+        const VectorX rowNorms = qp.A_I.rowwise().norm().cwiseMax(std::numeric_limits<double>::min());
+        const VectorX rowTerms = VectorX::Ones(slack.size()) + (relative ? VectorX(rowNorms * xNorm)
                                                                          : VectorX::Zero(slack.size()));
-        const double violation = (slack.cwiseQuotient(rowTerms)).minCoeff();
+        // The violation of the unit-norm row, as Parameters::feasibilityTolerance is defined
+        // (the generators scale rows by up to 10).
+        const double violation = slack.cwiseQuotient(rowNorms).cwiseQuotient(rowTerms).minCoeff();
         if (violation < -kPrimalTolerance) {
             return ::testing::AssertionFailure() << "inequality violation " << violation;
         }
@@ -532,7 +541,10 @@ TEST(ActiveSetQpSolver, ZeroRows) {
 
     QpProblem inconsistent = qp;
     appendRow(inconsistent.A_E, inconsistent.b_E, Vector2::Zero(), 1.0);
-    EXPECT_EQ(solver.solve(inconsistent).status, QpStatus::kInconsistentEqualities);
+    const QpResult& bad = solver.solve(inconsistent);
+    ASSERT_EQ(bad.status, QpStatus::kInconsistentEqualities);
+    EXPECT_GT(inconsistent.b_E.dot(bad.certificateE), 0.0);
+    EXPECT_EQ((inconsistent.A_E.transpose() * bad.certificateE).lpNorm<Eigen::Infinity>(), 0.0);
 }
 
 // An indefinite or singular Hessian is reported, never solved.
@@ -785,6 +797,44 @@ TEST(ActiveSetQpSolverFixtures, F7TwoFingersAndWalls) {
     const VectorX expected = stacked({1, 0, 0, 2.658029, 0, 1.139902, 0, 0, 0, 3.195591, 0, 0.958677, 5.664507, 0,
                                       1.699352, 0, 0, 0, 0, 0, 0});
     EXPECT_TRUE(matricesNear(result.x, expected, kFixtureTolerance));
+}
+
+// Decoupled equivalence (mechanics.md 5.5): in the vertical world the joint QP's xi equals the
+// projection of v_d onto the velocity rows alone (min 1/2 |xi - v_d|^2 under the rows that do not
+// involve forces), whenever the force part is feasible.
+TEST(ActiveSetQpSolverFixtures, VerticalWorldDecouples) {
+    const std::vector<FixtureContact> f7 = {finger(-1.0, 0.0, 1.0, 0.0), finger(0.2, 0.5, 0.0, -1.0),
+                                            environment(-1.0, -0.5, 0.0, 1.0, Role::kRightSlide),
+                                            environment(1.0, -0.5, 0.0, 1.0, Role::kRightSlide),
+                                            environment(-1.0, -0.5, 1.0, 0.0, Role::kSeparate),
+                                            environment(-1.0, 0.5, 1.0, 0.0, Role::kSeparate)};
+    const std::vector<std::vector<FixtureContact>> scenes = {blockContacts(Role::kRightSlide, Role::kRightSlide),
+                                                             blockContacts(Role::kFixed, Role::kFixed), f7};
+    const std::vector<Vector3> desired = {Vector3(1, 0, 0), Vector3(-1, 0, 0), Vector3(1, 1, 0.3),
+                                          Vector3(-0.2, 0.5, -1.0)};
+    ActiveSetQpSolver solver;
+    for (const auto& contacts : scenes) {
+        for (const Vector3& v : desired) {
+            const QpProblem joint = referenceModeQp(contacts, v, false);
+            const QpResult& result = solver.solve(joint);
+            ASSERT_TRUE(satisfiesKkt(joint, result)) << v.transpose();
+            const Vector3 xi = result.x.head(3);
+            QpProblem projection = makeProblem(MatrixX::Identity(3, 3), -v);
+            for (int i = 0; i < joint.A_E.rows(); ++i) {
+                if (joint.A_E.row(i).tail(joint.H.rows() - 3).isZero()) {
+                    appendRow(projection.A_E, projection.b_E, joint.A_E.row(i).head(3).transpose(), joint.b_E[i]);
+                }
+            }
+            for (int i = 0; i < joint.A_I.rows(); ++i) {
+                if (joint.A_I.row(i).tail(joint.H.rows() - 3).isZero()) {
+                    appendRow(projection.A_I, projection.b_I, joint.A_I.row(i).head(3).transpose(), joint.b_I[i]);
+                }
+            }
+            const QpResult& projected = solver.solve(projection);
+            ASSERT_TRUE(satisfiesKkt(projection, projected));
+            EXPECT_TRUE(matricesNear(projected.x, xi, 1e-12)) << v.transpose();
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

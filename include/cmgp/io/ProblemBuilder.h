@@ -29,6 +29,7 @@ namespace cmgp {
  * A field that is never set is left out of the file: optional fields then take the format's
  * default (the centre of mass is the area centroid, fingers have no force limit, no forbidden
  * segments, workspaces or initial fingers), and a missing required field is reported by build().
+ * The one exception is `environment`: with no obstacle added it is written as an empty list.
  * Setters of single fields overwrite; `add...` setters append in call order.
  *
  * @code
@@ -47,16 +48,25 @@ namespace cmgp {
  */
 class ProblemBuilder {
 public:
-    /// A closed interval [min, max] of one pose axis: [m] for x and y, [rad] for theta.
+    /** \brief A closed interval [min, max] of one pose axis: [m] for x and y, [rad] for theta. */
     using Range = std::pair<double, double>;
 
-    /// @param[in] name the problem's `name` ([a-z0-9_]+, checked by build())
+    /**
+     * \brief An empty problem named `name`; every other field is unset.
+     * @param[in] name the problem's `name` ([a-z0-9_]+, checked by build())
+     */
     explicit ProblemBuilder(std::string name);
 
-    /// `description`: one line of text.
+    /**
+     * \brief `description`.
+     * @param[in] text one line of text
+     */
     ProblemBuilder& description(std::string text);
 
-    /// `world: {type: vertical, gravity}`. @param[in] gravity_W gravity in the world frame [m/s^2]
+    /**
+     * \brief `world: {type: vertical, gravity}`.
+     * @param[in] gravity_W gravity in the world frame [m/s^2]
+     */
     ProblemBuilder& verticalWorld(const Vector2& gravity_W);
 
     /**
@@ -74,13 +84,22 @@ public:
      */
     ProblemBuilder& planarWorldWithFriction(double mu);
 
-    /// Appends to `object.pieces`. @param[in] piece_O a convex counter-clockwise polygon, body frame [m]
+    /**
+     * \brief Appends to `object.pieces`.
+     * @param[in] piece_O a convex counter-clockwise polygon, body frame [m]
+     */
     ProblemBuilder& addObjectPiece(Polygon piece_O);
 
-    /// `object.mass`. @param[in] mass the object's mass [kg], > 0
+    /**
+     * \brief `object.mass`.
+     * @param[in] mass the object's mass [kg], > 0
+     */
     ProblemBuilder& mass(double mass);
 
-    /// `object.center_of_mass` (default: the area centroid). @param[in] p_OCm body frame [m]
+    /**
+     * \brief `object.center_of_mass` (default: the area centroid).
+     * @param[in] p_OCm body frame [m]
+     */
     ProblemBuilder& centerOfMass(const Vector2& p_OCm);
 
     /**
@@ -114,19 +133,34 @@ public:
      */
     ProblemBuilder& fingers(int count, double radius);
 
-    /// `fingers.max_normal_force` (default: unlimited). @param[in] force limit per finger [N], > 0
+    /**
+     * \brief `fingers.max_normal_force` (default: unlimited).
+     * @param[in] force limit per finger [N], > 0
+     */
     ProblemBuilder& maxFingerNormalForce(double force);
 
-    /// Appends to `fingers.forbidden_segments`. @param[in] segment_O a part of the outline, body frame [m]
+    /**
+     * \brief Appends to `fingers.forbidden_segments`.
+     * @param[in] segment_O a part of the outline, body frame [m]
+     */
     ProblemBuilder& addForbiddenSegment(const Segment& segment_O);
 
-    /// Appends to `fingers.workspaces` (give one per finger). @param[in] box_W world-frame box [m]
+    /**
+     * \brief Appends to `fingers.workspaces` (give one per finger).
+     * @param[in] box_W world-frame box [m]
+     */
     ProblemBuilder& addFingerWorkspace(const Box2& box_W);
 
-    /// `fingers.initial`. @param[in] p_OF one contact point per finger on the outline, body frame [m]
+    /**
+     * \brief `fingers.initial`.
+     * @param[in] p_OF one contact point per finger on the outline, body frame [m]
+     */
     ProblemBuilder& initialFingers(std::vector<Vector2> p_OF);
 
-    /// `start`. @param[in] X_WO the object's start pose: x [m], y [m], theta [rad]
+    /**
+     * \brief `start`.
+     * @param[in] X_WO the object's start pose: x [m], y [m], theta [rad]
+     */
     ProblemBuilder& start(const Pose2& X_WO);
 
     /**
@@ -137,10 +171,17 @@ public:
      */
     ProblemBuilder& goal(const Pose2& X_WO, const std::array<std::optional<double>, 3>& tolerance);
 
-    /// `bounds`. @param[in] xyTheta sampling ranges of x [m], y [m] and theta [rad], each min < max
+    /**
+     * \brief `bounds`.
+     * @param[in] xyTheta sampling ranges of x [m], y [m] and theta [rad], each min < max
+     */
     ProblemBuilder& bounds(const std::array<Range, 3>& xyTheta);
 
-    /// Appends `key: value` to the `planner:` block (a planner parameter override, as a string).
+    /**
+     * \brief Appends `key: value` to the `planner:` block: a planner parameter override.
+     * @param[in] key a parameter name the planner declares to OMPL, e.g. "goal_bias"
+     * @param[in] value its value as a string, e.g. "0.25" (its unit is the parameter's)
+     */
     ProblemBuilder& plannerParameter(std::string key, std::string value);
 
     /**

@@ -40,7 +40,7 @@ struct ModeQpResult {
     /// [normal, tangential] [N] per finger / environment contact, contact frame (t = (n_y, -n_x)).
     std::vector<Vector2> fingerForces;
     std::vector<Vector2> environmentForces;
-    ContactMode achievedMode;  ///< the mode of V_O at the environment contacts (relabelled)
+    ContactMode achievedMode;  ///< the mode of V_O at the environment contacts (relabelled); the requested one if infeasible
 
     bool feasible() const { return status == QpStatus::kOptimal; }
 };

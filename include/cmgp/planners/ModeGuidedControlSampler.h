@@ -65,6 +65,7 @@ private:
 class ModeGuidedRRT : public ompl::control::RRT {
 public:
     explicit ModeGuidedRRT(const ompl::control::SpaceInformationPtr& si);
+    using ompl::base::Planner::solve;
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
 };
 

@@ -22,7 +22,8 @@ namespace cmgp {
  * edge becomes one `relocate` step. Steps before a relocation and the last step carry the static
  * equilibrium forces of the fingers kept (omitted when none exist). Theta is continuous along the
  * plan and the first pose is the problem's start exactly. `solved` is whether the last pose is in
- * the goal region.
+ * the goal region. The plan is verified with checkPlan(): written forces it rejects (the QP's forces
+ * of a step whose actual motion micro-slips against its commanded mode) are omitted.
  * @param[in] path a path over `space`, or null for a plan of the start alone
  */
 Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathControl* path, PlanPlannerInfo info);

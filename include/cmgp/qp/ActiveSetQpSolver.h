@@ -50,10 +50,11 @@ struct QpResult {
     VectorX y;                  ///< equality multipliers (m_E), 0 on dropped dependent rows
     VectorX lambda;             ///< inequality multipliers (m_I), >= 0
     std::vector<int> activeSet; ///< indices of active inequalities at the solution
-    int iterations{0};
+    int iterations{0};          ///< steps (additions and drops) of the dual active-set loop
     double objective{0.0};      ///< 1/2 x'Hx + g'x
     /// For kInfeasible: y_E (m_E), y_I (m_I) >= 0 with A_E' y_E + A_I' y_I = 0 and
-    /// b_E' y_E + b_I' y_I > 0 (a Farkas certificate).
+    /// b_E' y_E + b_I' y_I > 0 (a Farkas certificate). For kInconsistentEqualities certificateE
+    /// alone has A_E' y_E = 0, b_E' y_E > 0. Zero otherwise.
     VectorX certificateE;
     VectorX certificateI;
 
@@ -67,7 +68,7 @@ public:
     struct Parameters {
         double feasibilityTolerance{1e-9};  ///< allowed violation of a unit-norm row
         double rankTolerance{1e-10};        ///< equality pre-pass QR threshold (relative)
-        double degeneracyTolerance{1e-12};  ///< |d| <= this * ||R|| marks a dependent active row
+        double degeneracyTolerance{1e-12};  ///< |d2| <= this * max(|J|_F, |R|): row in the active span
         int maxIterations{0};               ///< 0 = 10 (n + m) + 20
     };
 
@@ -81,7 +82,9 @@ public:
      * @param[in] problem the QP; dimensions must agree (@throws cmgp::Exception otherwise)
      * @param[in] warmStart optional indices of inequalities to try adding first (e.g. a previous
      *            active set); indices out of range are ignored
-     * @return the result; valid until the next call
+     * @return the result; valid until the next call. x is the optimum (kOptimal), the last iterate
+     *         (kMaxIterations, with its dual-feasible multipliers; kInfeasible found by the
+     *         active-set loop) or zero (otherwise).
      */
     const QpResult& solve(const QpProblem& problem, const std::vector<int>* warmStart = nullptr);
 
@@ -92,6 +95,7 @@ private:
     bool factorHessian(const QpProblem& problem);
     bool reduceEqualities(const QpProblem& problem);
     void runDualActiveSet(const QpProblem& problem, const std::vector<int>* warmStart);
+    void multiplyJTranspose(const double* a, double* out);
     void computeDirections(const double* normal, bool* dependent);
     void addToFactors();
     void removeFromFactors(int position);
@@ -110,6 +114,7 @@ private:
     // J (constant under the orthogonal updates), the candidate being added (-1 if none).
     int q_{0}, qE_{0}, candidate_{-1};
     double rNorm_{0.0}, jNorm_{0.0};
+    bool diagonalJ_{false};  // J is still the diagonal U^-1 of a diagonal H
 
     // Preallocated workspace, reused across solves (grown on demand, never shrunk).
     MatrixX NE_, NI_;  // unit-norm equality / inequality rows stored as columns (n x m)

@@ -24,7 +24,7 @@ namespace cmgp {
  * The SE(2) distance is the paper's eq. (8) metric |dp| + w_r |dtheta| (the SO(2) subspace weight
  * is the rotation weight); the finger part is weighted by `fingerWeight`. Environment contacts,
  * modes and forces are functions of the pose (or of the edge) and are never part of the state.
- * The x, y bounds are the problem's sampling bounds; theta is wrapped to (-pi, pi].
+ * The x, y bounds are the problem's sampling bounds; theta is stored in OMPL's SO(2) range [-pi, pi).
  */
 class ManipulationStateSpace : public ompl::base::CompoundStateSpace {
 public:
@@ -58,7 +58,7 @@ public:
 
     /// The object pose of a state (theta as stored, wrapped).
     static Pose2 pose(const ompl::base::State* state);
-    /// Sets the pose (theta wrapped to (-pi, pi]).
+    /// Sets the pose (theta wrapped to [-pi, pi), OMPL's SO(2) range).
     static void setPose(ompl::base::State* state, const Pose2& X_WO);
     /// Finger coordinate i (PerimeterStateSpace::kOffObject when off the object).
     static double finger(const ompl::base::State* state, unsigned int i);

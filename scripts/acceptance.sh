@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Plans every reference problem with seeds 1..SEEDS (default 10) and a time limit (default 30 s),
+# checks every plan with `cmgp check`, and prints one line per run and a summary per problem.
+# Usage: scripts/acceptance.sh [BUILD_DIR] [SEEDS] [TIME_LIMIT]
+set -uo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+seeds=${2:-10}
+limit=${3:-30}
+out=$(mktemp -d)
+for problem in examples/problems/*.yaml; do
+  name=$(basename "$problem" .yaml)
+  for seed in $(seq 1 "$seeds"); do
+    plan="$out/${name}_$seed.json"
+    "$build/cmgp" plan "$problem" --seed "$seed" --time-limit "$limit" --quiet --out "$plan"
+    status=$?
+    verdict=$("$build/cmgp" check "$problem" "$plan" | tail -n 1)
+    python3 - "$plan" "$name" "$seed" "$status" "$verdict" <<'PY'
+import json, sys
+plan, name, seed, status, verdict = sys.argv[1:]
+d = json.load(open(plan))
+print(f"{name} seed={seed} exit={status} solved={int(d['solved'])} time={d['planner']['time_s']:.3f} "
+      f"nodes={d['planner']['tree_nodes']} steps={len(d['steps'])} | {verdict}")
+PY
+  done
+done | tee "$out/runs.txt"
+python3 - "$out/runs.txt" <<'PY'
+import re, statistics, sys
+runs = {}
+for line in open(sys.argv[1]):
+    m = re.match(r"(\S+) seed=\d+ exit=\d+ solved=(\d) time=([\d.]+) nodes=(\d+) steps=\d+ \| (\S+)", line)
+    if m:
+        runs.setdefault(m[1], []).append((int(m[2]), float(m[3]), int(m[4]), m[5] == "valid:"))
+for name, r in sorted(runs.items()):
+    solved = [x for x in r if x[0]]
+    times = [x[1] for x in solved] or [float("nan")]
+    nodes = [x[2] for x in solved] or [float("nan")]
+    print(f"{name}: solved {len(solved)}/{len(r)}, valid {sum(x[3] for x in r)}/{len(r)}, "
+          f"median time {statistics.median(times):.3f} s, max {max(times):.3f} s, median nodes {statistics.median(nodes)}")
+PY

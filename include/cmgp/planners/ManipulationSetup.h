@@ -39,7 +39,7 @@ struct ParameterSetting {
 class ManipulationSetup : public ompl::control::SimpleSetup {
 public:
     /// The planners `plannerName` accepts: ContactModeRRT, ContactModeTree and OMPL's control RRT,
-    /// KPIECE1, SST, EST and PDST (random contact modes, no mode guidance).
+    /// KPIECE1, SST and PDST (random contact modes, no mode guidance).
     static const std::vector<std::string>& plannerNames();
 
     /**

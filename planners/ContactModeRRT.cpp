@@ -13,6 +13,7 @@
 
 #include "cmgp/common/Exception.h"
 #include "cmgp/mechanics/StabilityMargin.h"
+#include "cmgp/planners/PathStatistics.h"
 #include "cmgp/spaces/ManipulationGoal.h"
 
 namespace cmgp {
@@ -298,10 +299,32 @@ ContactModeRRT::Motion* ContactModeRRT::tryMove(Motion* node, Motion* moveParent
     return added;
 }
 
+bool ContactModeRRT::relocateFingers(const Motion& node, int subset, const std::vector<Contact>& environment_O,
+                                     const std::vector<Contact>& kept, ompl::base::State* relocated) {
+    ScopedTimer timer(relocationSeconds_);
+    const ManipulationModel& model = space_->model();
+    if (subset != 0 && !model.leaseIntegrator()->modeQp().staticEquilibrium(node.pose, environment_O, kept).feasible()) {
+        return false;
+    }
+    const PerimeterStateSpace& perimeter = space_->perimeterSpace();
+    for (unsigned int i = 0; i < space_->fingerCount(); ++i) {
+        if ((subset & (1 << i)) == 0) continue;
+        bool placed = false;
+        for (int draw = 0; draw < kPlacementDraws && !placed; ++draw) {
+            const double s = perimeter.allowedArcCoordinate(rng_.uniformReal(0.0, perimeter.allowedLength()));
+            if (model.fingerPlacementValid(i, s, node.pose)) {
+                ManipulationStateSpace::setFinger(relocated, i, s);
+                placed = true;
+            }
+        }
+        if (!placed) return false;
+    }
+    return true;
+}
+
 bool ContactModeRRT::tryRelocations(Motion* node, const EnumeratedMode& mode, const Pose2& target,
                                     bool allowKeepAll, const ompl::base::PlannerTerminationCondition& ptc) {
     const ManipulationModel& model = space_->model();
-    const PerimeterStateSpace& perimeter = space_->perimeterSpace();
     const unsigned int n = space_->fingerCount();
     const int allSubsets = (1 << n) - 1;
     const std::vector<Contact> environment_O = toObjectFrame(*node->contacts_W, node->pose);
@@ -316,26 +339,7 @@ bool ContactModeRRT::tryRelocations(Motion* node, const EnumeratedMode& mode, co
             const double s = ManipulationStateSpace::finger(node->state, i);
             if ((subset & (1 << i)) == 0 && PerimeterStateSpace::isOnObject(s)) kept.push_back(model.fingerContact(s));
         }
-        bool placed = true;
-        {
-            ScopedTimer timer(relocationSeconds_);
-            if (subset != 0 &&
-                !model.leaseIntegrator()->modeQp().staticEquilibrium(node->pose, environment_O, kept).feasible()) {
-                continue;
-            }
-        for (unsigned int i = 0; i < n && placed; ++i) {
-            if ((subset & (1 << i)) == 0) continue;
-            placed = false;
-            for (int draw = 0; draw < kPlacementDraws && !placed; ++draw) {
-                const double s = perimeter.allowedArcCoordinate(rng_.uniformReal(0.0, perimeter.allowedLength()));
-                if (model.fingerPlacementValid(i, s, node->pose)) {
-                    ManipulationStateSpace::setFinger(relocated, i, s);
-                    placed = true;
-                }
-            }
-        }
-        }
-        if (!placed) continue;
+        if (!relocateFingers(*node, subset, environment_O, kept, relocated)) continue;
         const std::vector<Contact> fingers_O = space_->fingerContacts(relocated);
         if (fingers_O.empty() || !passesStabilityFilter(*node, mode.mode, fingers_O)) continue;
         if (subset == 0) {
@@ -414,29 +418,10 @@ void ContactModeRRT::buildSolution(Motion* goalMotion, bool approximate, double 
     std::reverse(chain.begin(), chain.end());
     auto path = std::make_shared<ompl::control::PathControl>(si_);
     path->append(chain.front()->state);
-    // Distinct contact states along the path: every relocation changes the finger contacts, and a
-    // move counts when its environment mode differs from the previous move's.
-    std::size_t contactModes = 0;
-    const ControlType* previousMove = nullptr;
-    for (std::size_t i = 1; i < chain.size(); ++i) {
-        path->append(chain[i]->state, chain[i]->control, chain[i]->steps);
-        const auto* control = chain[i]->control->as<ControlType>();
-        if (control->kind != Kind::kMove) {
-            ++contactModes;
-            previousMove = nullptr;
-            continue;
-        }
-        const bool sameMode =
-            previousMove != nullptr && previousMove->move.mode.size() == control->move.mode.size() &&
-            std::equal(control->move.mode.begin(), control->move.mode.end(), previousMove->move.mode.begin(),
-                       [](const FeatureMode& a, const FeatureMode& b) {
-                           return a.feature == b.feature && a.state == b.state;
-                       });
-        if (!sameMode) ++contactModes;
-        previousMove = control;
-    }
-    pathNodes_ = chain.size();
-    pathContactModes_ = contactModes;
+    for (std::size_t i = 1; i < chain.size(); ++i) path->append(chain[i]->state, chain[i]->control, chain[i]->steps);
+    const PathStatistics statistics = pathStatistics(*path);
+    pathNodes_ = statistics.nodes;
+    pathContactModes_ = statistics.contactModes;
     pdef_->addSolutionPath(path, approximate, distance, getName());
 }
 

@@ -1,62 +1,18 @@
 #include "cmgp/io/ProblemBuilder.h"
 
-#include <array>
-#include <charconv>
+#include "internal/YamlEmit.h"
+
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <utility>
 
 namespace cmgp {
 
-namespace {
-
-// Enough for the shortest round-trip form of any double ("-1.2345678901234567e-308").
-constexpr std::size_t kNumberBuffer = 32;
-
-// The shortest decimal that reads back as exactly `value`; YAML's spelling for non-finite values.
-std::string number(double value) {
-    if (std::isnan(value)) return ".nan";
-    if (std::isinf(value)) return value > 0.0 ? ".inf" : "-.inf";
-    std::array<char, kNumberBuffer> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
-}
-
-// A YAML double-quoted scalar.
-std::string quoted(const std::string& text) {
-    std::string out = "\"";
-    for (const char c : text) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (c == '\n') {
-            out += "\\n";
-        } else if (c == '\t') {
-            out += "\\t";
-        } else if (byte < 0x20 || byte == 0x7f) {
-            std::array<char, 8> escape{};
-            std::snprintf(escape.data(), escape.size(), "\\x%02x", static_cast<unsigned>(byte));
-            out += escape.data();
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
-
-std::string point(const Vector2& p) { return "[" + number(p.x()) + ", " + number(p.y()) + "]"; }
-
-std::string pose(const Pose2& X) { return "[" + number(X.x()) + ", " + number(X.y()) + ", " + number(X.theta) + "]"; }
-
-std::string polygon(const Polygon& vertices) {
-    std::string out = "[";
-    for (std::size_t i = 0; i < vertices.size(); ++i) out += (i > 0 ? ", " : "") + point(vertices[i]);
-    return out + "]";
-}
-
-}  // namespace
+using internal::yamlNumber;
+using internal::yamlPoint;
+using internal::yamlPolygon;
+using internal::yamlPose;
+using internal::yamlQuoted;
 
 ProblemBuilder::ProblemBuilder(std::string name) : name_(std::move(name)) {}
 
@@ -66,17 +22,17 @@ ProblemBuilder& ProblemBuilder::description(std::string text) {
 }
 
 ProblemBuilder& ProblemBuilder::verticalWorld(const Vector2& gravity_W) {
-    world_ = "{type: vertical, gravity: " + point(gravity_W) + "}";
+    world_ = "{type: vertical, gravity: " + yamlPoint(gravity_W) + "}";
     return *this;
 }
 
 ProblemBuilder& ProblemBuilder::planarWorld(double maxForce, double maxTorque) {
-    world_ = "{type: planar, support: {max_force: " + number(maxForce) + ", max_torque: " + number(maxTorque) + "}}";
+    world_ = "{type: planar, support: {max_force: " + yamlNumber(maxForce) + ", max_torque: " + yamlNumber(maxTorque) + "}}";
     return *this;
 }
 
 ProblemBuilder& ProblemBuilder::planarWorldWithFriction(double mu) {
-    world_ = "{type: planar, support: {friction: " + number(mu) + "}}";
+    world_ = "{type: planar, support: {friction: " + yamlNumber(mu) + "}}";
     return *this;
 }
 
@@ -96,14 +52,14 @@ ProblemBuilder& ProblemBuilder::centerOfMass(const Vector2& p_OCm) {
 }
 
 ProblemBuilder& ProblemBuilder::addObstacle(std::string name, Polygon polygon_W) {
-    environment_.push_back({std::move(name), "polygon: " + polygon(polygon_W)});
+    environment_.push_back({std::move(name), "polygon: " + yamlPolygon(polygon_W)});
     return *this;
 }
 
 ProblemBuilder& ProblemBuilder::addBoxObstacle(std::string name, const Vector2& center_W, const Vector2& size,
                                                double angle) {
-    environment_.push_back({std::move(name), "box: {center: " + point(center_W) + ", size: " + point(size) +
-                                                 ", angle: " + number(angle) + "}"});
+    environment_.push_back({std::move(name), "box: {center: " + yamlPoint(center_W) + ", size: " + yamlPoint(size) +
+                                                 ", angle: " + yamlNumber(angle) + "}"});
     return *this;
 }
 
@@ -159,27 +115,27 @@ ProblemBuilder& ProblemBuilder::plannerParameter(std::string key, std::string va
 
 std::string ProblemBuilder::toYaml() const {
     std::string out = "format: cmgp-problem/1\n";
-    out += "name: " + quoted(name_) + "\n";
-    if (description_) out += "description: " + quoted(*description_) + "\n";
+    out += "name: " + yamlQuoted(name_) + "\n";
+    if (description_) out += "description: " + yamlQuoted(*description_) + "\n";
     if (world_) out += "world: " + *world_ + "\n";
 
     if (!pieces_.empty() || mass_ || centerOfMass_) {
         out += "object:\n";
         if (!pieces_.empty()) out += "  pieces:\n";
-        for (const Polygon& piece : pieces_) out += "    - " + polygon(piece) + "\n";
-        if (mass_) out += "  mass: " + number(*mass_) + "\n";
-        if (centerOfMass_) out += "  center_of_mass: " + point(*centerOfMass_) + "\n";
+        for (const Polygon& piece : pieces_) out += "    - " + yamlPolygon(piece) + "\n";
+        if (mass_) out += "  mass: " + yamlNumber(*mass_) + "\n";
+        if (centerOfMass_) out += "  center_of_mass: " + yamlPoint(*centerOfMass_) + "\n";
     }
 
     out += environment_.empty() ? "environment: []\n" : "environment:\n";
     for (const ObstacleEntry& obstacle : environment_) {
         out += "  - {";
-        if (!obstacle.name.empty()) out += "name: " + quoted(obstacle.name) + ", ";
+        if (!obstacle.name.empty()) out += "name: " + yamlQuoted(obstacle.name) + ", ";
         out += obstacle.shape + "}\n";
     }
 
     if (friction_) {
-        out += "friction: {environment: " + number(friction_->first) + ", manipulator: " + number(friction_->second) +
+        out += "friction: {environment: " + yamlNumber(friction_->first) + ", manipulator: " + yamlNumber(friction_->second) +
                "}\n";
     }
 
@@ -188,39 +144,39 @@ std::string ProblemBuilder::toYaml() const {
         out += "fingers:\n";
         if (fingers_) {
             out += "  count: " + std::to_string(fingers_->first) + "\n";
-            out += "  radius: " + number(fingers_->second) + "\n";
+            out += "  radius: " + yamlNumber(fingers_->second) + "\n";
         }
-        if (maxFingerNormalForce_) out += "  max_normal_force: " + number(*maxFingerNormalForce_) + "\n";
+        if (maxFingerNormalForce_) out += "  max_normal_force: " + yamlNumber(*maxFingerNormalForce_) + "\n";
         if (!forbiddenSegments_.empty()) out += "  forbidden_segments:\n";
-        for (const Segment& s : forbiddenSegments_) out += "    - [" + point(s.first) + ", " + point(s.second) + "]\n";
+        for (const Segment& s : forbiddenSegments_) out += "    - [" + yamlPoint(s.first) + ", " + yamlPoint(s.second) + "]\n";
         if (!fingerWorkspaces_.empty()) out += "  workspaces:\n";
-        for (const Box2& box : fingerWorkspaces_) out += "    - [" + point(box.min) + ", " + point(box.max) + "]\n";
+        for (const Box2& box : fingerWorkspaces_) out += "    - [" + yamlPoint(box.min) + ", " + yamlPoint(box.max) + "]\n";
         if (initialFingers_) {
             out += initialFingers_->empty() ? "  initial: []\n" : "  initial:\n";
-            for (const Vector2& p : *initialFingers_) out += "    - " + point(p) + "\n";
+            for (const Vector2& p : *initialFingers_) out += "    - " + yamlPoint(p) + "\n";
         }
     }
 
-    if (start_) out += "start: " + pose(*start_) + "\n";
+    if (start_) out += "start: " + yamlPose(*start_) + "\n";
     if (goal_) {
-        out += "goal:\n  pose: " + pose(goal_->first) + "\n  tolerance: [";
+        out += "goal:\n  pose: " + yamlPose(goal_->first) + "\n  tolerance: [";
         for (std::size_t axis = 0; axis < goal_->second.size(); ++axis) {
             const std::optional<double>& radius = goal_->second[axis];
-            out += (axis > 0 ? ", " : "") + (radius ? number(*radius) : std::string("null"));
+            out += (axis > 0 ? ", " : "") + (radius ? yamlNumber(*radius) : std::string("null"));
         }
         out += "]\n";
     }
     if (bounds_) {
         out += "bounds: [";
         for (std::size_t axis = 0; axis < bounds_->size(); ++axis) {
-            out += (axis > 0 ? ", [" : "[") + number((*bounds_)[axis].first) + ", " + number((*bounds_)[axis].second) +
+            out += (axis > 0 ? ", [" : "[") + yamlNumber((*bounds_)[axis].first) + ", " + yamlNumber((*bounds_)[axis].second) +
                    "]";
         }
         out += "]\n";
     }
 
     if (!plannerParameters_.empty()) out += "planner:\n";
-    for (const auto& [key, value] : plannerParameters_) out += "  " + quoted(key) + ": " + quoted(value) + "\n";
+    for (const auto& [key, value] : plannerParameters_) out += "  " + yamlQuoted(key) + ": " + yamlQuoted(value) + "\n";
     return out;
 }
 

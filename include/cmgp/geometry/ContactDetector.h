@@ -1,14 +1,5 @@
 #pragma once
 
-// NOTE TO THE IMPLEMENTER (from the lead, added after your task started; delete this note when done):
-// every Contact returned by contacts() must fill Contact::feature (ContactFeature in
-// geometry/Contact.h): kObjectVertex with objectIndex = the object OUTLINE vertex index,
-// environmentRing = the environment ring index (in unionRings order), environmentIndex = the ring
-// edge index; or kEnvironmentVertex with objectIndex = the object outline EDGE index and
-// environmentIndex = the ring VERTEX index. The forward integrator tracks contacts across poses by
-// these features. Test that a sliding contact keeps its feature and that the two contacts of a
-// corner-on-corner configuration have different features.
-
 /**
  * \file
  * \brief Object-environment contacts, penetration and finger clearance (docs/contacts.md).
@@ -61,7 +52,9 @@ public:
     /**
      * \brief Every object-environment contact within the band at pose X_WO, world frame, in a
      * deterministic order: environment ring, then object-vertex pairs before environment-vertex
-     * pairs, then vertex and edge index. Contacts deeper than maxPenetration are still returned.
+     * pairs, then vertex and edge index. A pair counts when -maxPenetration <= d <= contactBand
+     * (docs/contacts.md 3.3): a deeper vertex gives no contact, so callers that must reject
+     * penetration use penetrationDepth(). Every contact carries the features that touch.
      */
     std::vector<Contact> contacts(const Pose2& X_WO) const;
 

@@ -134,6 +134,11 @@ private:
     /// Integrates `mode` from `node` with `fingers_O`; adds the move node. @return the node, or null
     Motion* tryMove(Motion* node, Motion* moveParent, const ContactMode& mode, const std::vector<Contact>& fingers_O,
                     const Pose2& target, const ompl::base::PlannerTerminationCondition& ptc);
+    /// CHANGE-MANIP-CONTACT's sampling: if the kept fingers and the environment hold the node in
+    /// static equilibrium, draws collision-free outline points for the fingers in `subset` into
+    /// `relocated`. @return false when equilibrium fails or a finger finds no valid point
+    bool relocateFingers(const Motion& node, int subset, const std::vector<Contact>& environment_O,
+                         const std::vector<Contact>& kept, ompl::base::State* relocated);
     bool tryRelocations(Motion* node, const EnumeratedMode& mode, const Pose2& target, bool allowKeepAll,
                         const ompl::base::PlannerTerminationCondition& ptc);
     bool passesStabilityFilter(const Motion& node, const ContactMode& mode,

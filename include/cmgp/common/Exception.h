@@ -16,15 +16,27 @@
 
 namespace cmgp {
 
-/// The exception thrown for bad input. Loader messages read "<file>: <field path>: <what>".
+/**
+ * \brief The exception thrown for bad input at load time or at a public entry point.
+ *
+ * Derived from std::runtime_error, like ompl::Exception, so OMPL's Benchmark catches it. Loader
+ * messages read "<file>: <field path>: <what is wrong>".
+ */
 class Exception : public std::runtime_error {
 public:
+    /// \brief An exception with the message `what`.
+    /// @param[in] what the message returned by what()
     explicit Exception(const std::string& what) : std::runtime_error(what) {}
 };
 
 }  // namespace cmgp
 
-/// Throws cmgp::Exception with the streamed message unless `condition` holds.
+/**
+ * \brief Throws cmgp::Exception unless `condition` holds.
+ * @param condition the expression that must be true
+ * @param message streamed into the exception's text, e.g. `"mu = " << mu << " is negative"`
+ * @throws cmgp::Exception with the streamed message when `condition` is false
+ */
 #define CMGP_THROW_UNLESS(condition, message)        \
     do {                                             \
         if (!(condition)) {                          \
@@ -34,5 +46,8 @@ public:
         }                                            \
     } while (false)
 
-/// Checks an internal invariant in debug builds.
+/**
+ * \brief Checks an internal invariant with assert(): debug builds only, compiled out under NDEBUG.
+ * @param condition the invariant
+ */
 #define CMGP_ASSERT(condition) assert(condition)

@@ -18,11 +18,17 @@
 
 namespace cmgp {
 
+/// A 2-vector of doubles: a point [m], a direction or a 2D force [N], in the frame its name states.
 using Vector2 = Eigen::Vector2d;
+/// A 3-vector of doubles, e.g. a pose (x [m], y [m], theta [rad]).
 using Vector3 = Eigen::Vector3d;
+/// A 2x2 matrix of doubles, e.g. a rotation R(theta).
 using Matrix2 = Eigen::Matrix2d;
+/// A 3x3 matrix of doubles.
 using Matrix3 = Eigen::Matrix3d;
+/// A dynamic-size vector of doubles (QP variables, multipliers).
 using VectorX = Eigen::VectorXd;
+/// A dynamic-size matrix of doubles (QP data).
 using MatrixX = Eigen::MatrixXd;
 
 /// Body twist (v_x [m/s], v_y [m/s], omega [rad/s]), or a per-step displacement in the same units
@@ -32,13 +38,26 @@ using Twist2 = Eigen::Vector3d;
 /// Planar wrench (f_x [N], f_y [N], tau [N m]) about the object origin, in the object frame.
 using Wrench2 = Eigen::Vector3d;
 
-/// 2D cross product a x b = a_x b_y - a_y b_x.
+/**
+ * \brief The 2D cross product.
+ * @param[in] a first vector
+ * @param[in] b second vector, in the same frame as a
+ * @return a x b = a_x b_y - a_y b_x, positive when b is counter-clockwise from a
+ */
 inline double cross2(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-/// J r = r rotated by +90 degrees: (-r_y, r_x).
+/**
+ * \brief Rotates a vector by +90 degrees.
+ * @param[in] r any 2-vector
+ * @return J r = (-r_y, r_x), in the frame of r
+ */
 inline Vector2 perpendicular(const Vector2& r) { return Vector2(-r.y(), r.x()); }
 
-/// Contact tangent t = (n_y, -n_x): the normal rotated by -90 degrees (docs/mechanics.md 1.3).
+/**
+ * \brief The contact tangent of a normal (docs/mechanics.md 1.3); right-slide moves along +t.
+ * @param[in] n unit contact normal pointing into the object, in any frame
+ * @return t = (n_y, -n_x), the normal rotated by -90 degrees, in the frame of n
+ */
 inline Vector2 contactTangent(const Vector2& n) { return Vector2(n.y(), -n.x()); }
 
 }  // namespace cmgp

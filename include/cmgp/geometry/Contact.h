@@ -18,16 +18,28 @@ namespace cmgp {
  * tracked across poses (and a contact mode carried along a motion) independently of their order.
  */
 struct ContactFeature {
-    enum class Kind { kObjectVertex, kEnvironmentVertex };
-    Kind kind{Kind::kObjectVertex};
+    /// \brief Which body contributes the vertex.
+    enum class Kind {
+        kObjectVertex,      ///< an object outline vertex on an environment edge
+        kEnvironmentVertex  ///< an environment vertex on an object outline edge
+    };
+    Kind kind{Kind::kObjectVertex};  ///< which body contributes the vertex
     int objectIndex{-1};       ///< object outline vertex (kObjectVertex) or edge (kEnvironmentVertex)
     int environmentRing{-1};   ///< environment outline ring
     int environmentIndex{-1};  ///< ring edge (kObjectVertex) or vertex (kEnvironmentVertex)
 
+    /// \brief Feature equality: same kind and same indices.
+    /// @param[in] a first feature
+    /// @param[in] b second feature
+    /// @return true when every field of a equals that of b
     friend bool operator==(const ContactFeature& a, const ContactFeature& b) {
         return a.kind == b.kind && a.objectIndex == b.objectIndex && a.environmentRing == b.environmentRing &&
                a.environmentIndex == b.environmentIndex;
     }
+    /// \brief Feature inequality.
+    /// @param[in] a first feature
+    /// @param[in] b second feature
+    /// @return !(a == b)
     friend bool operator!=(const ContactFeature& a, const ContactFeature& b) { return !(a == b); }
 };
 
@@ -44,13 +56,28 @@ struct Contact {
     ContactFeature feature;           ///< the touching features (set by ContactDetector)
 };
 
-/// Expresses a world-frame contact in the object frame of pose X_WO.
+/**
+ * \brief Expresses a world-frame contact in the object frame.
+ * @param[in] contact_W contact with point p_WC [m] and normal n_W
+ * @param[in] X_WO object pose in the world
+ * @return the contact with point p_OC [m] and normal n_O; distance and feature unchanged
+ */
 Contact toObjectFrame(const Contact& contact_W, const Pose2& X_WO);
 
-/// Expresses a list of world-frame contacts in the object frame of pose X_WO.
+/**
+ * \brief Expresses world-frame contacts in the object frame, element by element.
+ * @param[in] contacts_W contacts with points p_WC [m] and normals n_W
+ * @param[in] X_WO object pose in the world
+ * @return the same contacts, in the same order, with points p_OC [m] and normals n_O
+ */
 std::vector<Contact> toObjectFrame(const std::vector<Contact>& contacts_W, const Pose2& X_WO);
 
-/// Expresses an object-frame contact in the world frame.
+/**
+ * \brief Expresses an object-frame contact in the world frame.
+ * @param[in] contact_O contact with point p_OC [m] and normal n_O
+ * @param[in] X_WO object pose in the world
+ * @return the contact with point p_WC [m] and normal n_W; distance and feature unchanged
+ */
 Contact toWorldFrame(const Contact& contact_O, const Pose2& X_WO);
 
 }  // namespace cmgp

@@ -35,18 +35,31 @@ struct ContactDetectorParameters {
 class ContactDetector {
 public:
     /**
-     * @param[in] objectPieces convex CCW pieces, body frame; the object is their union
-     * @param[in] environmentPieces convex CCW obstacles, world frame; the environment is their union
-     * @throws cmgp::Exception on an empty object or invalid tolerances
+     * \brief Builds the outlines (unions) and the FCL broadphase once.
+     * @param[in] objectPieces convex CCW pieces [m], object frame O; the object is their union
+     * @param[in] environmentPieces convex CCW obstacles [m], world frame W; the environment is their
+     * union (may be empty)
+     * @param[in] parameters contact band and tolerated penetration [m]
+     * @throws cmgp::Exception if contactBand is not positive and finite, maxPenetration is negative
+     * or not finite, the object has no pieces, a piece is not convex counter-clockwise, or the
+     * object pieces do not form one connected region without holes
      */
     ContactDetector(const std::vector<Polygon>& objectPieces, const std::vector<Polygon>& environmentPieces,
                     ContactDetectorParameters parameters = {});
+    /// \brief Releases the FCL objects.
     ~ContactDetector();
-    ContactDetector(ContactDetector&&) noexcept;
-    ContactDetector& operator=(ContactDetector&&) noexcept;
+    /// \brief Takes over another detector's geometry; `other` is left empty and must not be queried.
+    /// @param[in,out] other the detector moved from
+    ContactDetector(ContactDetector&& other) noexcept;
+    /// \brief Takes over another detector's geometry; `other` is left empty and must not be queried.
+    /// @param[in,out] other the detector moved from
+    /// @return *this
+    ContactDetector& operator=(ContactDetector&& other) noexcept;
     ContactDetector(const ContactDetector&) = delete;
     ContactDetector& operator=(const ContactDetector&) = delete;
 
+    /// \brief The tolerances given at construction.
+    /// @return contact band and tolerated penetration [m]
     const ContactDetectorParameters& parameters() const;
 
     /**
@@ -55,6 +68,8 @@ public:
      * pairs, then vertex and edge index. A pair counts when -maxPenetration <= d <= contactBand
      * (docs/contacts.md 3.3): a deeper vertex gives no contact, so callers that must reject
      * penetration use penetrationDepth(). Every contact carries the features that touch.
+     * @param[in] X_WO object pose in the world
+     * @return contacts with points p_WC [m], unit normals n_W into the object and signed distances [m]
      */
     std::vector<Contact> contacts(const Pose2& X_WO) const;
 
@@ -62,6 +77,9 @@ public:
      * \brief The exact signed distance of the object to the environment [m]: minus the largest
      * penetration depth (per convex pair, by SAT) when overlapping, else the separation; capped at
      * `cap` (returned when nothing is closer than cap).
+     * @param[in] X_WO object pose in the world
+     * @param[in] cap largest distance of interest [m]; pieces farther than max(cap, 0) are not measured
+     * @return min(signed distance, cap) [m], negative when penetrating
      */
     double signedDistance(const Pose2& X_WO, double cap) const;
 
@@ -69,18 +87,34 @@ public:
      * \brief True when `a` and `b` are the two descriptions of one corner contact: object vertex i
      * on environment edge j, and environment vertex k on object edge e, with i an end of e and k an
      * end of j (the same ring). A contact sliding past a corner hands over from one to the other.
+     * @param[in] a a feature reported by contacts()
+     * @param[in] b another feature reported by contacts()
+     * @return true when a and b are of different kinds, on the same environment ring, and describe
+     * one corner; false otherwise (also for a ring index out of range)
      */
     bool sameCorner(const ContactFeature& a, const ContactFeature& b) const;
 
-    /// Largest penetration depth of the object into any environment piece [m], 0 when clear.
+    /**
+     * \brief Largest penetration depth of the object into any environment piece (exact SAT).
+     * @param[in] X_WO object pose in the world
+     * @return max(0, -signedDistance(X_WO, 0)) [m]: 0 when clear or touching
+     */
     double penetrationDepth(const Pose2& X_WO) const;
 
-    /// True when some object piece overlaps some environment piece (FCL boolean collide).
+    /**
+     * \brief Boolean overlap test (FCL collide with libccd; the exact 2D test if FCL throws).
+     * @param[in] X_WO object pose in the world
+     * @return true when some object piece overlaps or touches some environment piece
+     */
     bool overlaps(const Pose2& X_WO) const;
 
     /**
      * \brief Clearance of a finger disk centred at p_W: the distance from p_W to the environment
      * minus the radius [m]; negative when the disk penetrates.
+     * @param[in] p_W centre of the finger disk, world frame [m]
+     * @param[in] radius disk radius [m]
+     * @return the signed distance of p_W to the nearest environment piece minus radius [m];
+     * +infinity when the environment is empty
      */
     double fingerClearance(const Vector2& p_W, double radius) const;
 

@@ -24,6 +24,7 @@ void writeFileAtomically(const std::string& path, const std::string& contents);
 /**
  * \brief Reads a whole file into a string (bytes unchanged).
  * @param[in] path file to read
+ * @return the file's contents
  * @throws cmgp::Exception "<path>: cannot read: <reason>" when the file is missing, is a
  *         directory, or cannot be read
  */

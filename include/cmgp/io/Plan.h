@@ -16,13 +16,19 @@
 
 namespace cmgp {
 
-/// How a step was reached from the previous one.
-enum class PlanEvent { kStart, kMove, kRelocate };
+/// \brief How a step was reached from the previous one.
+enum class PlanEvent {
+    kStart,    ///< the first step
+    kMove,     ///< the object moved with the fingers held on it
+    kRelocate  ///< the object at rest while the fingers change
+};
 
-/// "start", "move" or "relocate".
+/// \brief The plan format's name of an event.
+/// @param[in] event a plan event
+/// @return "start", "move" or "relocate" (a static string)
 const char* planEventName(PlanEvent event);
 
-/// An object-environment contact of a step, world frame.
+/// \brief An object-environment contact of a step, world frame.
 struct PlanContact {
     Vector2 point{Vector2::Zero()};   ///< [m]
     Vector2 normal{Vector2::UnitY()}; ///< unit, from the environment into the object
@@ -30,30 +36,33 @@ struct PlanContact {
     std::optional<Vector2> force;     ///< [normal, tangential] [N] in the contact frame (t = (n_y, -n_x))
 };
 
-/// One step of the trajectory.
+/// \brief One step of the trajectory.
 struct PlanStep {
     Pose2 pose;                                   ///< X_WO
-    std::vector<std::optional<Vector2>> fingers;  ///< body-frame contact points; empty = not touching
-    std::vector<std::optional<Vector2>> fingerForces;  ///< [normal, tangential] [N]; empty when absent
-    std::vector<PlanContact> envContacts;
-    PlanEvent event{PlanEvent::kMove};
+    /// One entry per finger: its contact point p_OF, body frame [m]; nullopt = not touching.
+    std::vector<std::optional<Vector2>> fingers;
+    /// [normal, tangential] [N] per finger in its contact frame; an empty vector when the step has
+    /// no finger forces, nullopt for a finger that is not touching.
+    std::vector<std::optional<Vector2>> fingerForces;
+    std::vector<PlanContact> envContacts;  ///< object-environment contacts at this pose, world frame
+    PlanEvent event{PlanEvent::kMove};     ///< how this step was reached from the previous one
 };
 
-/// What the planner reports about itself.
+/// \brief What the planner reports about itself (the plan's `planner` object).
 struct PlanPlannerInfo {
-    std::string name;
-    unsigned long seed{0};
-    double timeSeconds{0.0};
-    unsigned long treeNodes{0};
+    std::string name;            ///< planner name, e.g. "ContactModeRRT"
+    unsigned long seed{0};       ///< OMPL's random seed of the run
+    double timeSeconds{0.0};     ///< planning wall time [s]
+    unsigned long treeNodes{0};  ///< number of nodes in the planner's tree
     std::vector<std::pair<std::string, std::string>> parameters;  ///< sorted by name
 };
 
-/// A whole plan.
+/// \brief A whole plan.
 struct Plan {
-    std::string problemName;
-    bool solved{false};
-    PlanPlannerInfo planner;
-    std::vector<PlanStep> steps;
+    std::string problemName;      ///< the problem's `name`
+    bool solved{false};           ///< the planner's claim that the last step is in the goal region
+    PlanPlannerInfo planner;      ///< who made the plan
+    std::vector<PlanStep> steps;  ///< the dense trajectory; steps.front() is the start
 };
 
 }  // namespace cmgp

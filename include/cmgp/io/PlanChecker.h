@@ -36,15 +36,15 @@
 
 namespace cmgp {
 
-/// Rule 1: the first pose equals the problem's start within this, per component [m, m, rad].
+/// \brief Rule 1: the first pose equals the problem's start within this, per component [m, m, rad].
 inline constexpr double kPlanStartTolerance = 1e-6;
-/// Rule 2: the object and every finger disk may penetrate the environment by at most this [m].
+/// \brief Rule 2: the object and every finger disk may penetrate the environment by at most this [m].
 inline constexpr double kPlanMaxPenetration = 2e-3;
-/// Rule 3: object-environment pairs closer than this are contacts [m].
+/// \brief Rule 3: object-environment pairs closer than this are contacts [m].
 inline constexpr double kPlanPairingBand = 1e-2;
-/// Rule 2: a finger point lies within this of the object outline [m].
+/// \brief Rule 2: a finger point lies within this of the object outline [m].
 inline constexpr double kPlanOnOutlineTolerance = 1e-6;
-/// Rule 5: consecutive poses differ by at most this in |dx| + |dy| + |dtheta| (dtheta wrapped).
+/// \brief Rule 5: consecutive poses differ by at most this in |dx| + |dy| + |dtheta| (dtheta wrapped).
 inline constexpr double kPlanMaxStepLength = 0.25;
 
 /**
@@ -70,7 +70,7 @@ struct PlanCheckerTolerances {
      * closing a penetration of depth -d in one step still counts as contacting).
      */
     double velocityTolerance{1e-3};
-    double absoluteVelocityTolerance{1e-9};
+    double absoluteVelocityTolerance{1e-9};  ///< the absolute part of that tolerance, times l
     /// The checker's own QP may leave a net wrench of this times W (forces) and W l (torques).
     double equilibriumTolerance{1e-6};
     /// Forces written in the plan: cone, edge and balance slack, times W (and W l for torques).
@@ -80,19 +80,23 @@ struct PlanCheckerTolerances {
     double normalMatchCosine{0.98};
 };
 
-/// One broken rule at one step.
+/// \brief One broken rule at one step.
 struct PlanViolation {
     std::size_t step{0};  ///< index into Plan::steps (the later step of a transition)
     std::string rule;     ///< stable id, see the file comment
     std::string message;  ///< what is wrong, with the numbers and their limits
 };
 
-/// The outcome of checkPlan(): at most one violation per (step, rule), ordered by step.
+/// \brief The outcome of checkPlan(): at most one violation per (step, rule), ordered by step.
 struct PlanCheckReport {
-    std::vector<PlanViolation> violations;
+    std::vector<PlanViolation> violations;  ///< every broken rule, ordered by step
     std::size_t steps{0};  ///< number of steps checked
+    /// \brief Whether the plan passed.
+    /// @return true when there are no violations
     bool valid() const { return violations.empty(); }
-    /// Number of violations of `rule`.
+    /// \brief The number of violations of one rule.
+    /// @param[in] rule a stable rule id, e.g. "penetration"
+    /// @return how many steps break it
     std::size_t count(const std::string& rule) const;
 };
 
@@ -121,13 +125,22 @@ struct PlanCheckReport {
  * @param[in] problem the loaded problem the plan claims to solve (its name is not compared)
  * @param[in] plan the plan; any content is accepted (bad content is reported, never thrown)
  * @param[in] tolerances the rule limits and the checker's numerical tolerances
+ * @return the violations found and the number of steps checked
+ * @throws cmgp::Exception only if the problem's geometry or tolerances.pairingBand /
+ *         tolerances.maxPenetration are rejected by ContactDetector (never for a loaded problem and
+ *         the default tolerances)
  */
 PlanCheckReport checkPlan(const Problem& problem, const Plan& plan, const PlanCheckerTolerances& tolerances = {});
 
-/// "step 12: penetration: object penetrates the environment by 0.0031 m (limit 0.002 m)".
+/// \brief One line for a violation.
+/// @param[in] violation a violation from checkPlan()
+/// @return "step <k>: <rule>: <message>", e.g. "step 12: penetration: object penetrates the
+/// environment by 0.0031 m (limit 0.002 m)"
 std::string formatViolation(const PlanViolation& violation);
 
-/// "valid: 234 steps, 0 violations" or "invalid: 3 violations in 234 steps".
+/// \brief One line for a report.
+/// @param[in] report a report from checkPlan()
+/// @return "valid: 234 steps, 0 violations" or "invalid: 3 violations in 234 steps"
 std::string formatSummary(const PlanCheckReport& report);
 
 }  // namespace cmgp

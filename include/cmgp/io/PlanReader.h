@@ -23,6 +23,7 @@ namespace cmgp {
  * `parameters` (an object of strings, kept in file order). Every number must be finite.
  * @param[in] json the JSON text
  * @param[in] sourceName stands for the file in messages
+ * @return the plan, in the units and frames of Plan
  * @throws cmgp::Exception "<file>: <field path>: <what is wrong>" for anything else, e.g.
  *         "plan.json: steps[3].pose: expected [x, y, theta] (3 finite numbers), got [1,2]",
  *         unknown or duplicate keys, wrong types, missing fields, and JSON syntax errors
@@ -32,6 +33,8 @@ Plan parsePlan(const std::string& json, const std::string& sourceName);
 
 /**
  * \brief Reads and parses a plan file.
+ * @param[in] path the `cmgp-plan/1` JSON file
+ * @return the plan
  * @throws cmgp::Exception "<path>: cannot read: <reason>" or as parsePlan()
  */
 Plan readPlan(const std::string& path);

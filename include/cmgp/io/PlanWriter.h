@@ -16,6 +16,8 @@ namespace cmgp {
  * step per line, numbers in their shortest exact form (they read back bit for bit). The same plan
  * always gives the same bytes. `finger_forces` is written only for steps that have forces;
  * `force` only for contacts that have one; a finger off the object is `null`.
+ * @param[in] plan the plan, e.g. from buildPlan() or readPlan()
+ * @return the JSON text
  * @throws cmgp::Exception "planToJson: <field path>: <what>" for a plan that could not be read
  *         back: no steps, a non-finite number, a finger_forces list whose length differs from
  *         fingers, or a force for a finger that is off the object.
@@ -24,6 +26,8 @@ std::string planToJson(const Plan& plan);
 
 /**
  * \brief Writes planToJson(plan) to `path` atomically (see writeFileAtomically()).
+ * @param[in] path destination file; its directory must exist
+ * @param[in] plan the plan to write
  * @throws cmgp::Exception as planToJson(), or "<path>: cannot write: <reason>"
  */
 void writePlan(const std::string& path, const Plan& plan);

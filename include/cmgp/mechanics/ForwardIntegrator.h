@@ -21,7 +21,7 @@
 
 namespace cmgp {
 
-/// Tunables of the integrator (lengths relative to the object's characteristic length l).
+/// \brief Tunables of the integrator (lengths relative to the object's characteristic length l).
 struct ForwardIntegratorParameters {
     double stepLength{0.1};       ///< h / l: per-step bound on |(v_xy, l omega)|
     double maxStepL1{0.2};        ///< per-step bound on |dx| + |dy| + |dtheta| (the plan limit is 0.25)
@@ -37,7 +37,7 @@ struct ForwardIntegratorParameters {
     double backoffWindow{1e-4};
 };
 
-/// Why an integration stopped.
+/// \brief Why an integration stopped.
 enum class IntegrationStop {
     kReachedTarget,     ///< within reachedTolerance of the target
     kFixedPoint,        ///< the mode-constrained projection of the desired motion vanished
@@ -50,10 +50,15 @@ enum class IntegrationStop {
     kTerminated,        ///< the caller asked to stop
 };
 
-/// "reached-target", "fixed-point", ...
+/**
+ * \brief The name of a stop reason, for logs and statistics.
+ * @param[in] stop a stop reason
+ * @return "reached-target", "fixed-point", "no-feasible-motion", "chattering", "new-contact",
+ * "contact-lost", "finger-collision", "step-limit" or "terminated" (a static string)
+ */
 const char* integrationStopName(IntegrationStop stop);
 
-/// One state of the dense path.
+/// \brief One state of the dense path.
 struct IntegrationState {
     Pose2 pose;                        ///< X_WO
     std::vector<Contact> contacts_W;   ///< environment contacts at this pose, world frame
@@ -62,10 +67,10 @@ struct IntegrationState {
     std::vector<Vector2> environmentForces;  ///< [normal, tangential] [N], per environment contact
 };
 
-/// The state one environment contact, identified by its features, takes during a motion.
+/// \brief The state one environment contact, identified by its features, takes during a motion.
 struct FeatureMode {
-    ContactFeature feature;
-    ContactState state{ContactState::kFixed};
+    ContactFeature feature;                    ///< the touching features that identify the contact
+    ContactState state{ContactState::kFixed};  ///< its state under the motion
 };
 
 /**
@@ -76,16 +81,16 @@ struct FeatureMode {
  * what lets OMPL's step-wise StatePropagator replay an edge exactly.
  */
 struct MoveCommand {
-    std::vector<FeatureMode> mode;
+    std::vector<FeatureMode> mode;  ///< one entry per environment contact at the start pose
     Pose2 target;  ///< X_WO to move toward; v_d uses target.theta - theta without wrapping
 };
 
-/// Outcome of one integration step.
+/// \brief Outcome of one integration step.
 struct StepResult {
     /// True when the object moved; false when the step holds the pose (then `stop` says why:
     /// kFixedPoint, kNoFeasibleMotion, kNewContact, kContactLost, kFingerCollision, kReachedTarget).
     bool moved{false};
-    IntegrationStop stop{IntegrationStop::kNoFeasibleMotion};
+    IntegrationStop stop{IntegrationStop::kNoFeasibleMotion};  ///< why the step held (read when !moved)
     bool landedOnContact{false};  ///< the step ends on the boundary of a new contact (|d| <= backoffWindow)
     /// The current state with its contacts and the (achieved) mode and forces of the step; when the
     /// step holds, the mode and forces of holding the object at rest (see integrate()).
@@ -95,31 +100,51 @@ struct StepResult {
     Twist2 V_desired{Twist2::Zero()};  ///< the desired displacement of this step
 };
 
-/// The dense path of one integration; path.front() is the start state.
+/// \brief The dense path of one integration; path.front() is the start state.
 struct IntegrationResult {
-    IntegrationStop stop{IntegrationStop::kNoFeasibleMotion};
+    IntegrationStop stop{IntegrationStop::kNoFeasibleMotion};  ///< why the integration ended
     MoveCommand command;  ///< the command that was integrated (replay it with step() / integrate())
-    std::vector<IntegrationState> path;
+    std::vector<IntegrationState> path;  ///< the start state, then one state per step taken
+    /// \brief The number of steps taken.
+    /// @return path.size() - 1, or 0 for an empty path
     std::size_t steps() const { return path.empty() ? 0 : path.size() - 1; }
 };
 
-/// Forward integration for one problem. Holds a mode-QP workspace: one instance per thread.
+/// \brief Forward integration for one problem. Holds a mode-QP workspace: one instance per thread.
 class ForwardIntegrator {
 public:
     /**
+     * \brief Validates the tunables and builds the mode QP of the problem.
      * @param[in] problem the problem (model, finger radius and workspaces); must outlive this
      * @param[in] detector contacts of the problem's object and environment; must outlive this
+     * @param[in] parameters step bounds, stopping tolerances and contact tracking
+     * @param[in] modeQpParameters tunables of the mode QP
+     * @throws cmgp::Exception if stepLength is not positive and finite, maxStepL1 is outside
+     * (0, 0.25], reachedTolerance or fingerTolerance is negative or not finite, fixedPointRatio is
+     * outside [0, 1), contactMatchDistance is not positive, contactMatchNormalDot is outside
+     * (-1, 1], backoffWindow is outside (0, detector maxPenetration), or ModeQp rejects the model
+     * or modeQpParameters
      */
     ForwardIntegrator(const Problem& problem, const ContactDetector& detector,
                       ForwardIntegratorParameters parameters = {}, ModeQpParameters modeQpParameters = {});
 
+    /// \brief The tunables.
+    /// @return the parameters given at construction
     const ForwardIntegratorParameters& parameters() const { return parameters_; }
+    /// \brief The mode QP (and its workspace) the integrator uses.
+    /// @return the integrator's own ModeQp
     ModeQp& modeQp() { return modeQp_; }
 
     /**
      * \brief The command for moving from `start` toward `target` under `mode` (one state per
      * contact at `start`, in detector order); theta turns the short way, or the long way when
      * `longWayRound`.
+     * @param[in] start object pose X_WO at which the contacts are detected
+     * @param[in] mode one state per contact at `start`
+     * @param[in] target target pose X_WO; only its angle modulo 2 pi matters
+     * @param[in] longWayRound turn by the complement of the short turn, in the other direction
+     * @return the per-feature mode and the target with an unwrapped angle start.theta + turn [rad]
+     * @throws cmgp::Exception if mode.size() differs from the number of contacts at `start`
      */
     MoveCommand moveCommand(const Pose2& start, const ContactMode& mode, const Pose2& target,
                             bool longWayRound = false) const;
@@ -142,6 +167,11 @@ public:
      * fixedPointRatio |V_d|_W, or V . W V_d <= fixedPointRatio |V|_W |V_d|_W) holds with
      * kFixedPoint. fingers_O lists the on-object fingers in finger order; with fewer fingers than
      * workspaces, finger k is checked against the earliest workspace that keeps the order.
+     * @param[in] pose current object pose X_WO
+     * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
+     * @param[in] command the mode and target, from moveCommand()
+     * @return whether the object moved, the step's start state, next pose and displacements
+     * @throws cmgp::Exception if the pose, the target or a finger contact is not finite (ModeQp)
      */
     StepResult step(const Pose2& pose, const std::vector<Contact>& fingers_O, const MoveCommand& command);
 
@@ -157,6 +187,15 @@ public:
      * every contact fixed (and that mode), else zero forces when no equilibrium exists (only for a
      * start where the mode QP is already infeasible). When the QP becomes infeasible after some
      * steps, the path ends at the last pose where the object could still be held (kNoFeasibleMotion).
+     * @param[in] start object pose X_WO
+     * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
+     * @param[in] command the mode and target, from moveCommand()
+     * @param[in] maxSteps step budget; 0 = ceil(10 dist / h) + 10, dist the weighted distance to
+     *            the target [m] and h = stepLength l
+     * @param[in] terminate polled before every step; integration stops with kTerminated when it
+     *            returns true
+     * @return the stop reason, the command and the dense path
+     * @throws cmgp::Exception as step()
      */
     IntegrationResult integrate(const Pose2& start, const std::vector<Contact>& fingers_O, const MoveCommand& command,
                                 std::size_t maxSteps = 0, const std::function<bool()>& terminate = {});
@@ -172,6 +211,9 @@ public:
      * @param[in] target target pose X_WO
      * @param[in] maxSteps step budget; 0 = ceil(10 dist / h) + 10
      * @param[in] terminate polled every step; integration stops with kTerminated when it returns true
+     * @return the stop reason, the command actually used and the dense path
+     * @throws cmgp::Exception if mode.size() differs from the number of contacts at `start`, or as
+     * step()
      */
     IntegrationResult integrate(const Pose2& start, const ContactMode& mode, const std::vector<Contact>& fingers_O,
                                 const Pose2& target, std::size_t maxSteps = 0,

@@ -21,11 +21,12 @@
 
 namespace cmgp {
 
-/// All physics tunables of one planning setup (shared by planner, propagator and checker).
+/// \brief All physics tunables of one planning setup (shared by planner, propagator and checker).
 struct PhysicsParameters {
-    ContactDetectorParameters contacts;
-    ForwardIntegratorParameters integrator;
-    ModeQpParameters modeQp;
+    ContactDetectorParameters contacts;      ///< contact band and tolerated penetration [m]
+    ForwardIntegratorParameters integrator;  ///< step bounds, stopping tolerances, contact tracking
+    ModeQpParameters modeQp;                 ///< regularisation, margins and depth gain of the mode QP
+    /// Sign tolerance of mode enumeration; its characteristicLength is replaced by the problem's.
     ModeEnumerationParameters enumeration;
 };
 
@@ -35,45 +36,90 @@ struct PhysicsParameters {
  */
 class ManipulationModel {
 public:
-    /// @throws cmgp::Exception if the parameters are invalid (e.g. contact band > 1e-2 m)
+    /**
+     * \brief Builds the contact detector and the finger perimeter of a problem.
+     * @param[in] problem a validated problem (taken over)
+     * @param[in] parameters physics tunables; the integrator and mode-QP ones are validated when the
+     * first integrator is leased
+     * @throws cmgp::Exception if contactBand is outside (0, 1e-2] m or maxPenetration outside
+     * (0, 2e-3) m (the plan checker's limits), the ContactDetector rejects the geometry, a forbidden
+     * segment is not on the object outline, or the forbidden segments cover the whole outline
+     */
     explicit ManipulationModel(Problem problem, PhysicsParameters parameters = {});
+    /// \brief Destroys the detector and the pooled integrators; no lease may outlive the model.
     ~ManipulationModel();
 
+    /// \brief The problem.
+    /// @return the problem given at construction
     const Problem& problem() const { return problem_; }
+    /// \brief The physics tunables.
+    /// @return the parameters, with enumeration.characteristicLength set to the problem's
     const PhysicsParameters& parameters() const { return parameters_; }
+    /// \brief The contact detector of the problem's object and environment.
+    /// @return the shared, thread-safe detector
     const ContactDetector& detector() const { return *detector_; }
+    /// \brief The physical constants.
+    /// @return MechanicsModel::fromProblem(problem())
     const MechanicsModel& mechanics() const { return mechanics_; }
 
-    /// The finger perimeter: arcs [s0, s1] of the object outline fingers may touch (forbidden
-    /// segments removed), sorted, within [0, L].
+    /// \brief The finger perimeter: the parts of the object outline fingers may touch.
+    /// @return arcs [s0, s1] [m] (forbidden segments removed), sorted, within [0, L], never empty
     const std::vector<std::pair<double, double>>& allowedArcs() const { return allowedArcs_; }
 
-    /// The finger contact at arc coordinate s: point on the outline and inward normal, object frame.
+    /// \brief The finger contact at an arc coordinate of the object outline.
+    /// @param[in] s arc coordinate [m], wrapped into [0, L)
+    /// @return point p_OC on the outline [m] and inward normal n_O, object frame, distance 0
     Contact fingerContact(double s) const;
 
-    /// Environment contacts at X_WO, world frame (detector order).
+    /// \brief Environment contacts at a pose (ContactDetector::contacts()).
+    /// @param[in] X_WO object pose in the world
+    /// @return contacts with points p_WC [m] and normals n_W, world frame, in detector order
     std::vector<Contact> contacts(const Pose2& X_WO) const { return detector_->contacts(X_WO); }
 
-    /// Every feasible mode of the contacts at X_WO.
+    /// \brief Every feasible mode of the contacts at a pose (enumerateContactModes()).
+    /// @param[in] contacts_W contacts at X_WO, world frame, e.g. from contacts()
+    /// @param[in] X_WO object pose in the world
+    /// @return the feasible modes with witness body twists, sorted by letters
+    /// @throws cmgp::Exception if a contact is not finite or has a zero normal, or
+    /// parameters().enumeration.tolerance is negative or not finite
     std::vector<EnumeratedMode> modes(const std::vector<Contact>& contacts_W, const Pose2& X_WO) const;
 
-    /// True when a finger at arc coordinate s is clear of the environment (within the integrator's
-    /// finger tolerance) and inside its workspace at pose X_WO.
+    /**
+     * \brief Whether a finger may be placed at an arc coordinate.
+     * @param[in] finger finger index; < the number of finger workspaces when the problem has any
+     * (not checked)
+     * @param[in] s arc coordinate on the object outline [m], wrapped
+     * @param[in] X_WO object pose in the world
+     * @return true when the finger disk is clear of the environment within the integrator's finger
+     * tolerance and its centre is inside the finger's workspace (if any)
+     */
     bool fingerPlacementValid(unsigned int finger, double s, const Pose2& X_WO) const;
 
-    /// True when X_WO does not penetrate the environment beyond the detector's tolerance.
+    /// \brief Whether the object may be at a pose.
+    /// @param[in] X_WO object pose in the world
+    /// @return true when the penetration depth is at most the detector's maxPenetration
     bool poseValid(const Pose2& X_WO) const;
 
-    /// A ForwardIntegrator lent to the calling thread; returned to the pool on destruction.
+    /// \brief A ForwardIntegrator lent to the calling thread; returned to the pool on destruction.
     class IntegratorLease {
     public:
+        /// \brief A lease of `integrator`, returned to `model`'s pool on destruction.
+        /// @param[in] model the model whose pool takes the integrator back; must outlive the lease
+        /// @param[in] integrator the integrator lent
         IntegratorLease(const ManipulationModel& model, std::unique_ptr<ForwardIntegrator> integrator);
+        /// \brief Returns the integrator to the pool (thread-safe).
         ~IntegratorLease();
-        IntegratorLease(IntegratorLease&&) noexcept = default;
+        /// \brief Takes over another lease; `other` returns nothing to the pool.
+        /// @param[in,out] other the lease moved from
+        IntegratorLease(IntegratorLease&& other) noexcept = default;
         IntegratorLease(const IntegratorLease&) = delete;
         IntegratorLease& operator=(const IntegratorLease&) = delete;
         IntegratorLease& operator=(IntegratorLease&&) = delete;
+        /// \brief The lent integrator.
+        /// @return a reference valid while the lease lives
         ForwardIntegrator& operator*() const { return *integrator_; }
+        /// \brief The lent integrator.
+        /// @return a pointer valid while the lease lives
         ForwardIntegrator* operator->() const { return integrator_.get(); }
 
     private:
@@ -81,7 +127,12 @@ public:
         std::unique_ptr<ForwardIntegrator> integrator_;
     };
 
-    /// Lends an integrator (creating one if the pool is empty).
+    /**
+     * \brief Lends an integrator, creating one if the pool is empty (thread-safe).
+     * @return the lease; keep it on one thread
+     * @throws cmgp::Exception if a new ForwardIntegrator rejects parameters().integrator or
+     * parameters().modeQp
+     */
     IntegratorLease leaseIntegrator() const;
 
 private:

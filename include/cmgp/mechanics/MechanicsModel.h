@@ -12,20 +12,25 @@
 
 namespace cmgp {
 
-/// Mass, gravity or support friction, friction coefficients and force limits of a problem.
+/// \brief Mass, gravity or support friction, friction coefficients and force limits of a problem.
 struct MechanicsModel {
-    WorldType worldType{WorldType::kVertical};
+    WorldType worldType{WorldType::kVertical};  ///< gravity in the plane (vertical) or a table (planar)
     Vector2 gravityForce_W{0.0, -9.81};  ///< m * gravity [N], world frame (vertical world; zero when planar)
     Vector2 centerOfMass_O{Vector2::Zero()};  ///< [m], object frame
-    double muEnvironment{0.0};
-    double muManipulator{0.0};
+    double muEnvironment{0.0};  ///< Coulomb friction coefficient object-environment
+    double muManipulator{0.0};  ///< Coulomb friction coefficient object-finger
     std::optional<double> fingerMaxNormalForce;  ///< [N]; empty = unlimited
     double supportMaxForce{0.0};   ///< f_max [N] of the ellipsoidal limit surface (planar)
     double supportMaxTorque{0.0};  ///< m_max [N m] about the centre of mass (planar)
     double characteristicLength{1.0};  ///< l [m]: scales moments and rotations
     double forceScale{1.0};  ///< [N]: scales forces; the weight (vertical) or f_max (planar, else m * 9.81)
 
-    /// The model of a loaded problem.
+    /**
+     * \brief The model of a loaded problem.
+     * @param[in] problem a validated problem
+     * @return its constants; gravity m g when vertical, zero when planar; forceScale the weight, or
+     * f_max in a planar world with a support limit
+     */
     static MechanicsModel fromProblem(const Problem& problem);
 };
 

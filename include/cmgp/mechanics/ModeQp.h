@@ -25,7 +25,7 @@
 
 namespace cmgp {
 
-/// Tunables of the mode QP; every margin stays far below the planner's clearance.
+/// \brief Tunables of the mode QP; every margin stays far below the planner's clearance.
 struct ModeQpParameters {
     double forceRegularization{1e-4};  ///< epsilon on squared generator magnitudes (forces scaled by weight)
     double velocityMargin{1e-3};       ///< kappa: strict velocity inequalities as >= kappa |V_desired|_W
@@ -33,35 +33,55 @@ struct ModeQpParameters {
     double depthGain{1.0};             ///< beta: contacting rows a.V = -beta d close a gap d per step
 };
 
-/// Result of CLOSEST-FEASIBLE-VEL or of a static-equilibrium test.
+/// \brief Result of CLOSEST-FEASIBLE-VEL or of a static-equilibrium test.
 struct ModeQpResult {
-    QpStatus status{QpStatus::kInfeasible};
+    QpStatus status{QpStatus::kInfeasible};  ///< kOptimal when feasible; the failing QP's status otherwise
     Twist2 V_O{Twist2::Zero()};  ///< body displacement of one step [m, m, rad]
     /// [normal, tangential] [N] per finger / environment contact, contact frame (t = (n_y, -n_x)).
     std::vector<Vector2> fingerForces;
-    std::vector<Vector2> environmentForces;
+    std::vector<Vector2> environmentForces;  ///< [normal, tangential] [N] per environment contact, contact frame
     ContactMode achievedMode;  ///< the mode of V_O at the environment contacts (relabelled); the requested one if infeasible
 
+    /// \brief Whether the mode is realisable.
+    /// @return status == QpStatus::kOptimal
     bool feasible() const { return status == QpStatus::kOptimal; }
 };
 
-/// Mode QPs for one problem. Holds a QP workspace: not thread-safe, use one per thread.
+/// \brief Mode QPs for one problem. Holds a QP workspace: not thread-safe, use one per thread.
 class ModeQp {
 public:
+    /**
+     * \brief Validates the model and the tunables and precomputes the limit-surface metric.
+     * @param[in] model physical constants of the problem
+     * @param[in] parameters regularisation, margins and depth gain
+     * @throws cmgp::Exception if characteristicLength or forceScale is not positive and finite, a
+     * friction coefficient is negative or not finite, the finger force limit is negative, gravity
+     * or the centre of mass is not finite, a planar model lacks positive finite support limits,
+     * forceRegularization is not positive, velocityMargin or frictionMargin is outside [0, 1), or
+     * depthGain is outside [0, 1]
+     */
     explicit ModeQp(MechanicsModel model, ModeQpParameters parameters = {});
 
+    /// \brief The physical constants.
+    /// @return the model given at construction
     const MechanicsModel& model() const { return model_; }
+    /// \brief The tunables.
+    /// @return the parameters given at construction
     const ModeQpParameters& parameters() const { return parameters_; }
 
     /**
      * \brief The feasible body displacement closest to V_desired (weighted norm diag(1, 1, l^2))
      * under `mode`, with the contact forces.
-     * @param[in] X_WO object pose (gravity direction in the object frame)
-     * @param[in] environment_O environment contacts, object frame, with signed distances
-     * @param[in] mode one state per environment contact
-     * @param[in] fingers_O finger contacts, object frame (point on the outline, inward normal)
-     * @param[in] V_desired desired body displacement of one step [m, m, rad]
-     * @return status kInfeasible when no forces can realise any motion of the mode (then V_O = 0)
+     * @param[in] X_WO object pose in the world (sets the gravity direction in O)
+     * @param[in] environment_O environment contacts: points p_OC [m], normals n_O into the object,
+     * signed distances d [m]
+     * @param[in] mode one state per environment contact, in the order of environment_O
+     * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
+     * @param[in] V_desired desired body displacement of one step (v_x [m], v_y [m], omega [rad]) in O
+     * @return the displacement V_O, the forces and the achieved mode; status kInfeasible when no
+     * forces can realise any motion of the mode (then V_O = 0)
+     * @throws cmgp::Exception if mode.size() differs from environment_O.size(), V_desired or X_WO is
+     * not finite, or a contact is not finite or has a zero normal
      *
      * Contacting contacts close their gap d in the step (a.V = -beta d), separating ones may
      * approach by it (a.V >= -beta d + margin). When the mode admits no progress toward V_desired
@@ -84,6 +104,11 @@ public:
      * (the acceptance test of CHANGE-MANIP-CONTACT): forces if some exist. Fixed contacts use the
      * friction margin. In the planar world an object at rest needs no force: always feasible, with
      * zero forces. V_O = 0 and achievedMode is all fixed.
+     * @param[in] X_WO object pose in the world (sets the gravity direction in O)
+     * @param[in] environment_O environment contacts: points p_OC [m], normals n_O into the object
+     * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
+     * @return feasible() with [normal, tangential] forces [N] per contact when an equilibrium exists
+     * @throws cmgp::Exception if X_WO is not finite, or a contact is not finite or has a zero normal
      */
     ModeQpResult staticEquilibrium(const Pose2& X_WO, const std::vector<Contact>& environment_O,
                                    const std::vector<Contact>& fingers_O);
@@ -124,8 +149,12 @@ private:
     QpProblem velocityQp_, forceQp_, coupledQp_;
 };
 
-/// The gravity wrench about the object origin, object frame, at pose X_WO [N, N, N m]; zero in the
-/// planar world.
+/**
+ * \brief The gravity wrench on the object.
+ * @param[in] model gravity force m g (world frame) and centre of mass (object frame)
+ * @param[in] X_WO object pose in the world
+ * @return F_O = (f_x [N], f_y [N], tau [N m]) about O's origin, in O; zero in the planar world
+ */
 Wrench2 gravityWrench(const MechanicsModel& model, const Pose2& X_WO);
 
 /**
@@ -133,10 +162,19 @@ Wrench2 gravityWrench(const MechanicsModel& model, const Pose2& X_WO);
  * (planar world), about the object origin in the object frame: w = -f_max D xi_G / sqrt(xi_G' D
  * xi_G) with xi_G the twist of the centre of mass and D = diag(1, 1, (m_max / f_max)^2), its torque
  * moved to the origin (docs/mechanics.md 5.4). Zero for a zero twist and in the vertical world.
+ * @param[in] model support limits f_max [N], m_max [N m] and centre of mass (object frame)
+ * @param[in] V_O body twist (v_x, v_y, omega), any positive scale (the result is homogeneous of
+ * degree 0)
+ * @return F_O = (f_x [N], f_y [N], tau [N m]) about O's origin, in O
  */
 Wrench2 supportWrench(const MechanicsModel& model, const Twist2& V_O);
 
-/// The wrench about the object origin of a force [normal, tangential] [N] at an object-frame contact.
+/**
+ * \brief The wrench of a contact force on the object.
+ * @param[in] contact_O contact with point p_OC [m] and unit normal n_O, object frame
+ * @param[in] force [normal, tangential] [N] in the contact frame, tangent t = (n_y, -n_x)
+ * @return F_O = (f_x [N], f_y [N], tau [N m]) about O's origin, in O
+ */
 Wrench2 contactWrench(const Contact& contact_O, const Vector2& force);
 
 }  // namespace cmgp

@@ -31,10 +31,10 @@
 
 namespace cmgp {
 
-/// Support values at or below this [N, scaled units] mean the mode cannot balance (margin 0).
+/// \brief Support values at or below this [N, scaled units] mean the mode cannot balance (margin 0).
 constexpr double kStabilityMarginBalanceTolerance = 1e-5;
 
-/// Input of geometricStabilityMargin(); everything in the object frame O, SI units.
+/// \brief Input of geometricStabilityMargin(); everything in the object frame O, SI units.
 struct StabilityMarginInput {
     /// Environment contacts (point p_OC [m], unit normal n_O into the object).
     std::vector<Contact> environment_O;
@@ -56,6 +56,8 @@ struct StabilityMarginInput {
  * environment contacts first (in order, per their state), then fingers; a fixed contact gives
  * n + mu t then n - mu t, a right-slide contact n - mu t, a left-slide one n + mu t (t = (n_y, -n_x)),
  * each as the wrench (f; p x f / L) normalised to length F_max.
+ * @param[in] input contacts, mode, friction, F_max and L in the object frame
+ * @return the generators (f_x [N], f_y [N], tau / L [N]), each of norm F_max
  * @throws cmgp::Exception on invalid input (see geometricStabilityMargin())
  */
 std::vector<Wrench2> stabilityMarginGenerators(const StabilityMarginInput& input);

@@ -21,7 +21,7 @@
 
 namespace cmgp {
 
-/// Outcome of a QP solve.
+/// \brief Outcome of a QP solve.
 enum class QpStatus {
     kOptimal,                 ///< x is optimal to the tolerances
     kInfeasible,              ///< no x satisfies the constraints; see QpResult::certificate*
@@ -30,10 +30,15 @@ enum class QpStatus {
     kMaxIterations,           ///< iteration limit reached; x is the last iterate
 };
 
-/// "optimal", "infeasible", ...
+/**
+ * \brief The name of a status, for logs and statistics.
+ * @param[in] status a QP status
+ * @return "optimal", "infeasible", "not-convex", "inconsistent-equalities" or "max-iterations"
+ * (a static string)
+ */
 const char* qpStatusName(QpStatus status);
 
-/// A QP in the solver's form. Empty matrices (0 rows) mean no constraints of that kind.
+/// \brief A QP in the solver's form. Empty matrices (0 rows) mean no constraints of that kind.
 struct QpProblem {
     MatrixX H;    ///< n x n, symmetric positive definite
     VectorX g;    ///< n
@@ -43,9 +48,9 @@ struct QpProblem {
     VectorX b_I;  ///< m_I
 };
 
-/// Result of a solve. Multipliers satisfy H x + g = A_E' y + A_I' lambda, lambda >= 0.
+/// \brief Result of a solve. Multipliers satisfy H x + g = A_E' y + A_I' lambda, lambda >= 0.
 struct QpResult {
-    QpStatus status{QpStatus::kInfeasible};
+    QpStatus status{QpStatus::kInfeasible};  ///< outcome; the other fields are read according to it
     VectorX x;                  ///< primal solution (n)
     VectorX y;                  ///< equality multipliers (m_E), 0 on dropped dependent rows
     VectorX lambda;             ///< inequality multipliers (m_I), >= 0
@@ -56,15 +61,17 @@ struct QpResult {
     /// b_E' y_E + b_I' y_I > 0 (a Farkas certificate). For kInconsistentEqualities certificateE
     /// alone has A_E' y_E = 0, b_E' y_E > 0. Zero otherwise.
     VectorX certificateE;
-    VectorX certificateI;
+    VectorX certificateI;  ///< y_I (m_I) of the Farkas certificate; see certificateE
 
+    /// \brief Whether the solve succeeded.
+    /// @return status == QpStatus::kOptimal
     bool optimal() const { return status == QpStatus::kOptimal; }
 };
 
-/// Dense Goldfarb-Idnani solver with a reusable workspace. Not thread-safe: one per thread.
+/// \brief Dense Goldfarb-Idnani solver with a reusable workspace. Not thread-safe: one per thread.
 class ActiveSetQpSolver {
 public:
-    /// Tolerances (relative to unit-norm rows and O(1)-scaled variables).
+    /// \brief Tolerances (relative to unit-norm rows and O(1)-scaled variables).
     struct Parameters {
         double feasibilityTolerance{1e-9};  ///< allowed violation of a unit-norm row
         double rankTolerance{1e-10};        ///< equality pre-pass QR threshold (relative)
@@ -72,19 +79,26 @@ public:
         int maxIterations{0};               ///< 0 = 10 (n + m) + 20
     };
 
+    /// \brief A solver with the default tolerances; the workspace grows on the first solve.
     ActiveSetQpSolver() = default;
+    /// \brief A solver with the given tolerances (used as given, not validated).
+    /// @param[in] parameters feasibility, rank and degeneracy tolerances and the iteration limit
     explicit ActiveSetQpSolver(Parameters parameters) : parameters_(parameters) {}
 
+    /// \brief The tolerances.
+    /// @return the parameters given at construction
     const Parameters& parameters() const { return parameters_; }
 
     /**
-     * \brief Solves the QP.
-     * @param[in] problem the QP; dimensions must agree (@throws cmgp::Exception otherwise)
+     * \brief Solves the QP. The problem is only read; the workspace is reused.
+     * @param[in] problem the QP, n >= 1 variables
      * @param[in] warmStart optional indices of inequalities to try adding first (e.g. a previous
      *            active set); indices out of range are ignored
      * @return the result; valid until the next call. x is the optimum (kOptimal), the last iterate
      *         (kMaxIterations, with its dual-feasible multipliers; kInfeasible found by the
      *         active-set loop) or zero (otherwise).
+     * @throws cmgp::Exception if H is empty or not square, the dimensions of g, A_E, b_E, A_I, b_I
+     *         disagree with H, or an entry is not finite
      */
     const QpResult& solve(const QpProblem& problem, const std::vector<int>* warmStart = nullptr);
 

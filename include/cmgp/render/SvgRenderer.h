@@ -34,6 +34,8 @@ namespace cmgp {
  * \brief The steps drawn as solid "node" outlines: the first step, every `relocate` step, every step
  * whose list of environment-contact modes differs from the previous step's (a new contact-mode
  * segment starts there), and the last step; sorted, without repeats. Empty for a plan without steps.
+ * @param[in] plan the plan
+ * @return indices into plan.steps, ascending
  */
 std::vector<std::size_t> planKeySteps(const Plan& plan);
 

@@ -28,46 +28,88 @@ namespace cmgp {
  */
 class ManipulationStateSpace : public ompl::base::CompoundStateSpace {
 public:
-    /// The compound state with typed accessors.
+    /// \brief The compound state with typed accessors.
     class StateType : public ompl::base::CompoundStateSpace::StateType {
     public:
+        /// \brief The object pose part.
+        /// @return the SE(2) substate: x [m], y [m], yaw [rad] in [-pi, pi)
         const ompl::base::SE2StateSpace::StateType* se2() const {
             return as<ompl::base::SE2StateSpace::StateType>(0);
         }
+        /// \brief The object pose part, for writing.
+        /// @return the SE(2) substate
         ompl::base::SE2StateSpace::StateType* se2() { return as<ompl::base::SE2StateSpace::StateType>(0); }
+        /// \brief The finger part.
+        /// @return the perimeter substate: one arc coordinate [m] or kOffObject per finger
         const PerimeterStateSpace::StateType* fingers() const { return as<PerimeterStateSpace::StateType>(1); }
+        /// \brief The finger part, for writing.
+        /// @return the perimeter substate
         PerimeterStateSpace::StateType* fingers() { return as<PerimeterStateSpace::StateType>(1); }
     };
 
     /**
+     * \brief The space of a problem: SE(2) bounded by the problem's x-y sampling bounds, and one
+     * perimeter coordinate per finger over the model's allowed arcs.
      * @param[in] model the problem (bounds, fingers, outline, forbidden segments)
-     * @param[in] rotationWeight w_r [m/rad] of eq. (8)
-     * @param[in] fingerWeight weight of the finger coordinates in the distance
+     * @param[in] rotationWeight w_r [m/rad] of eq. (8), > 0
+     * @param[in] fingerWeight weight of the finger coordinates in the distance, > 0
+     * @throws cmgp::Exception if model is null or a weight is not positive (and as
+     *         PerimeterStateSpace)
      */
     ManipulationStateSpace(std::shared_ptr<const ManipulationModel> model, double rotationWeight,
                            double fingerWeight);
 
+    /// \brief The problem.
+    /// @return the model given at construction
     const ManipulationModel& model() const { return *model_; }
+    /// \brief The problem, shared.
+    /// @return the shared pointer given at construction
     const std::shared_ptr<const ManipulationModel>& modelPointer() const { return model_; }
+    /// \brief The number of fingers.
+    /// @return n, the problem's finger count
     unsigned int fingerCount() const { return perimeter_->fingerCount(); }
+    /// \brief The finger subspace.
+    /// @return subspace 1
     const PerimeterStateSpace& perimeterSpace() const { return *perimeter_; }
 
-    /// Sets the rotation weight w_r (the SO(2) weight inside SE(2)).
+    /// \brief Sets the rotation weight w_r (the SO(2) weight inside SE(2)).
+    /// @param[in] rotationWeight w_r [m/rad], > 0
+    /// @throws cmgp::Exception "rotation_weight: must be > 0"
     void setRotationWeight(double rotationWeight);
+    /// \brief The rotation weight.
+    /// @return w_r [m/rad]
     double rotationWeight() const { return rotationWeight_; }
 
-    /// The object pose of a state (theta as stored, wrapped).
+    /// \brief The object pose of a state.
+    /// @param[in] state a state of this space
+    /// @return X_WO, theta as stored, in [-pi, pi)
     static Pose2 pose(const ompl::base::State* state);
-    /// Sets the pose (theta wrapped to [-pi, pi), OMPL's SO(2) range).
+    /// \brief Sets the object pose of a state (theta wrapped to [-pi, pi), OMPL's SO(2) range).
+    /// @param[in,out] state a state of this space
+    /// @param[in] X_WO object pose in the world; x and y are not clamped to the bounds
     static void setPose(ompl::base::State* state, const Pose2& X_WO);
-    /// Finger coordinate i (PerimeterStateSpace::kOffObject when off the object).
+    /// \brief The coordinate of one finger.
+    /// @param[in] state a state of this space
+    /// @param[in] i finger index, < fingerCount() (not checked)
+    /// @return s_i [m] on the outline, or PerimeterStateSpace::kOffObject when off the object
     static double finger(const ompl::base::State* state, unsigned int i);
+    /// \brief Sets the coordinate of one finger.
+    /// @param[in,out] state a state of this space
+    /// @param[in] i finger index, < fingerCount() (not checked)
+    /// @param[in] s arc coordinate in [0, L) [m], or PerimeterStateSpace::kOffObject
     static void setFinger(ompl::base::State* state, unsigned int i, double s);
 
-    /// The on-object fingers of a state as object-frame contacts, in finger order, with their indices.
+    /// \brief The on-object fingers of a state as contacts.
+    /// @param[in] state a state of this space
+    /// @return one contact per finger on the object, in finger order (off-object fingers skipped):
+    /// point p_OC on the outline [m] and inward normal n_O, object frame
     std::vector<Contact> fingerContacts(const ompl::base::State* state) const;
 
+    /// \brief The default sampler.
+    /// @return a ManipulationStateSampler of this space
     ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
+    /// \brief Registers the default projection: the object position (x, y), cells of 1/20 of the
+    /// bounds.
     void registerProjections() override;
 
 private:
@@ -84,9 +126,26 @@ private:
  */
 class ManipulationStateSampler : public ompl::base::StateSampler {
 public:
+    /// \brief A sampler of `space`.
+    /// @param[in] space the space; must outlive the sampler
     explicit ManipulationStateSampler(const ManipulationStateSpace* space);
+    /// \brief x, y uniform in the bounds, theta uniform in the problem's theta bounds (then wrapped),
+    /// fingers by PerimeterStateSampler::sampleUniform(), then the workspace rule.
+    /// @param[out] state a state of the space
     void sampleUniform(ompl::base::State* state) override;
+    /**
+     * \brief SE(2) and fingers by their samplers' sampleUniformNear(), then the workspace rule.
+     * @param[out] state a state of the space
+     * @param[in] near the centre state
+     * @param[in] distance the neighbourhood size handed to both subspace samplers
+     */
     void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near, double distance) override;
+    /**
+     * \brief SE(2) and fingers by their samplers' sampleGaussian(), then the workspace rule.
+     * @param[out] state a state of the space
+     * @param[in] mean the mean state
+     * @param[in] stdDev the standard deviation handed to both subspace samplers
+     */
     void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double stdDev) override;
 
 private:

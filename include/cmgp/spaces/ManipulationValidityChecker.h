@@ -18,7 +18,14 @@ namespace cmgp {
  */
 class ManipulationValidityChecker : public ompl::base::StateValidityChecker {
 public:
+    /// \brief The checker for the space of `si`.
+    /// @param[in] si space information whose state space is a ManipulationStateSpace
+    /// @throws cmgp::Exception if the state space is not a ManipulationStateSpace
     explicit ManipulationValidityChecker(const ompl::base::SpaceInformationPtr& si);
+    /// \brief ManipulationModel::poseValid() of the pose and fingerPlacementValid() of every
+    /// on-object finger.
+    /// @param[in] state a ManipulationStateSpace state
+    /// @return true when valid
     bool isValid(const ompl::base::State* state) const override;
 
 private:

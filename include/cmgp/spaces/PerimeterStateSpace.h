@@ -25,61 +25,146 @@ namespace cmgp {
  */
 class PerimeterStateSpace : public ompl::base::StateSpace {
 public:
-    /// The coordinate value of a finger that does not touch the object.
+    /// \brief The coordinate value of a finger that does not touch the object.
     static constexpr double kOffObject = -1.0;
 
-    /// The state type: n coordinates.
+    /// \brief The state type: n coordinates.
     class StateType : public ompl::base::State {
     public:
-        double* values{nullptr};
+        double* values{nullptr};  ///< n coordinates s_i [m] or kOffObject, owned by the space
+        /// \brief Coordinate of one finger.
+        /// @param[in] i finger index, < n (not checked)
+        /// @return s_i [m] or kOffObject
         double operator[](unsigned int i) const { return values[i]; }
+        /// \brief Coordinate of one finger, for assignment.
+        /// @param[in] i finger index, < n (not checked)
+        /// @return a reference to s_i
         double& operator[](unsigned int i) { return values[i]; }
     };
 
     /**
+     * \brief The space of n finger coordinates on an outline of length L.
      * @param[in] fingerCount n >= 1
      * @param[in] perimeter L > 0 [m]
-     * @param[in] allowedArcs disjoint [s0, s1] intervals within [0, L] fingers may be sampled on;
-     *            empty = the whole outline
-     * @throws cmgp::Exception on invalid arguments
+     * @param[in] allowedArcs disjoint [s0, s1] intervals within [0, L] [m] fingers may be sampled on
+     *            (sorted here); empty = the whole outline
+     * @throws cmgp::Exception if n = 0, L is not positive and finite, or the arcs overlap, are
+     *         empty or leave [0, L]
      */
     PerimeterStateSpace(unsigned int fingerCount, double perimeter,
                         std::vector<std::pair<double, double>> allowedArcs = {});
 
+    /// \brief The number of fingers.
+    /// @return n
     unsigned int fingerCount() const { return fingerCount_; }
+    /// \brief The outline length.
+    /// @return L [m]
     double perimeter() const { return perimeter_; }
+    /// \brief The arcs fingers are sampled on.
+    /// @return sorted, disjoint [s0, s1] intervals within [0, L] [m]
     const std::vector<std::pair<double, double>>& allowedArcs() const { return allowedArcs_; }
-    /// Total allowed length [m].
+    /// \brief The total allowed length.
+    /// @return the sum of s1 - s0 over the allowed arcs [m]
     double allowedLength() const { return allowedLength_; }
-    /// Maps u in [0, allowedLength) onto the allowed arcs.
+    /// \brief Maps a length along the allowed arcs onto the outline (arcs concatenated in order).
+    /// @param[in] u length [m] in [0, allowedLength()); larger values map to the end of the last arc
+    /// @return the arc coordinate s in [0, L) [m]
     double allowedArcCoordinate(double u) const;
-    /// True when s lies on an allowed arc.
+    /// \brief Whether a coordinate lies on an allowed arc (ends included; s = 0 also counts as L).
+    /// @param[in] s arc coordinate in [0, L) [m]
+    /// @return true when some allowed arc contains s
     bool isAllowed(double s) const;
-    /// Wraps s into [0, L).
+    /// \brief Wraps a coordinate onto the outline.
+    /// @param[in] s any arc coordinate [m]
+    /// @return s modulo L, in [0, L) [m]
     double wrap(double s) const;
-    /// The shortest arc distance between two on-object coordinates [m].
+    /// \brief The shortest arc distance between two on-object coordinates.
+    /// @param[in] a coordinate in [0, L) [m]
+    /// @param[in] b coordinate in [0, L) [m]
+    /// @return min(|a - b|, L - |a - b|) [m]
     double arcDistance(double a, double b) const;
+    /// \brief Whether a coordinate denotes a finger on the object.
+    /// @param[in] s a finger coordinate
+    /// @return s != kOffObject
     static bool isOnObject(double s) { return s != kOffObject; }
 
+    /// \brief The dimension.
+    /// @return n
     unsigned int getDimension() const override { return fingerCount_; }
+    /// \brief The largest possible distance().
+    /// @return sqrt(n) L / 2 [m]
     double getMaximumExtent() const override;
+    /// \brief The volume of the space.
+    /// @return L^n [m^n]
     double getMeasure() const override;
+    /// \brief Wraps every on-object coordinate into [0, L); kOffObject stays.
+    /// @param[in,out] state a state of this space
     void enforceBounds(ompl::base::State* state) const override;
+    /// \brief Whether every coordinate is kOffObject or in [0, L).
+    /// @param[in] state a state of this space
+    /// @return true when within bounds
     bool satisfiesBounds(const ompl::base::State* state) const override;
+    /// \brief Copies the n coordinates.
+    /// @param[out] destination a state of this space
+    /// @param[in] source a state of this space
     void copyState(ompl::base::State* destination, const ompl::base::State* source) const override;
+    /**
+     * \brief The L2 norm of the per-finger distances: arcDistance() for two on-object fingers, L / 2
+     * for one on and one off, 0 for two off.
+     * @param[in] state1 a state of this space
+     * @param[in] state2 a state of this space
+     * @return the distance [m]
+     */
     double distance(const ompl::base::State* state1, const ompl::base::State* state2) const override;
+    /// \brief The size of a serialised state.
+    /// @return n * sizeof(double) bytes
     unsigned int getSerializationLength() const override;
+    /// \brief Writes the n coordinates as raw doubles.
+    /// @param[out] serialization getSerializationLength() bytes
+    /// @param[in] state a state of this space
     void serialize(void* serialization, const ompl::base::State* state) const override;
+    /// \brief Reads the n coordinates written by serialize().
+    /// @param[out] state a state of this space
+    /// @param[in] serialization getSerializationLength() bytes
     void deserialize(ompl::base::State* state, const void* serialization) const override;
+    /// \brief Equality: the same fingers on the object, each within 1e-12 L of the other.
+    /// @param[in] state1 a state of this space
+    /// @param[in] state2 a state of this space
+    /// @return true when equal
     bool equalStates(const ompl::base::State* state1, const ompl::base::State* state2) const override;
+    /**
+     * \brief Per finger: along the shortest arc (across the seam at s = 0) when both ends are on the
+     * object; otherwise a switch from `from` to `to` at t = 0.5.
+     * @param[in] from a state of this space
+     * @param[in] to a state of this space
+     * @param[in] t fraction in [0, 1]
+     * @param[out] state the interpolated state
+     */
     void interpolate(const ompl::base::State* from, const ompl::base::State* to, double t,
                      ompl::base::State* state) const override;
+    /// \brief The default sampler.
+    /// @return a PerimeterStateSampler of this space
     ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
+    /// \brief Allocates a state with every finger off the object.
+    /// @return a new state; release it with freeState()
     ompl::base::State* allocState() const override;
+    /// \brief Releases a state from allocState().
+    /// @param[in] state the state
     void freeState(ompl::base::State* state) const override;
+    /// \brief The address of one coordinate.
+    /// @param[in] state a state of this space
+    /// @param[in] index finger index
+    /// @return &values[index], or nullptr when index >= n
     double* getValueAddressAtIndex(ompl::base::State* state, unsigned int index) const override;
+    /// \brief Prints "PerimeterState [s_0 ... s_{n-1}]", "off" for a finger off the object.
+    /// @param[in] state a state of this space
+    /// @param[in,out] out the stream
     void printState(const ompl::base::State* state, std::ostream& out) const override;
+    /// \brief Prints the name, n, L and the allowed length.
+    /// @param[in,out] out the stream
     void printSettings(std::ostream& out) const override;
+    /// \brief Registers the default projection: the first min(2, n) coordinates (-L when off the
+    /// object), cells of L / 20.
     void registerProjections() override;
 
 private:
@@ -89,12 +174,31 @@ private:
     double allowedLength_{0.0};
 };
 
-/// Uniform (by length) sampling over the allowed arcs of a PerimeterStateSpace.
+/// \brief Uniform (by length) sampling over the allowed arcs of a PerimeterStateSpace.
 class PerimeterStateSampler : public ompl::base::StateSampler {
 public:
+    /// \brief A sampler of `space`.
+    /// @param[in] space the space; must outlive the sampler
     explicit PerimeterStateSampler(const PerimeterStateSpace* space);
+    /// \brief Every finger uniformly (by length) on the allowed arcs; never kOffObject.
+    /// @param[out] state a state of the space
     void sampleUniform(ompl::base::State* state) override;
+    /**
+     * \brief Each on-object finger of `near` moved uniformly within +-distance along the outline,
+     * then snapped to the nearest allowed arc end if off the allowed arcs; fingers off the object
+     * stay off.
+     * @param[out] state a state of the space
+     * @param[in] near the centre state
+     * @param[in] distance half-width of the arc interval [m]
+     */
     void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near, double distance) override;
+    /**
+     * \brief Each on-object finger of `mean` moved by a Gaussian arc offset, then snapped as in
+     * sampleUniformNear(); fingers off the object stay off.
+     * @param[out] state a state of the space
+     * @param[in] mean the mean state
+     * @param[in] stdDev standard deviation of the arc offset [m]
+     */
     void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double stdDev) override;
 
 private:

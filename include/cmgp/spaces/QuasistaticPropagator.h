@@ -22,10 +22,24 @@ namespace cmgp {
  */
 class QuasistaticPropagator : public ompl::control::StatePropagator {
 public:
+    /// \brief The propagator for the spaces of `si`.
+    /// @param[in] si control space information whose state space is a ManipulationStateSpace and
+    /// whose control space is a ContactModeControlSpace
+    /// @throws cmgp::Exception if the state space is not a ManipulationStateSpace
     explicit QuasistaticPropagator(const ompl::control::SpaceInformationPtr& si);
 
+    /**
+     * \brief Applies one step of the control to a state.
+     * @param[in] state the start state
+     * @param[in] control a ContactModeControlSpace control
+     * @param[in] duration ignored: every call is one step
+     * @param[out] result the state after the step (may be `state`)
+     * @throws cmgp::Exception as ForwardIntegrator::step() and ManipulationModel::leaseIntegrator()
+     */
     void propagate(const ompl::base::State* state, const ompl::control::Control* control, double duration,
                    ompl::base::State* result) const override;
+    /// \brief Quasi-static motion is not propagated backward.
+    /// @return false
     bool canPropagateBackward() const override { return false; }
 
 private:

@@ -21,13 +21,13 @@
 
 namespace cmgp {
 
-/// Where a planner's time goes (seconds of wall time) and how much work it did; safe to read while
-/// solve() runs.
+/// \brief Where a planner's time goes (seconds of wall time) and how much work it did; safe to read
+/// while solve() runs.
 struct ContactModePlannerStatistics {
-    std::size_t modeEnumerations{0};
-    std::size_t integrations{0};
-    std::size_t integrationSteps{0};
-    std::size_t relocations{0};
+    std::size_t modeEnumerations{0};  ///< tree nodes whose contacts and modes were computed
+    std::size_t integrations{0};      ///< FORWARD-INTEGRATE calls
+    std::size_t integrationSteps{0};  ///< integration steps taken in all of them
+    std::size_t relocations{0};       ///< accepted finger relocations (equilibrium held, fingers placed)
     double enumerationSeconds{0.0};   ///< contact detection + mode enumeration at tree nodes
     double integrationSeconds{0.0};   ///< forward integration (mode QPs and contact queries inside)
     double relocationSeconds{0.0};    ///< equilibrium tests and finger sampling of relocations
@@ -48,6 +48,15 @@ struct ContactModePlannerStatistics {
  * its edge (relocations are edges of their own). This is the paper's Algorithm 2.
  * Edges are OMPL controls (ContactModeControlSpace) with durations in integration steps, so the
  * solution is a control::PathControl that OMPL re-propagates exactly.
+ *
+ * Usable on its own with any control::SpaceInformation over a ManipulationStateSpace and a
+ * ContactModeControlSpace (ManipulationSetup builds one): in tools::Benchmark, tools::ParallelPlan
+ * and with a user's own goal. Any ompl::base::Goal works for the goal test; goal draws need a
+ * GoalSampleableRegion (a ManipulationGoal is aimed at directly, ignoring its unconstrained axes;
+ * another sampleable goal through one sampleGoal() per draw); with a goal that cannot sample, every
+ * target is uniform. Parameters declared to OMPL: goal_bias, rotation_weight, relocation_attempts,
+ * stability_margin_threshold, duplicate_distance. Progress properties: iterations, tree nodes,
+ * relocations, integration steps.
  * @par External documentation
  * X. Cheng, E. Huang, Y. Hou, M. T. Mason, Contact Mode Guided Sampling-Based Planning for
  * Quasistatic Dexterous Manipulation in 2D, IEEE International Conference on Robotics and
@@ -55,71 +64,142 @@ struct ContactModePlannerStatistics {
  */
 class ContactModeRRT : public ompl::base::Planner {
 public:
-    /// @param[in] si control space information over a ManipulationStateSpace and ContactModeControlSpace
+    /**
+     * \brief A planner on `si`; the spaces are checked by setup().
+     * @param[in] si control space information over a ManipulationStateSpace and ContactModeControlSpace
+     * @param[in] name the planner's name (getName(), Benchmark and log output)
+     */
     explicit ContactModeRRT(const ompl::control::SpaceInformationPtr& si, const std::string& name = "ContactModeRRT");
+    /// \brief Frees the tree.
     ~ContactModeRRT() override;
 
+    /**
+     * \brief Grows the tree until a node satisfies the goal or `ptc` holds. Nothing escapes: an
+     * exception inside is logged with OMPL_ERROR and returned as CRASH.
+     * @param[in] ptc termination condition, polled between node expansions and inside integrations
+     * @return EXACT_SOLUTION (the path to the goal node is added to the problem definition),
+     * APPROXIMATE_SOLUTION (the path to the node nearest the goal), INVALID_START, TIMEOUT or CRASH
+     */
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+    /// \brief Frees the tree and resets every counter and statistic; the parameters stay.
     void clear() override;
+    /**
+     * \brief Checks the spaces and creates the nearest-neighbour structure.
+     * @throws cmgp::Exception if the state space is not a ManipulationStateSpace or the control
+     * space is not a ContactModeControlSpace (and as ompl::base::Planner::setup())
+     */
     void setup() override;
+    /**
+     * \brief The tree: start vertices, one edge per node (with its control and step count when
+     * `data` is an ompl::control::PlannerData), the goal vertex when solved, and the properties
+     * "tree nodes", "path nodes", "path contact modes" and "relocations".
+     * @param[out] data the planner data to fill
+     */
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
-    /// Probability of drawing the goal as the target, in [0, 1].
+    /// \brief Sets `goal_bias`: the probability of drawing the goal as the target.
+    /// @param[in] goalBias probability in [0, 1]
+    /// @throws cmgp::Exception if goalBias is outside [0, 1]
     void setGoalBias(double goalBias);
+    /// \brief `goal_bias`.
+    /// @return the probability of drawing the goal as the target
     double getGoalBias() const { return goalBias_; }
-    /// w_r of the nearest-neighbour metric |dp| + w_r |dtheta| [m/rad], > 0.
+    /// \brief Sets `rotation_weight`: w_r of the nearest-neighbour metric |dp| + w_r |dtheta|.
+    /// @param[in] rotationWeight w_r [m/rad], > 0; read by the nearest-neighbour metric at every
+    /// query, so change it only on an empty tree
+    /// @throws cmgp::Exception if rotationWeight <= 0
     void setRotationWeight(double rotationWeight);
+    /// \brief `rotation_weight`.
+    /// @return w_r [m/rad]
     double getRotationWeight() const { return rotationWeight_; }
-    /// Finger relocations tried per mode when the fingers cannot move the object, >= 0.
+    /// \brief Sets `relocation_attempts`: finger relocations tried per mode when the fingers cannot
+    /// move the object.
+    /// @param[in] attempts number of attempts, >= 0
     void setRelocationAttempts(unsigned int attempts);
+    /// \brief `relocation_attempts`.
+    /// @return finger relocations tried per mode
     unsigned int getRelocationAttempts() const { return relocationAttempts_; }
-    /// Minimum geometric stability margin of an edge's mode and fingers; negative = no filter.
+    /// \brief Sets `stability_margin_threshold`: the minimum geometric stability margin of an edge's
+    /// mode and fingers.
+    /// @param[in] threshold margin [N, scaled wrench units]; negative = no filter
     void setStabilityMarginThreshold(double threshold);
+    /// \brief `stability_margin_threshold`.
+    /// @return the minimum margin [N]; negative = no filter
     double getStabilityMarginThreshold() const { return stabilityMarginThreshold_; }
-    /// A new node closer than this (eq. 8 metric) to a node with the same fingers is a duplicate.
+    /// \brief Sets `duplicate_distance`: a new node closer than this (eq. 8 metric) to a node with
+    /// the same fingers is a duplicate and not added.
+    /// @param[in] distance [m], >= 0
+    /// @throws cmgp::Exception if distance < 0
     void setDuplicateDistance(double distance);
+    /// \brief `duplicate_distance`.
+    /// @return the duplicate distance [m]
     double getDuplicateDistance() const { return duplicateDistance_; }
 
-    /// Number of nodes in the tree (safe to read while solve() runs).
+    /// \brief The number of nodes in the tree (safe to read while solve() runs).
+    /// @return tree nodes, including the start
     std::size_t treeNodes() const { return treeNodes_.load(); }
+    /// \brief The number of iterations since the last clear() (safe to read while solve() runs).
+    /// @return iterations
     std::size_t iterations() const { return iterations_.load(); }
+    /// \brief The number of accepted finger relocations, counted before the move after each is
+    /// integrated (safe to read while solve() runs).
+    /// @return relocations
     std::size_t relocations() const { return relocations_.load(); }
+    /// \brief The number of integration steps taken (safe to read while solve() runs).
+    /// @return integration steps
     std::size_t integrationSteps() const { return integrationSteps_.load(); }
-    /// Statistics of the last solution path: nodes and distinct contact modes along it.
+    /// \brief The number of nodes on the last solution path (exact or approximate).
+    /// @return path nodes, including the start; 0 before a solution
     std::size_t pathNodes() const { return pathNodes_.load(); }
+    /// \brief The number of contact modes on the last solution path (pathStatistics()).
+    /// @return contact modes; 0 before a solution
     std::size_t pathContactModes() const { return pathContactModes_.load(); }
-    /// Work and time spent so far (reset by clear()).
+    /// \brief Work and time spent so far (reset by clear()).
+    /// @return counters and wall-time totals [s]
     ContactModePlannerStatistics statistics() const;
 
 protected:
-    /// A tree node: the state reached, the edge (control, duration in steps) from its parent.
+    /// \brief A tree node: the state reached, the edge (control, duration in steps) from its parent.
     struct Motion {
-        ompl::base::State* state{nullptr};
-        ompl::control::Control* control{nullptr};
-        unsigned int steps{0};
-        Motion* parent{nullptr};
+        ompl::base::State* state{nullptr};          ///< the state reached, owned by the planner
+        ompl::control::Control* control{nullptr};   ///< the edge's control; null for a start node
+        unsigned int steps{0};                      ///< the edge's duration in propagation steps
+        Motion* parent{nullptr};                    ///< null for a start node
         Pose2 pose;                      ///< object pose of `state`
         bool goalExpanded{false};        ///< already grown toward the goal
         std::optional<std::vector<Contact>> contacts_W;  ///< environment contacts (lazily)
         std::optional<std::vector<EnumeratedMode>> modes;  ///< their modes (lazily)
     };
 
-    /// One iteration: pick a target and the nodes to grow, and grow them.
+    /// \brief One iteration of Algorithm 2: pick a target and the nodes to grow, and grow them.
+    /// @param[in] ptc termination condition
     virtual void iterate(const ompl::base::PlannerTerminationCondition& ptc);
 
-    /// Grows `node` toward `target` under every mode of its contacts. @return false once the goal is reached
+    /**
+     * \brief Grows `node` toward `target` under every mode of its contacts.
+     * @param[in,out] node the tree node to grow (its contacts and modes are computed once)
+     * @param[in] target target pose X_WO
+     * @param[in] alwaysRelocate relocate (keeping all fingers allowed) before every integration, as
+     * Algorithm 3 does; otherwise relocate only when the held fingers cannot move the object
+     * @param[in] ptc termination condition
+     * @return false once a node satisfies the goal
+     */
     bool growNode(Motion* node, const Pose2& target, bool alwaysRelocate,
                   const ompl::base::PlannerTerminationCondition& ptc);
 
-    /// Draws a uniformly random target pose in the problem's bounds.
+    /// \brief Draws a target pose uniformly in the problem's bounds.
+    /// @return X_WO with x, y, theta uniform in the problem's bounds
     Pose2 sampleTargetPose();
-    /// The goal pose as a target for `node` (ignored goal axes take the node's value).
+    /// \brief The goal as a target for `node`; the goal must be a GoalSampleableRegion.
+    /// @param[in] node the node to grow
+    /// @return a ManipulationGoal's pose with its unconstrained axes taken from the node's pose, or
+    /// the pose of one sample of another goal
     Pose2 goalTargetFor(const Motion& node) const;
 
     std::vector<Motion*> motions_;  ///< every node, in insertion order
-    std::atomic<std::size_t> iterations_{0};
-    ompl::RNG rng_;
-    const ManipulationStateSpace* space_{nullptr};
+    std::atomic<std::size_t> iterations_{0};  ///< iterations since the last clear()
+    ompl::RNG rng_;                 ///< the planner's random numbers (seeded through ompl::RNG)
+    const ManipulationStateSpace* space_{nullptr};  ///< the state space, set by setup()
 
 private:
     Motion* addMotion(Motion* parent, const ompl::base::State* state, const ompl::control::Control* control,
@@ -184,9 +264,14 @@ private:
  */
 class ContactModeTree : public ContactModeRRT {
 public:
+    /// \brief A planner named "ContactModeTree" on `si`.
+    /// @param[in] si control space information over a ManipulationStateSpace and ContactModeControlSpace
     explicit ContactModeTree(const ompl::control::SpaceInformationPtr& si);
 
 protected:
+    /// \brief One iteration of Algorithm 3: one target (the goal with probability goal_bias), every
+    /// node present at the start of the iteration grown toward it.
+    /// @param[in] ptc termination condition
     void iterate(const ompl::base::PlannerTerminationCondition& ptc) override;
 };
 

@@ -20,10 +20,10 @@
 
 namespace cmgp {
 
-/// One "key = value" parameter setting and where it came from (for error messages).
+/// \brief One "key = value" parameter setting and where it came from (for error messages).
 struct ParameterSetting {
-    std::string key;
-    std::string value;
+    std::string key;     ///< a physics parameter or a parameter the planner declares, e.g. "goal_bias"
+    std::string value;   ///< its value as text, e.g. "0.25"
     std::string origin;  ///< e.g. "p.yaml: planner.goal_bias" or "--set goal_bias"
 };
 
@@ -38,37 +38,68 @@ struct ParameterSetting {
  */
 class ManipulationSetup : public ompl::control::SimpleSetup {
 public:
-    /// The planners `plannerName` accepts: ContactModeRRT, ContactModeTree and OMPL's control RRT,
-    /// KPIECE1, SST and PDST (random contact modes, no mode guidance).
+    /// \brief The planners `plannerName` accepts: ContactModeRRT, ContactModeTree and OMPL's control
+    /// RRT, KPIECE1, SST and PDST (random contact modes, no mode guidance).
+    /// @return the names, in that order
     static const std::vector<std::string>& plannerNames();
 
     /**
+     * \brief Builds the model, the spaces (propagation step size 1, control durations 1 to 20
+     * steps), the propagator, the validity checker, the start (the problem's pose and initial
+     * fingers), the goal and the planner. The problem's own `planner:` block is applied only when
+     * passed in `settings` (see problemSettings()).
      * @param[in] problem a loaded problem
      * @param[in] settings parameter overrides, applied in order (later ones win)
      * @param[in] plannerName one of plannerNames()
-     * @throws cmgp::Exception "<origin>: <what>" for an unknown key or a bad value, or an unknown planner
+     * @throws cmgp::Exception "<origin>: <what>" for an unknown key or a bad value, or an unknown
+     *         planner; also if ManipulationModel rejects the problem
      */
     explicit ManipulationSetup(Problem problem, const std::vector<ParameterSetting>& settings = {},
                                const std::string& plannerName = "ContactModeRRT");
 
+    /// \brief The problem prepared for planning.
+    /// @return the model shared by the spaces, propagator and checker
     const ManipulationModel& model() const { return *model_; }
+    /// \brief The model, shared.
+    /// @return the shared pointer held by the state space
     const std::shared_ptr<const ManipulationModel>& modelPointer() const { return model_; }
+    /// \brief The state space.
+    /// @return the ManipulationStateSpace of the SpaceInformation
     const std::shared_ptr<ManipulationStateSpace>& manipulationSpace() const { return manipulationSpace_; }
+    /// \brief The name of the planner built at construction.
+    /// @return one of plannerNames()
     const std::string& plannerName() const { return plannerName_; }
 
-    /// Allocates a planner of the given name on this setup's SpaceInformation.
+    /// \brief Allocates a planner on this setup's SpaceInformation (for tools::Benchmark or
+    /// tools::ParallelPlan), with its default parameters.
+    /// @param[in] name one of plannerNames()
+    /// @return the new planner
+    /// @throws cmgp::Exception for an unknown name
     ompl::base::PlannerPtr allocatePlanner(const std::string& name) const;
 
-    /// Every parameter of the planner and of the physics with its value, sorted by name.
+    /// \brief Every parameter of the current planner and of the physics with its value.
+    /// @return (name, value) pairs sorted by name
     std::vector<std::pair<std::string, std::string>> parameterValues() const;
 
-    /// Physics parameter names (set only at construction).
+    /// \brief The physics parameter names (set only at construction).
+    /// @return contact_band, max_penetration, step_size, friction_margin, velocity_margin,
+    /// force_regularization
     static const std::vector<std::string>& physicsParameterNames();
 
-    /// The physics parameters among `settings` (other keys are ignored). @throws cmgp::Exception on bad values
+    /**
+     * \brief The physics parameters among `settings`; other keys are ignored.
+     * @param[in] settings parameter settings, applied in order
+     * @return the defaults with the physics settings applied
+     * @throws cmgp::Exception "<origin>: ..." for a value that is not a finite number or is outside
+     *         its range: contact_band [1e-6, 1e-2] m, max_penetration [1e-7, 1.9e-3] m, step_size
+     *         [1e-3, 1], friction_margin [0, 0.5], velocity_margin [0, 0.1], force_regularization
+     *         [1e-9, 0.1]
+     */
     static PhysicsParameters physicsFrom(const std::vector<ParameterSetting>& settings);
 
-    /// The settings of a problem file's `planner:` block, with origins "<file>: planner.<key>".
+    /// \brief The settings of a problem file's `planner:` block.
+    /// @param[in] problem a loaded problem
+    /// @return one setting per entry, in file order, with origin "<file>: planner.<key>"
     static std::vector<ParameterSetting> problemSettings(const Problem& problem);
 
 private:

@@ -30,19 +30,39 @@ namespace cmgp {
  */
 class ModeGuidedControlSampler : public ompl::control::DirectedControlSampler {
 public:
-    /// Subsets tried per relocation.
+    /// \brief Subsets tried per relocation.
     static constexpr unsigned int kDefaultRelocationAttempts = 8;
-    /// Draws per finger for a collision-free point on the allowed outline.
+    /// \brief Draws per finger for a collision-free point on the allowed outline.
     static constexpr unsigned int kPlacementDraws = 20;
 
-    /// @param[in] si control space information over a ManipulationStateSpace and ContactModeControlSpace
+    /**
+     * \brief A sampler on `si`.
+     * @param[in] si control space information over a ManipulationStateSpace and ContactModeControlSpace;
+     * must outlive the sampler
+     * @param[in] relocationAttempts finger subsets tried per relocation
+     * @throws cmgp::Exception if the state space is not a ManipulationStateSpace
+     */
     explicit ModeGuidedControlSampler(const ompl::control::SpaceInformation* si,
                                       unsigned int relocationAttempts = kDefaultRelocationAttempts);
 
-    /// Writes the best control toward `dest` and the state it reaches into `dest`. @return its steps (0: none)
+    /**
+     * \brief Writes the best control toward `dest` and the state it reaches into `dest`.
+     * @param[out] control the chosen control; the null control when nothing works
+     * @param[in] source the state to steer from
+     * @param[in,out] dest in: the target (its pose); out: the reached state, or a copy of `source`
+     * when nothing works or the reached state is invalid
+     * @return the control's duration in steps (1 for a relocation); 0 when nothing works
+     */
     unsigned int sampleTo(ompl::control::Control* control, const ompl::base::State* source,
                           ompl::base::State* dest) override;
-    /// Same as sampleTo() without the previous control (the choice does not depend on it).
+    /**
+     * \brief sampleTo(control, source, dest): the choice does not depend on the previous control.
+     * @param[out] control the chosen control
+     * @param[in] previous ignored
+     * @param[in] source the state to steer from
+     * @param[in,out] dest in: the target; out: the reached state
+     * @return the control's duration in steps; 0 when nothing works
+     */
     unsigned int sampleTo(ompl::control::Control* control, const ompl::control::Control* previous,
                           const ompl::base::State* source, ompl::base::State* dest) override;
 
@@ -64,8 +84,15 @@ private:
  */
 class ModeGuidedRRT : public ompl::control::RRT {
 public:
+    /// \brief A planner named "ModeGuidedRRT" on `si`.
+    /// @param[in] si control space information over a ManipulationStateSpace and ContactModeControlSpace
     explicit ModeGuidedRRT(const ompl::control::SpaceInformationPtr& si);
     using ompl::base::Planner::solve;
+    /**
+     * \brief Installs a ModeGuidedControlSampler (once), then runs control::RRT::solve().
+     * @param[in] ptc termination condition
+     * @return control::RRT's status
+     */
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
 };
 

@@ -12,7 +12,7 @@
 
 namespace cmgp {
 
-/// Table I's path columns of one solution path.
+/// \brief Table I's path columns of one solution path.
 struct PathStatistics {
     std::size_t nodes{0};         ///< states of the path, the start included
     std::size_t contactModes{0};  ///< distinct contact states along the path (see pathStatistics())
@@ -25,6 +25,7 @@ struct PathStatistics {
  * previous move's or follows a relocation, and hold controls count nothing. Works for any planner's
  * path on a ManipulationSetup, so stock OMPL planners get the same columns.
  * @param[in] path a path whose controls are ContactModeControlSpace::ControlType
+ * @return the path's state count and its number of contact modes
  */
 PathStatistics pathStatistics(const ompl::control::PathControl& path);
 

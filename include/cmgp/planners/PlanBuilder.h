@@ -24,11 +24,20 @@ namespace cmgp {
  * plan and the first pose is the problem's start exactly. `solved` is whether the last pose is in
  * the goal region. The plan is verified with checkPlan(): written forces it rejects (the QP's forces
  * of a step whose actual motion micro-slips against its commanded mode) are omitted.
- * @param[in] path a path over `space`, or null for a plan of the start alone
+ * @param[in] space the state space of `path`
+ * @param[in] path a path over `space`, or null (or empty) for a plan of the problem's start and
+ * initial fingers alone
+ * @param[in] info what the plan records about its planner (name, seed, time, tree nodes, parameters)
+ * @return the dense plan: poses X_WO, fingers p_OF [m] in the body frame, contacts and forces [N]
+ * @throws cmgp::Exception as ManipulationModel::leaseIntegrator()
  */
 Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathControl* path, PlanPlannerInfo info);
 
-/// The planner's tree (vertices' poses and parent-child edges) from its PlannerData.
+/**
+ * \brief The planner's tree from its PlannerData.
+ * @param[in] data planner data whose vertex states are ManipulationStateSpace states
+ * @return one object pose X_WO per vertex (vertex order) and one (parent, child) pair per edge
+ */
 PlanningTree planningTree(const ompl::base::PlannerData& data);
 
 }  // namespace cmgp

@@ -69,3 +69,5 @@ if(CMGP_BUILD_FUZZERS)
 endif()
 
 include(cmgpInstall)
+# The `docs` target (Doxygen) and the ApiDocs.NoDoxygenWarnings test.
+include(cmgpDocs)

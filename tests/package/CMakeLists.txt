@@ -9,6 +9,10 @@ find_package(cmgp 0.1 REQUIRED)
 add_executable(plan_consumer main.cpp)
 target_link_libraries(plan_consumer PRIVATE cmgp::ompl)
 
+# The README's smallest complete program, built exactly as the README tells a user to build it.
+add_executable(readme_example "${CMAKE_CURRENT_SOURCE_DIR}/../../examples/MinimalPlan.cpp")
+target_link_libraries(readme_example PRIVATE cmgp::ompl)
+
 # The OMPL-free core alone.
 add_executable(core_consumer core_main.cpp)
 target_link_libraries(core_consumer PRIVATE cmgp::core)

@@ -40,7 +40,8 @@ Vector2 areaCentroid(const Polygon& polygon);
 /**
  * \brief Whether a polygon is convex and counter-clockwise (collinear vertices allowed).
  * @param[in] polygon vertices [m]
- * @return true for at least 3 vertices, positive area, no right turn and total turning 2 pi
+ * @return true for at least 3 vertices, positive area, no right turn (beyond a relative tolerance
+ * of 1e-12) and total turning 2 pi (within 1e-6 rad)
  */
 bool isConvexCounterClockwise(const Polygon& polygon);
 

@@ -6,10 +6,9 @@
 #include <ompl/tools/config/SelfConfig.h>
 #include <ompl/util/Console.h>
 
-#include <Eigen/LU>
-
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "cmgp/common/Exception.h"
 #include "cmgp/mechanics/StabilityMargin.h"
@@ -23,10 +22,9 @@ namespace {
 using ControlType = ContactModeControlSpace::ControlType;
 using Kind = ContactModeControlSpace::Kind;
 
+constexpr double kPi = 3.14159265358979323846;
 // Draws of a collision-free outline point for one relocated finger before the attempt fails.
 constexpr int kPlacementDraws = 20;
-// Relative threshold of the rank test on the contact rows of an all-fixed mode.
-constexpr double kRankTolerance = 1e-9;
 // Without a finger force limit the stability margin's generators get this many times the weight.
 constexpr double kUnlimitedForceFactor = 10.0;
 
@@ -47,6 +45,13 @@ private:
     std::atomic<double>& total_;
     std::chrono::steady_clock::time_point start_;
 };
+
+/// |V|_W with W = diag(1, 1, l^2) (the mode QP's and the integrator's metric).
+double weightedNorm(const Twist2& V, double l) { return std::hypot(V.x(), V.y(), l * V.z()); }
+
+double weightedDot(const Twist2& a, const Twist2& b, double l) {
+    return a.x() * b.x() + a.y() * b.y() + l * l * a.z() * b.z();
+}
 
 }  // namespace
 
@@ -261,6 +266,17 @@ IntegrationResult ContactModeRRT::integrate(const Pose2& start, const ContactMod
     ++integrations_;
     IntegrationResult result = space_->model().leaseIntegrator()->integrate(start, mode, fingers_O, target, 0,
                                                                             [&ptc] { return ptc.eval(); });
+    // An edge that passes through the goal region ends there (the authors' waypoint nodes get the
+    // goal test along every edge too). Steps are a pure function of (pose, fingers, command), so
+    // the first k steps of the edge are exactly what a replay of duration k reproduces.
+    if (const auto* goal = dynamic_cast<const ManipulationGoal*>(pdef_->getGoal().get())) {
+        for (std::size_t k = 1; k + 1 < result.path.size(); ++k) {
+            if (goal->region().contains(result.path[k].pose)) {
+                result.path.resize(k + 1);
+                break;
+            }
+        }
+    }
     integrationSteps_ += result.steps();
     return result;
 }
@@ -285,17 +301,22 @@ ContactModeRRT::Motion* ContactModeRRT::tryMove(Motion* node, Motion* moveParent
     ompl::base::State* state = si_->cloneState(moveParent->state);
     ManipulationStateSpace::setPose(state, result.path.back().pose);
     Motion* added = nullptr;
-    if (!isDuplicate(ManipulationStateSpace::pose(state), state)) {
-        const auto* siC = static_cast<const ompl::control::SpaceInformation*>(si_.get());
-        ompl::control::Control* control = siC->allocControl();
-        auto* move = control->as<ControlType>();
-        move->kind = Kind::kMove;
-        move->move = std::move(result.command);
-        added = addMotion(moveParent, state, control, static_cast<unsigned int>(result.steps()));
-        siC->freeControl(control);
-        registerNode(added);
-    }
+    if (!isDuplicate(ManipulationStateSpace::pose(state), state)) added = addMoveEdge(moveParent, state, result);
     si_->freeState(state);
+    return added;
+}
+
+ContactModeRRT::Motion* ContactModeRRT::addMoveEdge(Motion* parent, const ompl::base::State* reached,
+                                                    const IntegrationResult& result) {
+    const auto* siC = static_cast<const ompl::control::SpaceInformation*>(si_.get());
+    ompl::control::Control* control = siC->allocControl();
+    auto* move = control->as<ControlType>();
+    move->kind = Kind::kMove;
+    move->move = result.command;
+    const std::size_t steps = result.steps();
+    Motion* added = addMotion(parent, reached, control, static_cast<unsigned int>(steps));
+    registerNode(added);
+    siC->freeControl(control);
     return added;
 }
 
@@ -323,11 +344,11 @@ bool ContactModeRRT::relocateFingers(const Motion& node, int subset, const std::
 }
 
 bool ContactModeRRT::tryRelocations(Motion* node, const EnumeratedMode& mode, const Pose2& target,
+                                    const std::vector<Contact>& environment_O, const std::vector<Twist2>& directions,
                                     bool allowKeepAll, const ompl::base::PlannerTerminationCondition& ptc) {
     const ManipulationModel& model = space_->model();
     const unsigned int n = space_->fingerCount();
     const int allSubsets = (1 << n) - 1;
-    const std::vector<Contact> environment_O = toObjectFrame(*node->contacts_W, node->pose);
     ompl::base::State* relocated = si_->allocState();
     bool grown = false;
     for (unsigned int attempt = 0; attempt < relocationAttempts_ && !grown && !ptc; ++attempt) {
@@ -341,7 +362,14 @@ bool ContactModeRRT::tryRelocations(Motion* node, const EnumeratedMode& mode, co
         }
         if (!relocateFingers(*node, subset, environment_O, kept, relocated)) continue;
         const std::vector<Contact> fingers_O = space_->fingerContacts(relocated);
-        if (fingers_O.empty() || !passesStabilityFilter(*node, mode.mode, fingers_O)) continue;
+        if (fingers_O.empty()) continue;
+        // One mode QP (the integration's first step) rejects placements that cannot move the
+        // object before anything is integrated: most random placements cannot.
+        {
+            ScopedTimer timer(relocationSeconds_);
+            if (!fingersCanMove(*node, environment_O, mode.mode, relocated, fingers_O, directions)) continue;
+        }
+        if (!passesStabilityFilter(*node, mode.mode, fingers_O)) continue;
         if (subset == 0) {
             grown = tryMove(node, node, mode.mode, fingers_O, target, ptc) != nullptr;
             continue;
@@ -357,13 +385,11 @@ bool ContactModeRRT::tryRelocations(Motion* node, const EnumeratedMode& mode, co
             auto* edge = control->as<ControlType>();
             edge->kind = Kind::kRelocate;
             for (unsigned int i = 0; i < n; ++i) edge->fingers[i] = ManipulationStateSpace::finger(relocated, i);
+            // The relocated state is the first half of the new node's edge, not a node itself.
             Motion* relocation = addMotion(node, relocated, control, 1);
-            registerNode(relocation);
-            edge->kind = Kind::kMove;
-            edge->move = std::move(result.command);
-            Motion* moved = addMotion(relocation, reached, control, static_cast<unsigned int>(result.steps()));
+            relocation->intermediate = true;
             siC->freeControl(control);
-            registerNode(moved);
+            addMoveEdge(relocation, reached, result);
             grown = true;
         }
         si_->freeState(reached);
@@ -372,34 +398,126 @@ bool ContactModeRRT::tryRelocations(Motion* node, const EnumeratedMode& mode, co
     return grown;
 }
 
-bool ContactModeRRT::immobile(const Motion& node, const ContactMode& mode) const {
-    // Every mode with a sliding or separating contact has a strictly non-zero witness; all-fixed
-    // moves the object only when the fixed rows a_i, b_i leave a null space (e.g. a pivot about a
-    // single contact point).
-    if (mode.empty() || std::any_of(mode.states().begin(), mode.states().end(),
-                                    [](ContactState s) { return s != ContactState::kFixed; })) {
-        return false;
+std::vector<Twist2> ContactModeRRT::progressDirections(const Motion& node, const std::vector<Contact>& environment_O,
+                                                       const ContactMode& mode, const Pose2& target) {
+    // The desired displacement as the integrator commands it (turning the short way, or the long
+    // way round when that is blocked), in scaled coordinates u = (v_x, v_y, l omega).
+    const ManipulationModel& model = space_->model();
+    const double l = model.mechanics().characteristicLength;
+    const ForwardIntegratorParameters& integrator = model.parameters().integrator;
+    const Vector2 d = node.pose.inverseRotateVector(target.translation - node.pose.translation);
+    const double turn = wrapAngle(target.theta - node.pose.theta);
+    std::vector<Twist2> candidates{Twist2(d.x(), d.y(), turn)};
+    if (std::abs(turn) > integrator.reachedTolerance) {
+        candidates.emplace_back(d.x(), d.y(), turn + (turn > 0.0 ? -2.0 * kPi : 2.0 * kPi));
     }
-    Eigen::MatrixXd rows(2 * mode.size(), 3);
-    for (std::size_t i = 0; i < mode.size(); ++i) {
-        const Contact c_O = toObjectFrame((*node.contacts_W)[i], node.pose);
-        rows.row(2 * i) = normalRow(c_O).transpose();
-        rows.row(2 * i + 1) = tangentRow(c_O).transpose();
+    std::vector<Twist2> directions;
+    if (mode.empty()) {
+        for (const Twist2& V : candidates) {
+            if (weightedNorm(V, l) > 0.0) directions.push_back(V);
+        }
+        return directions;
     }
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(rows);
-    lu.setThreshold(kRankTolerance);
-    return lu.rank() == 3;
+    // The mode's velocity cone: contacting rows a.u = 0, separating a.u >= 0, fixed b.u = 0,
+    // sliding +-b.u >= 0 (closed: the QP's strict margins only shrink it). The projection P of u_d
+    // onto a closed convex cone C satisfies u.u_d <= u.P for every u in C, so P = 0 means that no
+    // twist of the mode, whatever forces the fingers add, makes progress toward the target.
+    int equalities = 0;
+    int inequalities = 0;
+    for (ContactState state : mode.states()) {
+        if (state == ContactState::kSeparate) {
+            ++inequalities;
+        } else {
+            ++equalities;
+            ++(state == ContactState::kFixed ? equalities : inequalities);
+        }
+    }
+    QpProblem& qp = kinematicQp_;
+    qp.H = MatrixX::Identity(3, 3);
+    qp.A_E.resize(equalities, 3);
+    qp.b_E = VectorX::Zero(equalities);
+    qp.A_I.resize(inequalities, 3);
+    qp.b_I = VectorX::Zero(inequalities);
+    int e = 0;
+    int i = 0;
+    for (std::size_t k = 0; k < environment_O.size(); ++k) {
+        Vector3 a = normalRow(environment_O[k]);
+        Vector3 b = tangentRow(environment_O[k]);
+        a.z() /= l;
+        b.z() /= l;
+        switch (mode[k]) {
+            case ContactState::kSeparate:
+                qp.A_I.row(i++) = a.transpose();
+                break;
+            case ContactState::kFixed:
+                qp.A_E.row(e++) = a.transpose();
+                qp.A_E.row(e++) = b.transpose();
+                break;
+            case ContactState::kRightSlide:
+                qp.A_E.row(e++) = a.transpose();
+                qp.A_I.row(i++) = b.transpose();
+                break;
+            case ContactState::kLeftSlide:
+                qp.A_E.row(e++) = a.transpose();
+                qp.A_I.row(i++) = -b.transpose();
+                break;
+        }
+    }
+    for (const Twist2& V : candidates) {
+        const Vector3 u_d(V.x(), V.y(), l * V.z());
+        if (u_d.norm() == 0.0) continue;
+        qp.g = -u_d;
+        const QpResult& result = kinematicSolver_.solve(qp);
+        if (result.optimal() && result.x.norm() > integrator.fixedPointRatio * u_d.norm()) directions.push_back(V);
+    }
+    return directions;
+}
+
+bool ContactModeRRT::fingersCanMove(const Motion& node, const std::vector<Contact>& environment_O,
+                                    const ContactMode& mode, const ompl::base::State* fingers,
+                                    const std::vector<Contact>& fingers_O, const std::vector<Twist2>& directions) {
+    const ManipulationModel& model = space_->model();
+    const double l = model.mechanics().characteristicLength;
+    const ForwardIntegratorParameters& integrator = model.parameters().integrator;
+    const double h = integrator.stepLength * l;
+    ManipulationModel::IntegratorLease lease = model.leaseIntegrator();
+    for (const Twist2& direction : directions) {
+        const double norm = weightedNorm(direction, l);
+        const Twist2 V_d = norm > h ? Twist2(direction * (h / norm)) : direction;
+        const ModeQpResult result =
+            lease->modeQp().closestFeasibleVelocity(node.pose, environment_O, mode, fingers_O, V_d);
+        if (!result.feasible()) continue;
+        const double moved = weightedNorm(result.V_O, l);
+        const double wanted = weightedNorm(V_d, l);
+        if (moved <= integrator.fixedPointRatio * wanted ||
+            weightedDot(result.V_O, V_d, l) <= integrator.fixedPointRatio * moved * wanted) {
+            continue;
+        }
+        // The integrator holds a step that would push a finger disk into the environment.
+        const Pose2 next = exponential(node.pose, result.V_O);
+        bool clear = true;
+        for (unsigned int i = 0; i < space_->fingerCount() && clear; ++i) {
+            const double s = ManipulationStateSpace::finger(fingers, i);
+            clear = !PerimeterStateSpace::isOnObject(s) || model.fingerPlacementValid(i, s, next);
+        }
+        if (clear) return true;
+    }
+    return false;
 }
 
 bool ContactModeRRT::growNode(Motion* node, const Pose2& target, bool alwaysRelocate,
                               const ompl::base::PlannerTerminationCondition& ptc) {
     const std::vector<EnumeratedMode>& modes = modesOf(node);
     const std::vector<Contact> fingers_O = space_->fingerContacts(node->state);
+    const std::vector<Contact> environment_O = toObjectFrame(*node->contacts_W, node->pose);
     for (const EnumeratedMode& mode : modes) {
         if (ptc || solution_ != nullptr) break;
-        if (immobile(*node, mode.mode)) continue;
+        // The kinematic pre-check of the authors' code: a mode that cannot move the object toward
+        // the target with any forces is skipped before fingers are tried or relocated.
+        const std::vector<Twist2> directions = progressDirections(*node, environment_O, mode.mode, target);
+        if (directions.empty()) continue;
         if (alwaysRelocate) {
-            tryRelocations(node, mode, target, true, ptc);
+            tryRelocations(node, mode, target, environment_O, directions, true, ptc);
             continue;
         }
         if (!fingers_O.empty() && passesStabilityFilter(*node, mode.mode, fingers_O) &&
@@ -407,7 +525,7 @@ bool ContactModeRRT::growNode(Motion* node, const Pose2& target, bool alwaysRelo
             continue;
         }
         // CHANGE-MANIP-CONTACT: the fingers cannot move the object in this mode.
-        tryRelocations(node, mode, target, false, ptc);
+        tryRelocations(node, mode, target, environment_O, directions, false, ptc);
     }
     return solution_ == nullptr;
 }
@@ -489,6 +607,7 @@ void ContactModeTree::iterate(const ompl::base::PlannerTerminationCondition& ptc
     const Pose2 random = sampleTargetPose();
     const std::size_t nodes = motions_.size();
     for (std::size_t i = 0; i < nodes && !ptc; ++i) {
+        if (motions_[i]->intermediate) continue;
         if (!growNode(motions_[i], goalDraw ? goalTargetFor(*motions_[i]) : random, true, ptc)) return;
     }
 }

@@ -26,8 +26,9 @@ namespace {
 using ControlType = ContactModeControlSpace::ControlType;
 using Kind = ContactModeControlSpace::Kind;
 
-// Enough iterations for problem 01 with the default parameters (it typically needs a few dozen).
-constexpr std::size_t kIterationBudget = 400;
+// Enough iterations for problem 01 with the default parameters: it typically needs under a hundred,
+// but the distribution has a long tail (about one run in ten needs several hundred).
+constexpr std::size_t kIterationBudget = 5000;
 
 ompl::base::PlannerTerminationCondition iterationLimit(const ContactModeRRT& planner, std::size_t limit) {
     return ompl::base::PlannerTerminationCondition([&planner, limit] { return planner.iterations() >= limit; });
@@ -90,13 +91,15 @@ TEST_P(ContactModePlannerTest, PlannerDataCarriesEveryEdgeWithItsControl) {
     setup.solve(iterationLimit(rrt, kIterationBudget));
     ompl::control::PlannerData data(setup.getSpaceInformation());
     setup.getPlannerData(data);
-    EXPECT_EQ(data.numVertices(), rrt.treeNodes());
-    EXPECT_EQ(data.numEdges(), rrt.treeNodes() - 1);
+    EXPECT_EQ(data.numEdges(), data.numVertices() - 1);
     EXPECT_EQ(data.numStartVertices(), 1u);
     EXPECT_EQ(data.numGoalVertices(), 1u);
     EXPECT_EQ(data.properties.at("tree nodes INTEGER"), std::to_string(rrt.treeNodes()));
     EXPECT_GT(std::stoul(data.properties.at("path nodes INTEGER")), 1u);
     EXPECT_GT(std::stoul(data.properties.at("path contact modes INTEGER")), 0u);
+    // A relocation is the first part of its node's edge: the relocated state (the parent's pose,
+    // new fingers) is a vertex but not a tree node, and its only way on is its one move.
+    std::size_t relocatedStates = 0;
     for (unsigned int v = 0; v < data.numVertices(); ++v) {
         std::map<unsigned int, const ompl::base::PlannerDataEdge*> edges;
         data.getEdges(v, edges);
@@ -106,10 +109,42 @@ TEST_P(ContactModePlannerTest, PlannerDataCarriesEveryEdgeWithItsControl) {
             const auto* control = controlEdge->getControl()->as<ControlType>();
             EXPECT_TRUE(control->kind == Kind::kMove || control->kind == Kind::kRelocate);
             EXPECT_GE(controlEdge->getDuration(), 1.0);
+            if (control->kind == Kind::kRelocate) {
+                ++relocatedStates;
+                const Pose2 from = ManipulationStateSpace::pose(data.getVertex(v).getState());
+                const Pose2 to_pose = ManipulationStateSpace::pose(data.getVertex(to).getState());
+                EXPECT_EQ(from.vector(), to_pose.vector());
+                std::map<unsigned int, const ompl::base::PlannerDataEdge*> next;
+                data.getEdges(to, next);
+                ASSERT_EQ(next.size(), 1u);
+                const auto* move = dynamic_cast<const ompl::control::PlannerDataEdgeControl*>(next.begin()->second);
+                ASSERT_NE(move, nullptr);
+                EXPECT_EQ(move->getControl()->as<ControlType>()->kind, Kind::kMove);
+            }
             if (control->kind == Kind::kMove) {
                 EXPECT_EQ(control->move.mode.size(),
                           setup.model().contacts(ManipulationStateSpace::pose(data.getVertex(v).getState())).size());
             }
+        }
+    }
+    EXPECT_EQ(data.numVertices(), rrt.treeNodes() + relocatedStates);
+}
+
+TEST_P(ContactModePlannerTest, EdgesEndWhereTheyEnterTheGoalRegion) {
+    // Every integration is cut at its first state inside the goal region, so the first solution's
+    // dense plan touches the region only at its last step.
+    for (const char* stem : {"02_pick_up_blade", "03_unpacking", "05_obstacle_course"}) {
+        ManipulationSetup setup(loadProblem(test::problemPath(stem)), {}, GetParam());
+        setup.setup();
+        const auto& planner = dynamic_cast<const ContactModeRRT&>(*setup.getPlanner());
+        ASSERT_EQ(setup.solve(iterationLimit(planner, kIterationBudget)), ompl::base::PlannerStatus::EXACT_SOLUTION)
+            << stem;
+        const Plan plan = buildPlan(*setup.manipulationSpace(), &setup.getSolutionPath(), PlanPlannerInfo{});
+        const GoalRegion& goal = setup.model().problem().goal;
+        ASSERT_FALSE(plan.steps.empty());
+        EXPECT_TRUE(goal.contains(plan.steps.back().pose)) << stem;
+        for (std::size_t i = 0; i + 1 < plan.steps.size(); ++i) {
+            EXPECT_FALSE(goal.contains(plan.steps[i].pose)) << stem << " step " << i << " of " << plan.steps.size();
         }
     }
 }

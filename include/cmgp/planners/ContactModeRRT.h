@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cmgp/modes/ModeEnumeration.h"
+#include "cmgp/qp/ActiveSetQpSolver.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 
@@ -27,10 +28,12 @@ struct ContactModePlannerStatistics {
     std::size_t modeEnumerations{0};  ///< tree nodes whose contacts and modes were computed
     std::size_t integrations{0};      ///< FORWARD-INTEGRATE calls
     std::size_t integrationSteps{0};  ///< integration steps taken in all of them
-    std::size_t relocations{0};       ///< accepted finger relocations (equilibrium held, fingers placed)
+    /// finger relocations integrated (equilibrium held, fingers placed, first step moves the object)
+    std::size_t relocations{0};
     double enumerationSeconds{0.0};   ///< contact detection + mode enumeration at tree nodes
     double integrationSeconds{0.0};   ///< forward integration (mode QPs and contact queries inside)
-    double relocationSeconds{0.0};    ///< equilibrium tests and finger sampling of relocations
+    /// equilibrium tests, finger sampling and the first-step mode QP of relocation candidates
+    double relocationSeconds{0.0};
 };
 
 /**
@@ -40,12 +43,17 @@ struct ContactModePlannerStatistics {
  * with probability goal_bias, else uniform in the bounds), picks the tree node to grow (the
  * nearest node under the weighted SE(2) metric |dp| + w_r |dtheta|, or for goal draws the best
  * node not yet grown toward the goal), enumerates every kinematically feasible contact mode of
- * its environment contacts and, for every mode, computes the closest feasible object motion with
- * the fingers held (CLOSEST-FEASIBLE-VEL); when the fingers cannot move the object it relocates a
- * random subset of them to sampled collision-free outline points, accepted only if the kept
- * fingers and the environment hold the object in static equilibrium (CHANGE-MANIP-CONTACT); then
- * it integrates the motion on the mode's manifold (FORWARD-INTEGRATE) and adds the new node with
- * its edge (relocations are edges of their own). This is the paper's Algorithm 2.
+ * its environment contacts and, for every mode whose velocity cone contains a motion toward the
+ * target (a 3-variable projection, the authors' kinematic pre-check), computes the closest
+ * feasible object motion with the fingers held (CLOSEST-FEASIBLE-VEL); when the fingers cannot
+ * move the object it relocates a random subset of them to sampled collision-free outline points,
+ * accepted only if the kept fingers and the environment hold the object in static equilibrium
+ * and the first step's mode QP moves the object with the new fingers (CHANGE-MANIP-CONTACT); then
+ * it integrates the motion on the mode's manifold (FORWARD-INTEGRATE), ending the edge early where
+ * it enters the goal region, and adds the new node. A relocation is the first part of its node's
+ * edge (a relocate control into a state that is not a tree node, then the move), as the fingers of
+ * an edge in the authors' tree: tree nodes and the node count are object poses reached by moves,
+ * plus the start. This is the paper's Algorithm 2.
  * Edges are OMPL controls (ContactModeControlSpace) with durations in integration steps, so the
  * solution is a control::PathControl that OMPL re-propagates exactly.
  *
@@ -90,8 +98,9 @@ public:
      */
     void setup() override;
     /**
-     * \brief The tree: start vertices, one edge per node (with its control and step count when
-     * `data` is an ompl::control::PlannerData), the goal vertex when solved, and the properties
+     * \brief The tree: start vertices, one edge per vertex (with its control and step count when
+     * `data` is an ompl::control::PlannerData; the relocated state inside a relocation edge is a
+     * vertex too, though not a tree node), the goal vertex when solved, and the properties
      * "tree nodes", "path nodes", "path contact modes" and "relocations".
      * @param[out] data the planner data to fill
      */
@@ -141,8 +150,9 @@ public:
     /// \brief The number of iterations since the last clear() (safe to read while solve() runs).
     /// @return iterations
     std::size_t iterations() const { return iterations_.load(); }
-    /// \brief The number of accepted finger relocations, counted before the move after each is
-    /// integrated (safe to read while solve() runs).
+    /// \brief The number of finger relocations integrated: candidates whose kept fingers held the
+    /// object, whose fingers were placed and whose first step moves the object (safe to read while
+    /// solve() runs).
     /// @return relocations
     std::size_t relocations() const { return relocations_.load(); }
     /// \brief The number of integration steps taken (safe to read while solve() runs).
@@ -167,6 +177,10 @@ protected:
         Motion* parent{nullptr};                    ///< null for a start node
         Pose2 pose;                      ///< object pose of `state`
         bool goalExpanded{false};        ///< already grown toward the goal
+        /// A relocation's state (the parent's pose, new fingers): the first half of its child's
+        /// edge, as the fingers of an edge in the authors' tree. Not a tree node: not counted, never
+        /// grown, not a nearest neighbour.
+        bool intermediate{false};
         std::optional<std::vector<Contact>> contacts_W;  ///< environment contacts (lazily)
         std::optional<std::vector<EnumeratedMode>> modes;  ///< their modes (lazily)
     };
@@ -206,11 +220,23 @@ private:
                       unsigned int steps);
     const std::vector<EnumeratedMode>& modesOf(Motion* node);
     bool isDuplicate(const Pose2& pose, const ompl::base::State* state) const;
-    /// True when only the zero twist realises `mode` at the node's contacts (nothing can move it).
-    bool immobile(const Motion& node, const ContactMode& mode) const;
+    /// The twists toward `target` whose mode at the node's contacts could be `mode`: the desired
+    /// displacement for the short and the long turn, each kept only if the mode's velocity cone
+    /// (its kinematic rows alone) contains a twist that makes progress toward it. Empty: no finger
+    /// placement can move the object toward the target in this mode.
+    std::vector<Twist2> progressDirections(const Motion& node, const std::vector<Contact>& environment_O,
+                                           const ContactMode& mode, const Pose2& target);
+    /// Whether the mode QP with the fingers of `fingers` (`fingers_O` their contacts) moves the
+    /// object at the node toward one of `directions` without a finger disk hitting the environment:
+    /// the first step of an integration, without integrating.
+    bool fingersCanMove(const Motion& node, const std::vector<Contact>& environment_O, const ContactMode& mode,
+                        const ompl::base::State* fingers, const std::vector<Contact>& fingers_O,
+                        const std::vector<Twist2>& directions);
     /// FORWARD-INTEGRATE with the statistics recorded.
     IntegrationResult integrate(const Pose2& start, const ContactMode& mode, const std::vector<Contact>& fingers_O,
                                 const Pose2& target, const ompl::base::PlannerTerminationCondition& ptc);
+    /// Adds the node `reached` at the end of `result`'s move from `parent`. @return the node
+    Motion* addMoveEdge(Motion* parent, const ompl::base::State* reached, const IntegrationResult& result);
     /// Integrates `mode` from `node` with `fingers_O`; adds the move node. @return the node, or null
     Motion* tryMove(Motion* node, Motion* moveParent, const ContactMode& mode, const std::vector<Contact>& fingers_O,
                     const Pose2& target, const ompl::base::PlannerTerminationCondition& ptc);
@@ -219,8 +245,9 @@ private:
     /// `relocated`. @return false when equilibrium fails or a finger finds no valid point
     bool relocateFingers(const Motion& node, int subset, const std::vector<Contact>& environment_O,
                          const std::vector<Contact>& kept, ompl::base::State* relocated);
-    bool tryRelocations(Motion* node, const EnumeratedMode& mode, const Pose2& target, bool allowKeepAll,
-                        const ompl::base::PlannerTerminationCondition& ptc);
+    bool tryRelocations(Motion* node, const EnumeratedMode& mode, const Pose2& target,
+                        const std::vector<Contact>& environment_O, const std::vector<Twist2>& directions,
+                        bool allowKeepAll, const ompl::base::PlannerTerminationCondition& ptc);
     bool passesStabilityFilter(const Motion& node, const ContactMode& mode,
                                const std::vector<Contact>& fingers_O);
     /// Records a node: goal test, goal queue. @return true when it satisfies the goal
@@ -228,11 +255,14 @@ private:
     void freeMemory();
     void buildSolution(Motion* goalMotion, bool approximate, double distance);
 
-    double goalBias_{0.5};
+    double goalBias_{0.75};
     double rotationWeight_{1.0};
     unsigned int relocationAttempts_{8};
     double stabilityMarginThreshold_{-1.0};
-    double duplicateDistance_{1e-3};
+    double duplicateDistance_{1e-2};
+
+    ActiveSetQpSolver kinematicSolver_;  ///< progressDirections()' projection (workspace reused)
+    QpProblem kinematicQp_;
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     std::multimap<double, Motion*> goalQueue_;  ///< not yet goal-expanded nodes by goal distance

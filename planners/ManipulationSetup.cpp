@@ -1,5 +1,6 @@
 #include "cmgp/planners/ManipulationSetup.h"
 
+#include <ompl/control/planners/est/EST.h>
 #include <ompl/control/planners/kpiece/KPIECE1.h>
 #include <ompl/control/planners/pdst/PDST.h>
 #include <ompl/control/planners/rrt/RRT.h>
@@ -73,6 +74,7 @@ ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::control:
     if (name == "RRT") return std::make_shared<ompl::control::RRT>(si);
     if (name == "KPIECE1") return std::make_shared<ompl::control::KPIECE1>(si);
     if (name == "SST") return std::make_shared<ompl::control::SST>(si);
+    if (name == "EST") return std::make_shared<ompl::control::EST>(si);
     if (name == "PDST") return std::make_shared<ompl::control::PDST>(si);
     return nullptr;
 }
@@ -81,7 +83,7 @@ ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::control:
 
 const std::vector<std::string>& ManipulationSetup::plannerNames() {
     static const std::vector<std::string> names = {"ContactModeRRT", "ContactModeTree", "RRT", "KPIECE1", "SST",
-                                                   "PDST"};
+                                                   "EST", "PDST"};
     return names;
 }
 

@@ -153,7 +153,16 @@ void ManipulationStateSampler::sampleUniformNear(ompl::base::State* state, const
                                                  double distance) {
     auto* compound = state->as<ManipulationStateSpace::StateType>();
     const auto* center = near->as<ManipulationStateSpace::StateType>();
-    se2Sampler_->sampleUniformNear(compound->se2(), center->se2(), distance);
+    // OMPL's RealVectorStateSampler::sampleUniformNear draws each coordinate from
+    // [max(low, c - d), min(high, c + d)]: an empty interval, and an assertion in RNG::uniformReal,
+    // when the centre lies farther than d outside the bounds, as tree states may (an object pushed
+    // beyond the sampling box; control EST samples near them). Sample around the centre clamped
+    // into the bounds instead.
+    const ompl::base::StateSpace& se2Space = *manipulationSpace_->getSubspace(0);
+    ompl::base::State* clamped = se2Space.cloneState(center->se2());
+    se2Space.enforceBounds(clamped);
+    se2Sampler_->sampleUniformNear(compound->se2(), clamped, distance);
+    se2Space.freeState(clamped);
     fingerSampler_.sampleUniformNear(compound->fingers(), center->fingers(), distance);
     enforceWorkspaces(state);
 }

@@ -39,7 +39,7 @@ struct ParameterSetting {
 class ManipulationSetup : public ompl::control::SimpleSetup {
 public:
     /// \brief The planners `plannerName` accepts: ContactModeRRT, ContactModeTree and OMPL's control
-    /// RRT, KPIECE1, SST and PDST (random contact modes, no mode guidance).
+    /// RRT, KPIECE1, SST, EST and PDST (random contact modes, no mode guidance).
     /// @return the names, in that order
     static const std::vector<std::string>& plannerNames();
 

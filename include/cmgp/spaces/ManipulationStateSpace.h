@@ -134,7 +134,8 @@ public:
     /// @param[out] state a state of the space
     void sampleUniform(ompl::base::State* state) override;
     /**
-     * \brief SE(2) and fingers by their samplers' sampleUniformNear(), then the workspace rule.
+     * \brief SE(2) and fingers by their samplers' sampleUniformNear(), then the workspace rule. The
+     * SE(2) centre is first clamped into the bounds (a centre outside them is allowed).
      * @param[out] state a state of the space
      * @param[in] near the centre state
      * @param[in] distance the neighbourhood size handed to both subspace samplers

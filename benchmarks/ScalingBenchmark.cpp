@@ -3,7 +3,8 @@
 // above the object, some of them inside the reachable region) and a regular-polygon object with 4,
 // 8 or 16 vertices resting on the floor. Reported per planner iteration and per kernel call:
 // ms_per_iteration (wall time / iterations), us_per_integration (FORWARD-INTEGRATE seconds /
-// integrations), us_per_enumeration (contact detection + mode enumeration seconds / enumerations),
+// integrations) and us_per_integration_step (the same per integration step: one mode QP, exponential
+// and contact query), us_per_enumeration (contact detection + mode enumeration seconds / enumerations),
 // plus tree nodes. The goal is unreachable (a 1 mm region inside the floor) and never drawn as a
 // target, so every solve runs all its iterations on uniformly random targets.
 // Run: build/benchmarks/ScalingBenchmark (add --benchmark_format=csv for a table).
@@ -94,6 +95,7 @@ void BM_ContactModeRRTScaling(benchmark::State& state) {
         solveSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const ContactModePlannerStatistics s = rrt.statistics();
         total.integrations += s.integrations;
+        total.integrationSteps += s.integrationSteps;
         total.integrationSeconds += s.integrationSeconds;
         total.modeEnumerations += s.modeEnumerations;
         total.enumerationSeconds += s.enumerationSeconds;
@@ -105,6 +107,9 @@ void BM_ContactModeRRTScaling(benchmark::State& state) {
     state.counters["tree_nodes"] = static_cast<double>(nodes) / runs;
     state.counters["us_per_integration"] =
         total.integrations > 0 ? 1e6 * total.integrationSeconds / static_cast<double>(total.integrations) : 0.0;
+    state.counters["us_per_integration_step"] =
+        total.integrationSteps > 0 ? 1e6 * total.integrationSeconds / static_cast<double>(total.integrationSteps)
+                                   : 0.0;
     state.counters["us_per_enumeration"] =
         total.modeEnumerations > 0 ? 1e6 * total.enumerationSeconds / static_cast<double>(total.modeEnumerations)
                                    : 0.0;

@@ -2,8 +2,9 @@
 // every planner ManipulationSetup offers (ContactModeRRT, ContactModeTree and OMPL's control RRT,
 // KPIECE1 and SST) on every reference problem. The target is 50 ms.
 //
-// Two ways to fire, each at a pseudo-random moment 20-300 ms into the solve (fixed sequence), when
-// the planner is almost always inside an extension (mode enumeration, QPs, integration):
+// Two ways to fire, each at a pseudo-random moment 2-300 ms into the solve (log-uniform, fixed
+// sequence: many early moments, since ContactModeRRT solves most problems in well under a second),
+// when the planner is almost always inside an extension (mode enumeration, QPs, integration):
 // - deadline: the condition's function starts returning true at the moment (polled by the planner);
 // - terminate: another thread calls ptc.terminate() at the moment (as ParallelPlan and `cmgp plan`'s
 //   callers do).
@@ -11,7 +12,7 @@
 // max_ms (the number to compare with 50 ms), mean_ms, samples (solves still running when the
 // condition fired), early (solves that returned before it, solved; not latency samples).
 //
-// Run: build/benchmarks/TerminationBenchmark [--benchmark_filter=ContactModeTree] (about 3 minutes).
+// Run: build/benchmarks/TerminationBenchmark [--benchmark_filter=ContactModeTree] (about 5 minutes).
 
 #include <benchmark/benchmark.h>
 
@@ -21,6 +22,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <random>
 #include <string>
 #include <thread>
@@ -33,9 +35,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kIterations = 10;           // solves per (planner, problem, mode)
-constexpr int kMinDelayMs = 20;           // firing moments are uniform in [min, max] ms
-constexpr int kMaxDelayMs = 300;
+constexpr int kIterations = 20;           // solves per (planner, problem, mode)
+constexpr double kMinDelayMs = 2.0;       // firing moments are log-uniform in [min, max] ms
+constexpr double kMaxDelayMs = 300.0;
 constexpr std::uint_fast32_t kSeed = 20210530;
 constexpr double kMillisecondsPerSecond = 1e3;
 
@@ -52,13 +54,15 @@ void terminationLatency(benchmark::State& state, const std::string& problemStem,
                                   plannerName);
     setup.setup();
     std::mt19937 rng(kSeed);
-    std::uniform_int_distribution<int> delayMs(kMinDelayMs, kMaxDelayMs);
+    std::uniform_real_distribution<double> logDelayMs(std::log(kMinDelayMs), std::log(kMaxDelayMs));
     double maxLatency = 0.0, totalLatency = 0.0;
     int samples = 0, early = 0;
     for (auto _ : state) {
         setup.clear();
         const Clock::time_point start = Clock::now();
-        const Clock::time_point deadline = start + std::chrono::milliseconds(delayMs(rng));
+        const Clock::time_point deadline =
+            start + std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double, std::milli>(std::exp(logDelayMs(rng))));
         Clock::time_point fired = deadline;
         Clock::time_point returned;
         if (firing == Firing::kDeadline) {

@@ -11,9 +11,9 @@ namespace {
 using Kind = ContactModeControlSpace::Kind;
 using ControlType = ContactModeControlSpace::ControlType;
 
-// Serialized layout, all doubles: kind, target x, y, theta, n finger coordinates, contact count,
-// then per contact (feature kind, object index, ring, environment index, state).
-constexpr unsigned int kHeaderValues = 4;
+// Serialized layout, all doubles: kind, target x, y, theta, theta centre, n finger coordinates,
+// contact count, then per contact (feature kind, object index, ring, environment index, state).
+constexpr unsigned int kHeaderValues = 5;
 constexpr unsigned int kValuesPerContact = 5;
 
 double encodeState(ContactState state) { return static_cast<double>(static_cast<int>(state)); }
@@ -58,7 +58,8 @@ bool ContactModeControlSpace::equalControls(const ompl::control::Control* contro
         case Kind::kRelocate:
             return a->fingers == b->fingers;
         case Kind::kMove:
-            if (a->move.target.vector() != b->move.target.vector() || a->move.mode.size() != b->move.mode.size()) {
+            if (a->move.target.vector() != b->move.target.vector() || a->move.thetaCentre != b->move.thetaCentre ||
+                a->move.mode.size() != b->move.mode.size()) {
                 return false;
             }
             for (std::size_t i = 0; i < a->move.mode.size(); ++i) {
@@ -130,6 +131,7 @@ void ContactModeControlSpace::serialize(void* serialization, const ompl::control
     values[k++] = c->move.target.x();
     values[k++] = c->move.target.y();
     values[k++] = c->move.target.theta;
+    values[k++] = c->move.thetaCentre;
     for (double s : c->fingers) values[k++] = s;
     values[k++] = static_cast<double>(c->move.mode.size());
     for (const FeatureMode& m : c->move.mode) {
@@ -151,6 +153,7 @@ void ContactModeControlSpace::deserialize(ompl::control::Control* control, const
     const double x = values[k++];
     const double y = values[k++];
     c->move.target = Pose2(x, y, values[k++]);
+    c->move.thetaCentre = values[k++];
     for (double& s : c->fingers) s = values[k++];
     const auto count = static_cast<std::size_t>(values[k++]);
     c->move.mode.resize(count);

@@ -36,6 +36,13 @@ double l1Displacement(const Pose2& a, const Pose2& b) {
     return std::abs(b.x() - a.x()) + std::abs(b.y() - a.y()) + std::abs(b.theta - a.theta);
 }
 
+// The angle of every pose a step evaluates and returns: in [-pi, pi), the range of OMPL's SO(2) and
+// so of the planner's states, which store it bit for bit. (wrapAngle's range is (-pi, pi].)
+double stateAngle(double theta) {
+    const double wrapped = wrapAngle(theta);
+    return wrapped >= kPi ? wrapped - 2.0 * kPi : wrapped;
+}
+
 // matchToCommand() marks a contact without a command entry, and the second description of a
 // corner whose entry is already held.
 constexpr int kUnmatched = -1;
@@ -166,9 +173,16 @@ double ForwardIntegrator::weightedDot(const Twist2& a, const Twist2& b) const {
     return a.x() * b.x() + a.y() * b.y() + l_ * l_ * a.z() * b.z();
 }
 
-Twist2 ForwardIntegrator::desired(const Pose2& X_WO, const Pose2& target) const {
-    const Vector2 d = X_WO.inverseRotateVector(target.translation - X_WO.translation);
-    return Twist2(d.x(), d.y(), target.theta - X_WO.theta);
+Twist2 ForwardIntegrator::desired(const Pose2& X_WO, const MoveCommand& command) const {
+    const Vector2 d = X_WO.inverseRotateVector(command.target.translation - X_WO.translation);
+    const double theta = command.thetaCentre + wrapAngle(X_WO.theta - command.thetaCentre);
+    return Twist2(d.x(), d.y(), command.target.theta - theta);
+}
+
+Pose2 ForwardIntegrator::advance(const Pose2& X_WO, const Twist2& V) const {
+    Pose2 next = exponential(X_WO, V);
+    next.theta = stateAngle(next.theta);
+    return next;
 }
 
 Twist2 ForwardIntegrator::limitL1(const Pose2& X_WO, Twist2 V) const {
@@ -192,6 +206,7 @@ MoveCommand ForwardIntegrator::moveCommand(const Pose2& start, const ContactMode
     double turn = wrapAngle(target.theta - start.theta);
     if (longWayRound) turn += turn > 0.0 ? -2.0 * kPi : 2.0 * kPi;
     command.target = Pose2(target.translation, start.theta + turn);
+    command.thetaCentre = start.theta + 0.5 * turn;
     return command;
 }
 
@@ -351,7 +366,7 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
     // A contact outside the mode within the back-off window: the motion has made a new contact.
     if (here.minUnmatchedDistance <= window) return hold(IntegrationStop::kNewContact);
 
-    const Twist2 V_full = desired(pose, command.target);
+    const Twist2 V_full = desired(pose, command);
     const double distance = weightedNorm(V_full);
     if (distance <= parameters_.reachedTolerance * l_) return hold(IntegrationStop::kReachedTarget);
     const Twist2 V_desired = limitL1(pose, V_full * std::min(1.0, h_ / distance));
@@ -383,7 +398,7 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
     }
     out.V_desired = V_query;
     const Twist2 xi = limitL1(pose, qp.V_O);
-    Candidate candidate = evaluate(exponential(pose, xi), here, command);
+    Candidate candidate = evaluate(advance(pose, xi), here, command);
 
     // Shorten while a maintained contact vanishes or drifts out of tolerance: along a curved motion
     // a contact sliding about a centre of rotation below the surface dips into it by ~s^2 h^2 / 2R.
@@ -392,7 +407,7 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
     double s = 1.0;
     for (int halving = 0; candidate.maintainedViolated() && halving < kMaxHalvings; ++halving) {
         s *= 0.5;
-        candidate = evaluate(exponential(pose, s * xi), here, command);
+        candidate = evaluate(advance(pose, s * xi), here, command);
     }
     if (candidate.maintainedViolated()) return hold(IntegrationStop::kContactLost);
 
@@ -404,7 +419,7 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
         Candidate atLo;
         for (int iteration = 0; iteration < kMaxBackoffIterations && !landed; ++iteration) {
             const double mid = 0.5 * (lo + hi);
-            Candidate trial = evaluate(exponential(pose, mid * xi), here, command);
+            Candidate trial = evaluate(advance(pose, mid * xi), here, command);
             if (trial.maintainedViolated() || trial.penetrating) {
                 hi = mid;
             } else if (trial.minUnmatchedDistance <= 0.0) {
@@ -438,7 +453,7 @@ IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const std::ve
                                                const std::function<bool()>& terminate) {
     IntegrationResult result;
     result.command = command;
-    const double distance = weightedNorm(desired(start, command.target));
+    const double distance = weightedNorm(desired(start, command));
     const std::size_t budget =
         maxSteps > 0 ? maxSteps : static_cast<std::size_t>(std::ceil(kBudgetPerStep * distance / h_)) + kBudgetSlack;
     Pose2 X = start;

@@ -144,7 +144,8 @@ void expectValidPath(const Problem& problem, const ContactDetector& detector, co
         if (k + 1 < result.path.size()) {
             const Pose2& a = state.pose;
             const Pose2& b = result.path[k + 1].pose;
-            EXPECT_LE(std::abs(b.x() - a.x()) + std::abs(b.y() - a.y()) + std::abs(b.theta - a.theta), 0.2 + 1e-9)
+            EXPECT_LE(std::abs(b.x() - a.x()) + std::abs(b.y() - a.y()) + std::abs(wrapAngle(b.theta - a.theta)),
+                      0.2 + 1e-9)
                 << "step " << k;
             V = logarithm(a, b);
         }
@@ -422,6 +423,44 @@ TEST(ForwardIntegrator, RejectsAModeOfTheWrongSize) {
     ForwardIntegratorParameters bad;
     bad.maxStepL1 = 0.3;
     CMGP_EXPECT_THROW_WITH(ForwardIntegrator(problem, detector, bad), "maxStepL1");
+}
+
+// Planar, the 1 x 2 block of problem 07 in free space, grasped at the middles of its long faces and
+// turned in place from theta = 3 by +0.6 rad: the turn passes theta = pi, where the returned angles
+// wrap into [-pi, pi) (the range of OMPL's SO(2)), and goes on to the target 3.6 - 2 pi. A step is
+// periodic in theta: from theta - 2 pi it takes the same step (the 2 pi window of the command's
+// thetaCentre = 3.3 unwraps both alike).
+TEST(ForwardIntegrator, TurningThroughPiWrapsAndGoesOn) {
+    Problem problem = loadProblem(test::problemPath("07_narrow_passage_pushing"));
+    problem.environment.clear();
+    problem.fingerCount = 2;
+    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+    ForwardIntegrator integrator(problem, detector);
+    const std::vector<Contact> fingers{finger(-0.5, 0.0, 1.0, 0.0), finger(0.5, 0.0, -1.0, 0.0)};
+    const Pose2 start(0.0, 0.0, 3.0);
+    const IntegrationResult result = integrator.integrate(start, ContactMode(), fingers, Pose2(0.0, 0.0, 3.6));
+    EXPECT_EQ(result.stop, IntegrationStop::kReachedTarget) << integrationStopName(result.stop);
+    EXPECT_NEAR(result.command.thetaCentre, 3.3, 1e-12);
+    bool wrapped = false;
+    for (const IntegrationState& state : result.path) {
+        EXPECT_GE(state.pose.theta, -kPi);
+        EXPECT_LT(state.pose.theta, kPi);
+        EXPECT_TRUE(matricesNear(state.pose.translation, Vector2::Zero(), 1e-9));
+        wrapped = wrapped || state.pose.theta < 0.0;
+    }
+    EXPECT_TRUE(wrapped);
+    EXPECT_NEAR(wrapAngle(result.path.back().pose.theta - 3.6), 0.0, integrator.parameters().reachedTolerance);
+    expectValidPath(problem, detector, result, fingers);
+    expectExactReplay(integrator, result, fingers);
+    for (std::size_t k = 0; k < result.steps(); ++k) {
+        const Pose2& X = result.path[k].pose;
+        const StepResult step = integrator.step(X, fingers, result.command);
+        const StepResult shifted = integrator.step(Pose2(X.translation, X.theta - 2.0 * kPi), fingers, result.command);
+        ASSERT_TRUE(step.moved && shifted.moved) << k;
+        EXPECT_TRUE(matricesNear(shifted.next.translation, step.next.translation, 1e-12)) << k;
+        EXPECT_NEAR(wrapAngle(shifted.next.theta - step.next.theta), 0.0, 1e-12) << k;
+        EXPECT_EQ(shifted.from.mode, step.from.mode) << k;
+    }
 }
 
 // Planar: the 1 x 2 block of problem 07 tilted on one corner against a straight wall (the floor

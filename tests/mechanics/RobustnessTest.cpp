@@ -46,7 +46,7 @@ constexpr double kDuplicateTolerance = 1e-4;  // enumeration's duplicate-contact
 constexpr double kResidualTolerance = 1e-6;   // equilibrium residual, times W (and W l)
 
 double l1Step(const Pose2& a, const Pose2& b) {
-    return std::abs(b.x() - a.x()) + std::abs(b.y() - a.y()) + std::abs(b.theta - a.theta);
+    return std::abs(b.x() - a.x()) + std::abs(b.y() - a.y()) + std::abs(wrapAngle(b.theta - a.theta));
 }
 
 // (v_x, v_y, l omega) / |.|, or zero.

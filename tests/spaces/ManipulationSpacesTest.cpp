@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ompl/control/PathControl.h>
+
 #include <memory>
 
 #include "cmgp/io/ProblemLoader.h"
@@ -110,6 +112,32 @@ TEST(ContactModeControlSpace, SerializationRoundTripsEveryKind) {
     cs->freeControl(back);
 }
 
+// Propagates `result.command` step by step from `start` (an OMPL state with the integration's start
+// pose and fingers) with the QuasistaticPropagator: every step's pose must equal the integrator's
+// bit for bit, and OMPL's PathControl::check() must accept the edge.
+void expectStepwisePropagationReproduces(ManipulationSetup& setup, const ompl::base::ScopedState<>& start,
+                                         const IntegrationResult& result) {
+    ompl::control::Control* control = setup.getControlSpace()->allocControl();
+    control->as<ControlType>()->kind = Kind::kMove;
+    control->as<ControlType>()->move = result.command;
+    QuasistaticPropagator propagator(setup.getSpaceInformation());
+    ompl::base::ScopedState<> state(start);
+    for (std::size_t k = 1; k <= result.steps(); ++k) {
+        propagator.propagate(state.get(), control, 1.0, state.get());
+        const Pose2 expected = result.path[k].pose;
+        const Pose2 actual = ManipulationStateSpace::pose(state.get());
+        EXPECT_EQ(actual.translation, expected.translation) << k;
+        EXPECT_EQ(actual.theta, expected.theta) << k;
+    }
+    ompl::base::ScopedState<> end(start);
+    ManipulationStateSpace::setPose(end.get(), result.path.back().pose);
+    ompl::control::PathControl path(setup.getSpaceInformation());
+    path.append(start.get());
+    path.append(end.get(), control, static_cast<double>(result.steps()));
+    EXPECT_TRUE(path.check());
+    setup.getControlSpace()->freeControl(control);
+}
+
 TEST(QuasistaticPropagator, StepwisePropagationReproducesTheIntegrator) {
     // Problem 01: push the block along the table with both fingers on its left face; OMPL
     // propagates one step per call, which must give bit-identical poses to integrate().
@@ -130,22 +158,32 @@ TEST(QuasistaticPropagator, StepwisePropagationReproducesTheIntegrator) {
     const IntegrationResult result = integrator->integrate(problem.start, ContactMode::fromString("rr"),
                                                            space->fingerContacts(start.get()), target);
     ASSERT_GT(result.steps(), 0u);
+    EXPECT_GT(result.path.back().pose.x(), problem.start.x());
+    expectStepwisePropagationReproduces(setup, start, result);
+}
 
-    ompl::control::Control* control = setup.getControlSpace()->allocControl();
-    control->as<ControlType>()->kind = Kind::kMove;
-    control->as<ControlType>()->move = result.command;
-    QuasistaticPropagator propagator(setup.getSpaceInformation());
-    ompl::base::ScopedState<> state(start);
-    for (std::size_t k = 1; k <= result.steps(); ++k) {
-        propagator.propagate(state.get(), control, 1.0, state.get());
-        const Pose2 expected = result.path[k].pose;
-        const Pose2 actual = ManipulationStateSpace::pose(state.get());
-        EXPECT_NEAR(actual.x(), expected.x(), 1e-12) << k;
-        EXPECT_NEAR(actual.y(), expected.y(), 1e-12) << k;
-        EXPECT_NEAR(wrapAngle(actual.theta - expected.theta), 0.0, 1e-12) << k;
-    }
-    EXPECT_GT(ManipulationStateSpace::pose(state.get()).x(), problem.start.x());
-    setup.getControlSpace()->freeControl(control);
+// Turning through theta = pi (planar: problem 07's block in free space, grasped at the middles of
+// its long faces, turned in place from theta = 3 by +0.6 rad). The states keep theta in [-pi, pi),
+// so past the seam each step starts from an angle 2 pi below the one the integrator would have
+// carried on with: step-wise propagation must still give bit-identical poses to integrate(), and
+// OMPL's PathControl::check() must accept the edge.
+TEST(QuasistaticPropagator, StepwisePropagationThroughThetaPiReproducesTheIntegrator) {
+    Problem problem = loadProblem(test::problemPath("07_narrow_passage_pushing"));
+    problem.environment.clear();
+    problem.fingerCount = 2;
+    problem.start = Pose2(0.0, 0.0, 3.0);
+    ManipulationSetup setup(problem);
+    setup.setup();
+    const auto& space = setup.manipulationSpace();
+    ompl::base::ScopedState<> start(space);
+    ManipulationStateSpace::setPose(start.get(), problem.start);
+    ManipulationStateSpace::setFinger(start.get(), 0, problem.objectOutline.project(Vector2(-0.5, 0.0)));
+    ManipulationStateSpace::setFinger(start.get(), 1, problem.objectOutline.project(Vector2(0.5, 0.0)));
+    const IntegrationResult result = setup.model().leaseIntegrator()->integrate(
+        problem.start, ContactMode(), space->fingerContacts(start.get()), Pose2(0.0, 0.0, 3.6));
+    ASSERT_EQ(result.stop, IntegrationStop::kReachedTarget) << integrationStopName(result.stop);
+    EXPECT_LT(result.path.back().pose.theta, 0.0);
+    expectStepwisePropagationReproduces(setup, start, result);
 }
 
 TEST(ManipulationValidityChecker, RejectsPenetrationAndCollidingFingers) {

@@ -77,12 +77,17 @@ struct FeatureMode {
  * \brief Everything one integration step needs besides the current pose and fingers: the mode as
  * per-feature states (so it survives contacts appearing in a different order or separating
  * contacts vanishing) and the target, whose theta is *unwrapped*: the rotation direction is
- * chosen when the command is made. A step is a pure function of (pose, fingers, command), which is
- * what lets OMPL's step-wise StatePropagator replay an edge exactly.
+ * chosen when the command is made. A step is a pure function of (pose, fingers, command) and
+ * periodic in the pose's theta (a pose's theta is first unwrapped into the 2 pi window around
+ * thetaCentre), which is what lets OMPL's step-wise StatePropagator, whose states keep theta in
+ * [-pi, pi), replay an edge exactly.
  */
 struct MoveCommand {
     std::vector<FeatureMode> mode;  ///< one entry per environment contact at the start pose
-    Pose2 target;  ///< X_WO to move toward; v_d uses target.theta - theta without wrapping
+    /// X_WO to move toward; v_d uses target.theta - theta, theta unwrapped into
+    /// (thetaCentre - pi, thetaCentre + pi]
+    Pose2 target;
+    double thetaCentre{0.0};  ///< [rad] the middle of the commanded turn, start theta + turn / 2
 };
 
 /// \brief Outcome of one integration step.
@@ -95,7 +100,9 @@ struct StepResult {
     /// The current state with its contacts and the (achieved) mode and forces of the step; when the
     /// step holds, the mode and forces of holding the object at rest (see integrate()).
     IntegrationState from;
-    Pose2 next;                   ///< the pose after the step (== from.pose when !moved)
+    /// The pose after the step (== from.pose when !moved), theta in [-pi, pi) (the range of OMPL's
+    /// SO(2), so a state stores it unchanged)
+    Pose2 next;
     Twist2 V_O{Twist2::Zero()};   ///< the body displacement taken
     Twist2 V_desired{Twist2::Zero()};  ///< the desired displacement of this step
 };
@@ -143,7 +150,8 @@ public:
      * @param[in] mode one state per contact at `start`
      * @param[in] target target pose X_WO; only its angle modulo 2 pi matters
      * @param[in] longWayRound turn by the complement of the short turn, in the other direction
-     * @return the per-feature mode and the target with an unwrapped angle start.theta + turn [rad]
+     * @return the per-feature mode, the target with an unwrapped angle start.theta + turn [rad] and
+     * thetaCentre = start.theta + turn / 2
      * @throws cmgp::Exception if mode.size() differs from the number of contacts at `start`
      */
     MoveCommand moveCommand(const Pose2& start, const ContactMode& mode, const Pose2& target,
@@ -167,6 +175,9 @@ public:
      * fixedPointRatio |V_d|_W, or V . W V_d <= fixedPointRatio |V|_W |V_d|_W) holds with
      * kFixedPoint. fingers_O lists the on-object fingers in finger order; with fewer fingers than
      * workspaces, finger k is checked against the earliest workspace that keeps the order.
+     *
+     * Every pose the step evaluates and returns has theta in [-pi, pi), so the step is the same
+     * function of a pose whether it comes from integrate() or from an OMPL state.
      * @param[in] pose current object pose X_WO
      * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
      * @param[in] command the mode and target, from moveCommand()
@@ -227,9 +238,10 @@ private:
     Candidate evaluate(const Pose2& X_WO, const PoseContacts& from, const MoveCommand& command) const;
     IntegrationState holdState(const Pose2& X_WO, const PoseContacts& here, const std::vector<Contact>& fingers_O);
     IntegrationState moveState(const Pose2& X_WO, const PoseContacts& here, const ModeQpResult& qp) const;
+    Pose2 advance(const Pose2& X_WO, const Twist2& V) const;
     bool fingersValid(const Pose2& X_WO, const std::vector<Contact>& fingers_O) const;
     Twist2 limitL1(const Pose2& X_WO, Twist2 V) const;
-    Twist2 desired(const Pose2& X_WO, const Pose2& target) const;
+    Twist2 desired(const Pose2& X_WO, const MoveCommand& command) const;
     double weightedDot(const Twist2& a, const Twist2& b) const;
     double weightedNorm(const Twist2& V) const { return std::sqrt(weightedDot(V, V)); }
 

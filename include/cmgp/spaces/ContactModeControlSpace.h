@@ -89,12 +89,12 @@ public:
     /// @param[in,out] out the stream
     void printSettings(std::ostream& out) const override;
     /// \brief The size of a serialised control (room for kMaxSerializedContacts contacts).
-    /// @return (4 + n + 1 + 5 kMaxSerializedContacts) * sizeof(double) bytes
+    /// @return (5 + n + 1 + 5 kMaxSerializedContacts) * sizeof(double) bytes
     unsigned int getSerializationLength() const override;
     /**
-     * \brief Writes the control as doubles: kind, target (x, y, theta), n finger coordinates, the
-     * contact count, then per contact its feature (kind, object index, ring, environment index) and
-     * state.
+     * \brief Writes the control as doubles: kind, target (x, y, theta), theta centre, n finger
+     * coordinates, the contact count, then per contact its feature (kind, object index, ring,
+     * environment index) and state.
      * @param[out] serialization getSerializationLength() bytes
      * @param[in] control a control of this space
      * @throws cmgp::Exception if the move command has more than kMaxSerializedContacts contacts

@@ -2,9 +2,6 @@
 
 #include <optional>
 
-#include <set>
-
-#include "cmgp/io/PlanChecker.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"
 
 namespace cmgp {
@@ -89,24 +86,6 @@ PlanStep toPlanStep(const ManipulationModel& model, const Draft& draft, const Po
         step.envContacts.push_back(contact);
     }
     return step;
-}
-
-// Forces are optional in a plan. The mode QP's forces belong to the commanded mode; where the motion
-// actually taken differs from it by a micro-slip (a corrective step of a few micrometres under an
-// over-constrained fixed mode), the independent checker rejects them: such steps keep their
-// contacts and modes but carry no forces.
-void dropInconsistentForces(const Problem& problem, Plan& plan) {
-    std::set<std::size_t> steps;
-    for (const PlanViolation& violation : checkPlan(problem, plan).violations) {
-        if (violation.rule == "forces") steps.insert(violation.step);
-    }
-    for (std::size_t k : steps) {
-        // A transition's violation is reported at its later step; the forces belong to the earlier.
-        for (std::size_t step : {k, k > 0 ? k - 1 : k}) {
-            plan.steps[step].fingerForces.clear();
-            for (PlanContact& contact : plan.steps[step].envContacts) contact.force.reset();
-        }
-    }
 }
 
 }  // namespace
@@ -202,7 +181,6 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
         plan.steps.push_back(toPlanStep(model, drafts[k], output));
     }
     plan.solved = problem.goal.contains(plan.steps.back().pose);
-    dropInconsistentForces(problem, plan);
     return plan;
 }
 

@@ -43,6 +43,15 @@ double stateAngle(double theta) {
     return wrapped >= kPi ? wrapped - 2.0 * kPi : wrapped;
 }
 
+// Whether the force of a contact computed for the state `commanded` fits the state `realised` by
+// the motion (the plan checker's rules): no force fits every state; a separating contact carries
+// none; a sticking one anything in its cone, a sliding edge included; a sliding one only the edge
+// opposing its own slip.
+bool forceFits(ContactState commanded, ContactState realised) {
+    if (commanded == ContactState::kSeparate || realised == ContactState::kFixed) return true;
+    return commanded == realised;
+}
+
 // matchToCommand() marks a contact without a command entry, and the second description of a
 // corner whose entry is already held.
 constexpr int kUnmatched = -1;
@@ -135,6 +144,8 @@ const char* integrationStopName(IntegrationStop stop) {
             return "contact-lost";
         case IntegrationStop::kFingerCollision:
             return "finger-collision";
+        case IntegrationStop::kNoConsistentForces:
+            return "no-consistent-forces";
         case IntegrationStop::kStepLimit:
             return "step-limit";
         case IntegrationStop::kTerminated:
@@ -165,6 +176,9 @@ ForwardIntegrator::ForwardIntegrator(const Problem& problem, const ContactDetect
     CMGP_THROW_UNLESS(p.backoffWindow > 0.0 && p.backoffWindow < detector_.parameters().maxPenetration,
                       "ForwardIntegrator: backoffWindow must be positive and below the detector's maxPenetration ("
                           << detector_.parameters().maxPenetration << ")");
+    CMGP_THROW_UNLESS(p.realisedModeTolerance >= 0.0 && std::isfinite(p.realisedModeTolerance) &&
+                          p.realisedModeFloor >= 0.0 && std::isfinite(p.realisedModeFloor),
+                      "ForwardIntegrator: realisedModeTolerance and realisedModeFloor must be non-negative");
     l_ = modeQp_.model().characteristicLength;
     h_ = p.stepLength * l_;
 }
@@ -309,19 +323,38 @@ bool ForwardIntegrator::fingersValid(const Pose2& X_WO, const std::vector<Contac
     return true;
 }
 
-IntegrationState ForwardIntegrator::moveState(const Pose2& X_WO, const PoseContacts& here,
-                                              const ModeQpResult& qp) const {
+std::optional<IntegrationState> ForwardIntegrator::moveState(const Pose2& X_WO, const PoseContacts& here,
+                                                             const ModeQpResult& qp, const Twist2& V_taken,
+                                                             const std::vector<Contact>& fingers_O) {
+    // The mode QP's forces belong to the commanded states of the tracked contacts (none elsewhere);
+    // the motion is labelled with the mode it realises, and where a force does not fit that mode the
+    // forces are solved again for it (a contact commanded to separate stays force-free).
     IntegrationState state;
     state.pose = X_WO;
     state.contacts_W = here.contacts_W;
-    std::vector<ContactState> states(here.contacts_W.size(), ContactState::kSeparate);
-    state.environmentForces.assign(here.contacts_W.size(), Vector2::Zero());
+    state.mode =
+        realisedMode(here.contacts_O, V_taken, l_, parameters_.realisedModeTolerance, parameters_.realisedModeFloor);
+    std::vector<ContactState> forceStates(here.contacts_W.size(), ContactState::kSeparate);
+    bool fits = true;
     for (std::size_t t = 0; t < here.trackedIndex.size(); ++t) {
-        states[here.trackedIndex[t]] = qp.achievedMode[t];
-        state.environmentForces[here.trackedIndex[t]] = qp.environmentForces[t];
+        const std::size_t i = here.trackedIndex[t];
+        const ContactState commanded = here.trackedMode[t];
+        fits = fits && forceFits(commanded, state.mode[i]);
+        if (commanded != ContactState::kSeparate) forceStates[i] = state.mode[i];
     }
-    state.mode = ContactMode(std::move(states));
-    state.fingerForces = qp.fingerForces;
+    if (fits) {
+        state.environmentForces.assign(here.contacts_W.size(), Vector2::Zero());
+        for (std::size_t t = 0; t < here.trackedIndex.size(); ++t) {
+            state.environmentForces[here.trackedIndex[t]] = qp.environmentForces[t];
+        }
+        state.fingerForces = qp.fingerForces;
+        return state;
+    }
+    ModeQpResult balanced =
+        modeQp_.balancingForces(X_WO, here.contacts_O, ContactMode(std::move(forceStates)), fingers_O, V_taken);
+    if (!balanced.feasible()) return std::nullopt;
+    state.environmentForces = std::move(balanced.environmentForces);
+    state.fingerForces = std::move(balanced.fingerForces);
     return state;
 }
 
@@ -440,11 +473,14 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
     }
     if (!fingersValid(candidate.pose, fingers_O)) return hold(IntegrationStop::kFingerCollision);
 
+    const Twist2 V_taken = s * xi;
+    std::optional<IntegrationState> from = moveState(pose, here, qp, V_taken, fingers_O);
+    if (!from) return hold(IntegrationStop::kNoConsistentForces);
     out.moved = true;
     out.landedOnContact = candidate.minUnmatchedDistance <= window;
     out.next = candidate.pose;
-    out.V_O = s * xi;
-    out.from = moveState(pose, here, qp);
+    out.V_O = V_taken;
+    out.from = std::move(*from);
     return out;
 }
 

@@ -24,6 +24,10 @@ constexpr double kNegligibleStep = 1e-14;
 constexpr double kNegligibleDepth = 1e-12;
 // A planar twist whose limit-surface norm is below this fraction of the twist scale is static.
 constexpr double kStaticMotion = 1e-12;
+// Rescaling the coupled QP's forces to the exact limit surface multiplies its absolute error (of the
+// order of its feasibility tolerance) by 1 / (limit-surface norm of the motion); below this norm
+// (a motion this much shorter than the twist scale) the forces are solved for the exact wrench instead.
+constexpr double kRescaledMotion = 1e-3;
 // Physical normal forces may exceed a finger limit by this relative amount (round-off).
 constexpr double kForceLimitSlack = 1e-9;
 // A scaled external wrench below this needs no contact force.
@@ -55,6 +59,27 @@ void validateContacts(const std::vector<Contact>& contacts, const char* what) {
                               std::isfinite(contacts[i].distance) && contacts[i].normal.norm() > 0.0,
                           "ModeQp: " << what << " contact " << i << " is not finite or has a zero normal");
     }
+}
+
+// The state of a contact moving with normal velocity v_n and slip v_t: separating when v_n > tol,
+// else sliding with a slip beyond tol (right along +t), else fixed.
+ContactState contactStateOf(double normalVelocity, double slip, double tolerance) {
+    if (normalVelocity > tolerance) return ContactState::kSeparate;
+    if (slip > tolerance) return ContactState::kRightSlide;
+    if (slip < -tolerance) return ContactState::kLeftSlide;
+    return ContactState::kFixed;
+}
+
+// The checks of a mode QP's inputs; `twist` names V_O in the message.
+void validateInputs(const Pose2& X_WO, const std::vector<Contact>& environment_O, const ContactMode& mode,
+                    const std::vector<Contact>& fingers_O, const Twist2& V_O, const char* twist) {
+    CMGP_THROW_UNLESS(mode.size() == environment_O.size(), "ModeQp: the mode has " << mode.size()
+                                                                << " states for " << environment_O.size()
+                                                                << " environment contacts");
+    CMGP_THROW_UNLESS(V_O.allFinite() && X_WO.translation.allFinite() && std::isfinite(X_WO.theta),
+                      "ModeQp: the " << twist << " and the pose must be finite");
+    validateContacts(environment_O, "environment");
+    validateContacts(fingers_O, "finger");
 }
 
 }  // namespace
@@ -325,18 +350,7 @@ ContactMode ModeQp::relabel(const Vector3& V_scaled, double tolerance) const {
     states.reserve(unitA_.size());
     for (std::size_t i = 0; i < unitA_.size(); ++i) {
         // The normal velocity relative to closing the gap: zero for a maintained contact.
-        if (unitA_[i].dot(V_scaled) + normalShift_[i] > tolerance) {
-            states.push_back(ContactState::kSeparate);
-            continue;
-        }
-        const double tangential = unitB_[i].dot(V_scaled);
-        if (tangential > tolerance) {
-            states.push_back(ContactState::kRightSlide);
-        } else if (tangential < -tolerance) {
-            states.push_back(ContactState::kLeftSlide);
-        } else {
-            states.push_back(ContactState::kFixed);
-        }
+        states.push_back(contactStateOf(unitA_[i].dot(V_scaled) + normalShift_[i], unitB_[i].dot(V_scaled), tolerance));
     }
     return ContactMode(std::move(states));
 }
@@ -344,13 +358,7 @@ ContactMode ModeQp::relabel(const Vector3& V_scaled, double tolerance) const {
 ModeQpResult ModeQp::closestFeasibleVelocity(const Pose2& X_WO, const std::vector<Contact>& environment_O,
                                              const ContactMode& mode, const std::vector<Contact>& fingers_O,
                                              const Twist2& V_desired) {
-    CMGP_THROW_UNLESS(mode.size() == environment_O.size(), "ModeQp: the mode has " << mode.size()
-                                                                << " states for " << environment_O.size()
-                                                                << " environment contacts");
-    CMGP_THROW_UNLESS(V_desired.allFinite() && X_WO.translation.allFinite() && std::isfinite(X_WO.theta),
-                      "ModeQp: the desired twist and the pose must be finite");
-    validateContacts(environment_O, "environment");
-    validateContacts(fingers_O, "finger");
+    validateInputs(X_WO, environment_O, mode, fingers_O, V_desired, "desired twist");
 
     const double l = model_.characteristicLength;
     ModeQpResult result;
@@ -421,7 +429,7 @@ ModeQpResult ModeQp::closestFeasibleVelocity(const Pose2& X_WO, const std::vecto
                 const double normal = alpha_.segment(block.first, block.count).sum();
                 withinLimits = block.normalLimit < 0.0 || normal <= block.normalLimit * (1.0 + kForceLimitSlack);
             }
-            if (!withinLimits) {
+            if (!withinLimits || supportNorm < kRescaledMotion) {
                 const Vector3 xi = sigma * u;
                 const Twist2 V(xi.x(), xi.y(), xi.z() / l);
                 if (!solveForces(supportWrench(model_, V), true)) return result;
@@ -441,23 +449,40 @@ ModeQpResult ModeQp::closestFeasibleVelocity(const Pose2& X_WO, const std::vecto
 
 ModeQpResult ModeQp::staticEquilibrium(const Pose2& X_WO, const std::vector<Contact>& environment_O,
                                        const std::vector<Contact>& fingers_O) {
-    CMGP_THROW_UNLESS(X_WO.translation.allFinite() && std::isfinite(X_WO.theta), "ModeQp: the pose must be finite");
-    validateContacts(environment_O, "environment");
-    validateContacts(fingers_O, "finger");
+    // At rest on a table the support wrench is zero: zero forces are an equilibrium.
+    const ContactMode allFixed(std::vector<ContactState>(environment_O.size(), ContactState::kFixed));
+    return balancingForces(X_WO, environment_O, allFixed, fingers_O, Twist2::Zero());
+}
+
+ModeQpResult ModeQp::balancingForces(const Pose2& X_WO, const std::vector<Contact>& environment_O,
+                                     const ContactMode& mode, const std::vector<Contact>& fingers_O,
+                                     const Twist2& V_O) {
+    validateInputs(X_WO, environment_O, mode, fingers_O, V_O, "motion");
     ModeQpResult result;
+    result.V_O = V_O;
     result.fingerForces.assign(fingers_O.size(), Vector2::Zero());
     result.environmentForces.assign(environment_O.size(), Vector2::Zero());
-    result.achievedMode = ContactMode(std::vector<ContactState>(environment_O.size(), ContactState::kFixed));
-    if (model_.worldType == WorldType::kPlanar) {
-        // At rest on a table nothing needs balancing: zero forces are an equilibrium.
-        result.status = QpStatus::kOptimal;
-        return result;
-    }
-    buildForceBlocks(environment_O, nullptr, fingers_O);
-    if (!solveForces(gravityWrench(model_, X_WO), true)) return result;
+    result.achievedMode = mode;
+    const Wrench2 external =
+        model_.worldType == WorldType::kVertical ? gravityWrench(model_, X_WO) : supportWrench(model_, V_O);
+    buildForceBlocks(environment_O, &mode, fingers_O);
+    if (!solveForces(external, true)) return result;
     writeForces(alpha_, fingers_O.size(), result);
     result.status = QpStatus::kOptimal;
     return result;
+}
+
+ContactMode realisedMode(const std::vector<Contact>& environment_O, const Twist2& V_O, double characteristicLength,
+                         double relativeTolerance, double absoluteTolerance) {
+    const double l = characteristicLength;
+    const double scale = std::sqrt(V_O.head<2>().squaredNorm() + l * l * V_O.z() * V_O.z());
+    std::vector<ContactState> states;
+    states.reserve(environment_O.size());
+    for (const Contact& contact : environment_O) {
+        const double tolerance = relativeTolerance * scale + std::max(0.0, -contact.distance) + absoluteTolerance * l;
+        states.push_back(contactStateOf(normalRow(contact).dot(V_O), tangentRow(contact).dot(V_O), tolerance));
+    }
+    return ContactMode(std::move(states));
 }
 
 }  // namespace cmgp

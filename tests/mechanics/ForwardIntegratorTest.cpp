@@ -129,10 +129,12 @@ ContactMode modeAt(const ContactDetector& detector, const Pose2& X, Pick pick) {
 void expectCheckerAccepts(Problem problem, const IntegrationResult& result, const std::vector<Contact>& fingers_O);
 
 // Every state: penetration at most the back-off window, every step within the plan limit, every
-// contact pairing within the band, forces balanced in their cones.
+// contact pairing within the band, the recorded mode the one the step realises, forces balanced in
+// the cones of that mode.
 void expectValidPath(const Problem& problem, const ContactDetector& detector, const IntegrationResult& result,
                      const std::vector<Contact>& fingers_O) {
     const MechanicsModel model = MechanicsModel::fromProblem(problem);
+    const ForwardIntegratorParameters parameters;
     ASSERT_FALSE(result.path.empty());
     for (std::size_t k = 0; k < result.path.size(); ++k) {
         const IntegrationState& state = result.path[k];
@@ -148,6 +150,9 @@ void expectValidPath(const Problem& problem, const ContactDetector& detector, co
                       0.2 + 1e-9)
                 << "step " << k;
             V = logarithm(a, b);
+            EXPECT_EQ(state.mode, realisedMode(toObjectFrame(state.contacts_W, a), V, problem.characteristicLength(),
+                                               parameters.realisedModeTolerance, parameters.realisedModeFloor))
+                << "step " << k;
         }
         if (!unbalanceable) {
             EXPECT_TRUE(stateIsBalanced(model, state, fingers_O, V)) << "state " << k << " of " << result.path.size();
@@ -423,6 +428,40 @@ TEST(ForwardIntegrator, RejectsAModeOfTheWrongSize) {
     ForwardIntegratorParameters bad;
     bad.maxStepL1 = 0.3;
     CMGP_EXPECT_THROW_WITH(ForwardIntegrator(problem, detector, bad), "maxStepL1");
+    ForwardIntegratorParameters negative;
+    negative.realisedModeTolerance = -1e-4;
+    CMGP_EXPECT_THROW_WITH(ForwardIntegrator(problem, detector, negative), "realisedModeTolerance");
+}
+
+// A step's forces are re-solved for the mode its motion realises whenever the mode QP's do not fit
+// it, and that mode is read with tolerances below the plan checker's: every contact the checker
+// sees slide or separate is one whose recorded force slides or vanishes too.
+TEST(ForwardIntegrator, RealisedModesUseTighterTolerancesThanTheChecker) {
+    const ForwardIntegratorParameters integrator;
+    const PlanCheckerTolerances checker;
+    EXPECT_LE(integrator.realisedModeTolerance, checker.velocityTolerance);
+    EXPECT_LE(integrator.realisedModeFloor, checker.absoluteVelocityTolerance);
+}
+
+// Problem 05, the state the planner reached with seed 9 right after relocating a finger: the block
+// rests on the ledge with its left face on the wall, commanded to slide both up ("ssll") toward the
+// goal. The second step is a micro-step of ~1e-7 that closes a 1.6e-9 m penetration; the mode QP,
+// solved on the scale of the lengthened v_d, leaves a slip of ~1e-9 at the wall, far below its own
+// relabelling tolerance but, relative to the tiny motion, above the plan checker's: the motion
+// realises "fr" where "ll" was commanded. Its forces used to be the commanded mode's (the wall's
+// on the +mu edge), which the checker rejects; they must be the realised mode's.
+TEST(ForwardIntegrator, MicroSlipGetsTheForcesOfItsRealisedMode) {
+    const Problem problem = loadProblem(test::problemPath("05_obstacle_course"));
+    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+    ForwardIntegrator integrator(problem, detector);
+    const Pose2 start(-1.0059253106235342, 1.4999660734669547, -6.7850764279672043e-05);
+    const std::vector<Contact> fingers{finger(0.5, 0.36239080286435255, -1.0, 0.0),
+                                       finger(-0.5, 0.20135359281359566, 1.0, 0.0)};
+    const IntegrationResult result =
+        integrator.integrate(start, ContactMode::fromString("ssll"), fingers, Pose2(2.5, 1.5, start.theta));
+    ASSERT_GE(result.steps(), 1u) << integrationStopName(result.stop);
+    expectValidPath(problem, detector, result, fingers);
+    expectExactReplay(integrator, result, fingers);
 }
 
 // Planar, the 1 x 2 block of problem 07 in free space, grasped at the middles of its long faces and

@@ -719,6 +719,84 @@ TEST(ModeQpStatic, EquilibriumOfARestingBlock) {
     EXPECT_TRUE(table.feasible());
 }
 
+// The forces of a chosen motion under a chosen mode. A finger on the left face at the height of
+// the centre of mass, (-1, 0), pushes the block whose only floor contact is the middle of its bottom
+// face, (0, -1/2), n = (0, 1) (a = (0, 1, 0), b = (1, 0, 1/2)). Sliding right (mode "r"), the floor
+// force is (f, -0.3 f) and the finger's (N, T) (world (N, -T)): x: N - 0.3 f = 0, y: f - T = 10,
+// moments about O: T - 0.15 f = 0, so f = 10 / 0.85 = 200/17, T = 30/17, N = 60/17 (T / N = 0.5,
+// inside the finger's cone). Sliding left the finger would have to pull: no forces. Sticking, the
+// balance holds with the minimum-norm split inside both cones.
+TEST(ModeQpBalancingForces, ChosenMotionAndModeWorkedExample) {
+    const MechanicsModel model = verticalModel();
+    ModeQp qp(model);
+    const std::vector<Contact> floor{makeContact(0.0, -0.5, 0.0, 1.0)};
+    const ModeQpResult right =
+        qp.balancingForces(Pose2(), floor, ContactMode::fromString("r"), {kFinger}, Twist2(0.1, 0.0, 0.0));
+    ASSERT_TRUE(right.feasible());
+    EXPECT_TRUE(matricesNear(right.environmentForces[0], Vector2(200.0 / 17.0, -60.0 / 17.0), 1e-9));
+    EXPECT_TRUE(matricesNear(right.fingerForces[0], Vector2(60.0 / 17.0, 30.0 / 17.0), 1e-9));
+    EXPECT_TRUE(matricesNear(right.V_O, Twist2(0.1, 0.0, 0.0), 0.0));
+    EXPECT_EQ(right.achievedMode.toString(), "r");
+    EXPECT_FALSE(
+        qp.balancingForces(Pose2(), floor, ContactMode::fromString("l"), {kFinger}, Twist2(-0.1, 0.0, 0.0)).feasible());
+    const ContactMode stick = ContactMode::fromString("f");
+    const ModeQpResult fixed = qp.balancingForces(Pose2(), floor, stick, {kFinger}, Twist2::Zero());
+    ASSERT_TRUE(fixed.feasible());
+    EXPECT_LE(equilibriumResidual(model, Pose2(), floor, {kFinger}, fixed), 1e-8);
+    EXPECT_TRUE(forcesInCones(model, stick, fixed));
+    // The block on both floor corners at rest: 5 N each, as staticEquilibrium().
+    const ModeQpResult resting =
+        qp.balancingForces(Pose2(), {kFloorLeft, kFloorRight}, ContactMode::fromString("ff"), {}, Twist2::Zero());
+    ASSERT_TRUE(resting.feasible());
+    EXPECT_TRUE(matricesNear(resting.environmentForces[0], Vector2(5.0, 0.0), 1e-9));
+    EXPECT_TRUE(matricesNear(resting.environmentForces[1], Vector2(5.0, 0.0), 1e-9));
+    // Planar (F4's finger alone): pushing through the centre needs f_max = 1 straight ahead, at any
+    // speed; at rest nothing.
+    ModeQp planar(planarModel());
+    for (const double speed : {1.0, 1e-7}) {
+        const ModeQpResult push =
+            planar.balancingForces(Pose2(), {}, ContactMode(), {kFinger}, Twist2(speed, 0.0, 0.0));
+        ASSERT_TRUE(push.feasible());
+        EXPECT_TRUE(matricesNear(push.fingerForces[0], Vector2(1.0, 0.0), 1e-9)) << speed;
+    }
+    const ModeQpResult still = planar.balancingForces(Pose2(), {}, ContactMode(), {kFinger}, Twist2::Zero());
+    ASSERT_TRUE(still.feasible());
+    EXPECT_TRUE(matricesNear(still.fingerForces[0], Vector2::Zero(), 1e-12));
+    CMGP_EXPECT_THROW_WITH(qp.balancingForces(Pose2(), floor, ContactMode::fromString("ff"), {}, Twist2::Zero()),
+                           "2 states for 1");
+}
+
+// The mode a displacement realises, by the plan checker's rule. Floor corner p = (-1, -1/2),
+// n = (0, 1): a = (0, 1, -1), b = (1, 0, 1/2), l = 1. V = (0.1, 0, 0.01): v_n = -0.01 (pressing),
+// v_t = 0.105: right-slide; V = (-0.1, 0, 0): v_t = -0.1, left-slide; V = (0, 0.1, 0): v_n = 0.1,
+// separate; V = (0.05, 0, 0.1): v_n = -0.1, v_t = 0.1, right-slide; a pivot about the corner,
+// V = (-0.05, 0.1, 0.1) (v = -omega J p): v_n = v_t = 0, fixed.
+TEST(ModeQpRealisedMode, CheckerRuleWorkedExample) {
+    const std::vector<Contact> corner{kFloorLeft};
+    const auto mode = [&](const Twist2& V, double relative, double absolute) {
+        return realisedMode(corner, V, 1.0, relative, absolute).toString();
+    };
+    EXPECT_EQ(mode(Twist2(0.1, 0.0, 0.01), 1e-4, 1e-10), "r");
+    EXPECT_EQ(mode(Twist2(-0.1, 0.0, 0.0), 1e-4, 1e-10), "l");
+    EXPECT_EQ(mode(Twist2(0.0, 0.1, 0.0), 1e-4, 1e-10), "s");
+    EXPECT_EQ(mode(Twist2(0.05, 0.0, 0.1), 1e-4, 1e-10), "r");
+    EXPECT_EQ(mode(Twist2(-0.05, 0.1, 0.1), 1e-4, 1e-10), "f");
+    EXPECT_EQ(mode(Twist2::Zero(), 0.0, 0.0), "f");
+    // Tolerances: a slip of 5e-5 on a unit push is below 1e-4 |V|_W but above 1e-5 |V|_W; an absolute
+    // slip of 1e-12 is below a floor of 1e-10 l only.
+    EXPECT_EQ(mode(Twist2(5e-5, -1.0, 0.0), 1e-4, 0.0), "f");
+    EXPECT_EQ(mode(Twist2(5e-5, -1.0, 0.0), 1e-5, 0.0), "r");
+    EXPECT_EQ(mode(Twist2(1e-12, 0.0, 0.0), 0.0, 1e-10), "f");
+    EXPECT_EQ(mode(Twist2(-1e-12, 0.0, 0.0), 0.0, 0.0), "l");
+    // Closing a 1 mm penetration (d = -1e-3) lifts the contact by up to 1 mm and still contacts;
+    // 2 mm separates. The absolute tolerance scales with l: 2e-10 at l = 2.
+    const std::vector<Contact> pressed{makeContact(-1.0, -0.5, 0.0, 1.0, -1e-3)};
+    EXPECT_EQ(realisedMode(pressed, Twist2(0.0, 1e-3, 0.0), 1.0, 1e-4, 1e-10).toString(), "f");
+    EXPECT_EQ(realisedMode(pressed, Twist2(0.0, 2e-3, 0.0), 1.0, 1e-4, 1e-10).toString(), "s");
+    EXPECT_EQ(realisedMode(corner, Twist2(1.5e-10, 0.0, 0.0), 2.0, 0.0, 1e-10).toString(), "f");
+    EXPECT_EQ(realisedMode(corner, Twist2(2.5e-10, 0.0, 0.0), 2.0, 0.0, 1e-10).toString(), "r");
+}
+
 TEST(ModeQpInput, RejectsBadInput) {
     CMGP_EXPECT_THROW_WITH(ModeQp(verticalModel(0.0)), "characteristicLength");
     MechanicsModel planar = planarModel();

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "cmgp/geometry/Contact.h"
@@ -35,26 +36,35 @@ struct ForwardIntegratorParameters {
     /// [m]: a back-off bisection ends with the new contact in [-this, 0]; a contact outside the mode
     /// within [-this, this] counts as made; maintained contacts may not penetrate deeper than this.
     double backoffWindow{1e-4};
+    /// The contact mode a step realises is read off the displacement it takes, by the plan checker's
+    /// rule (realisedMode()) with this tolerance relative to |V|_W and realisedModeFloor * l absolute.
+    /// Both stay below the checker's own (PlanCheckerTolerances::velocityTolerance and
+    /// absoluteVelocityTolerance), so a contact the checker sees slide or separate is one whose
+    /// recorded force already does.
+    double realisedModeTolerance{1e-4};
+    double realisedModeFloor{1e-10};  ///< see realisedModeTolerance
 };
 
 /// \brief Why an integration stopped.
 enum class IntegrationStop {
-    kReachedTarget,     ///< within reachedTolerance of the target
-    kFixedPoint,        ///< the mode-constrained projection of the desired motion vanished
-    kNoFeasibleMotion,  ///< the mode QP is infeasible (equilibrium lost) at the current pose
-    kChattering,        ///< successive twists oppose each other (crossing the optimum)
-    kNewContact,        ///< a new environment contact appeared (backed off onto its boundary)
-    kContactLost,       ///< a contact the mode keeps contacting vanished
-    kFingerCollision,   ///< the next step would collide a finger or leave its workspace
-    kStepLimit,         ///< the step budget was used up
-    kTerminated,        ///< the caller asked to stop
+    kReachedTarget,       ///< within reachedTolerance of the target
+    kFixedPoint,          ///< the mode-constrained projection of the desired motion vanished
+    kNoFeasibleMotion,    ///< the mode QP is infeasible (equilibrium lost) at the current pose
+    kChattering,          ///< successive twists oppose each other (crossing the optimum)
+    kNewContact,          ///< a new environment contact appeared (backed off onto its boundary)
+    kContactLost,         ///< a contact the mode keeps contacting vanished
+    kFingerCollision,     ///< the next step would collide a finger or leave its workspace
+    kNoConsistentForces,  ///< the motion realises contact modes under which no forces balance the object
+    kStepLimit,           ///< the step budget was used up
+    kTerminated,          ///< the caller asked to stop
 };
 
 /**
  * \brief The name of a stop reason, for logs and statistics.
  * @param[in] stop a stop reason
  * @return "reached-target", "fixed-point", "no-feasible-motion", "chattering", "new-contact",
- * "contact-lost", "finger-collision", "step-limit" or "terminated" (a static string)
+ * "contact-lost", "finger-collision", "no-consistent-forces", "step-limit" or "terminated" (a
+ * static string)
  */
 const char* integrationStopName(IntegrationStop stop);
 
@@ -62,8 +72,11 @@ const char* integrationStopName(IntegrationStop stop);
 struct IntegrationState {
     Pose2 pose;                        ///< X_WO
     std::vector<Contact> contacts_W;   ///< environment contacts at this pose, world frame
-    ContactMode mode;                  ///< mode of the motion from this state to the next
-    std::vector<Vector2> fingerForces; ///< [normal, tangential] [N] of that motion, per finger
+    /// Mode of the motion from this state to the next, per contact of contacts_W: the one that
+    /// motion realises (realisedMode()); for the last state, the mode it is held at rest under.
+    ContactMode mode;
+    /// [normal, tangential] [N] per finger: forces that balance that motion under `mode`
+    std::vector<Vector2> fingerForces;
     std::vector<Vector2> environmentForces;  ///< [normal, tangential] [N], per environment contact
 };
 
@@ -93,12 +106,13 @@ struct MoveCommand {
 /// \brief Outcome of one integration step.
 struct StepResult {
     /// True when the object moved; false when the step holds the pose (then `stop` says why:
-    /// kFixedPoint, kNoFeasibleMotion, kNewContact, kContactLost, kFingerCollision, kReachedTarget).
+    /// kFixedPoint, kNoFeasibleMotion, kNewContact, kContactLost, kFingerCollision,
+    /// kNoConsistentForces, kReachedTarget).
     bool moved{false};
     IntegrationStop stop{IntegrationStop::kNoFeasibleMotion};  ///< why the step held (read when !moved)
     bool landedOnContact{false};  ///< the step ends on the boundary of a new contact (|d| <= backoffWindow)
-    /// The current state with its contacts and the (achieved) mode and forces of the step; when the
-    /// step holds, the mode and forces of holding the object at rest (see integrate()).
+    /// The current state with its contacts and the realised mode and balancing forces of the step;
+    /// when the step holds, the mode and forces of holding the object at rest (see integrate()).
     IntegrationState from;
     /// The pose after the step (== from.pose when !moved), theta in [-pi, pi) (the range of OMPL's
     /// SO(2), so a state stores it unchanged)
@@ -129,8 +143,8 @@ public:
      * @throws cmgp::Exception if stepLength is not positive and finite, maxStepL1 is outside
      * (0, 0.25], reachedTolerance or fingerTolerance is negative or not finite, fixedPointRatio is
      * outside [0, 1), contactMatchDistance is not positive, contactMatchNormalDot is outside
-     * (-1, 1], backoffWindow is outside (0, detector maxPenetration), or ModeQp rejects the model
-     * or modeQpParameters
+     * (-1, 1], backoffWindow is outside (0, detector maxPenetration), realisedModeTolerance or
+     * realisedModeFloor is negative or not finite, or ModeQp rejects the model or modeQpParameters
      */
     ForwardIntegrator(const Problem& problem, const ContactDetector& detector,
                       ForwardIntegratorParameters parameters = {}, ModeQpParameters modeQpParameters = {});
@@ -176,6 +190,11 @@ public:
      * kFixedPoint. fingers_O lists the on-object fingers in finger order; with fewer fingers than
      * workspaces, finger k is checked against the earliest workspace that keeps the order.
      *
+     * The recorded mode is the one the displacement actually taken realises (realisedMode(); after
+     * scaling, halving or back-off it can differ from the mode QP's, e.g. by a corrective slip of a
+     * fixed contact far below the QP's tolerance on v_d); where a force of the mode QP does not fit
+     * the realised state of its contact, the forces are re-solved for the realised mode
+     * (ModeQp::balancingForces()), and a step with no such forces holds with kNoConsistentForces.
      * Every pose the step evaluates and returns has theta in [-pi, pi), so the step is the same
      * function of a pose whether it comes from integrate() or from an OMPL state.
      * @param[in] pose current object pose X_WO
@@ -192,7 +211,7 @@ public:
      * collision, step budget, terminate). Replaying the same command from the same start for the
      * number of steps taken reproduces the path exactly.
      *
-     * Every state but the last carries the achieved mode and the forces of the motion from it. The
+     * Every state but the last carries the realised mode and the forces of the motion from it. The
      * last state holds the object at rest: the command's states (contacts outside the mode
      * separate) with the forces of the zero motion under the mode, else static equilibrium with
      * every contact fixed (and that mode), else zero forces when no equilibrium exists (only for a
@@ -237,7 +256,8 @@ private:
     PoseContacts analyse(const Pose2& X_WO, const MoveCommand& command) const;
     Candidate evaluate(const Pose2& X_WO, const PoseContacts& from, const MoveCommand& command) const;
     IntegrationState holdState(const Pose2& X_WO, const PoseContacts& here, const std::vector<Contact>& fingers_O);
-    IntegrationState moveState(const Pose2& X_WO, const PoseContacts& here, const ModeQpResult& qp) const;
+    std::optional<IntegrationState> moveState(const Pose2& X_WO, const PoseContacts& here, const ModeQpResult& qp,
+                                              const Twist2& V_taken, const std::vector<Contact>& fingers_O);
     Pose2 advance(const Pose2& X_WO, const Twist2& V) const;
     bool fingersValid(const Pose2& X_WO, const std::vector<Contact>& fingers_O) const;
     Twist2 limitL1(const Pose2& X_WO, Twist2 V) const;

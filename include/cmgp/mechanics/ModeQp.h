@@ -113,6 +113,27 @@ public:
     ModeQpResult staticEquilibrium(const Pose2& X_WO, const std::vector<Contact>& environment_O,
                                    const std::vector<Contact>& fingers_O);
 
+    /**
+     * \brief Forces that make a given motion quasi-static under a given mode: the force part of
+     * CLOSEST-FEASIBLE-VEL alone, for a displacement already chosen (the integrator's re-solve for
+     * the mode a step actually realises). Fingers stick with the manipulator's cone and force
+     * limit, fixed contacts use the friction margin, sliding contacts the cone edge opposing their
+     * slip, separating contacts carry nothing; the minimum-norm generator magnitudes balance
+     * gravity (vertical) or the exact limit-surface wrench supportWrench(V_O) (planar; nothing for
+     * a zero motion).
+     * @param[in] X_WO object pose in the world (sets the gravity direction in O)
+     * @param[in] environment_O environment contacts: points p_OC [m], normals n_O into the object
+     * @param[in] mode one state per environment contact
+     * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
+     * @param[in] V_O the body displacement (v_x, v_y, omega) [m, m, rad]; only its direction matters
+     * @return feasible() with [normal, tangential] forces [N] per contact when they exist; V_O and
+     * achievedMode as given
+     * @throws cmgp::Exception if mode.size() differs from environment_O.size(), X_WO or V_O is not
+     * finite, or a contact is not finite or has a zero normal
+     */
+    ModeQpResult balancingForces(const Pose2& X_WO, const std::vector<Contact>& environment_O, const ContactMode& mode,
+                                 const std::vector<Contact>& fingers_O, const Twist2& V_O);
+
 private:
     /// The force variables of one contact: `count` cone generators starting at variable `first`.
     struct ForceBlock {
@@ -148,6 +169,28 @@ private:
     std::vector<double> normalShift_;        ///< beta d / |a_scaled| per environment contact [m]
     QpProblem velocityQp_, forceQp_, coupledQp_;
 };
+
+/**
+ * \brief The contact mode a body displacement realises, by the rule of the plan checker
+ * (io/PlanChecker.h) at tolerances of the caller's choosing: with v_n = a . V_O and v_t = b . V_O
+ * (the rows of docs/mechanics.md 3, unit normal n and moment arms in m) and
+ * tol = relativeTolerance |V_O|_W + max(0, -d) + absoluteTolerance l, a contact separates when
+ * v_n > tol, else right-slides when v_t > tol, left-slides when v_t < -tol and sticks otherwise.
+ * |V_O|_W = |(v_x, v_y, l omega)|; closing a penetration of depth -d in the motion still counts as
+ * contacting.
+ *
+ * Worked example: a floor contact p = (-1, -1/2), n = (0, 1) (a = (0, 1, -1), b = (1, 0, 1/2)),
+ * l = 1, V_O = (0.1, 0, 0.01) gives v_n = -0.01, v_t = 0.105: right-slide.
+ * @param[in] environment_O contacts: points p_OC [m], unit normals n_O into the object, signed
+ * distances d [m]
+ * @param[in] V_O body displacement (v_x, v_y, omega) [m, m, rad]
+ * @param[in] characteristicLength l [m]
+ * @param[in] relativeTolerance tolerance relative to |V_O|_W (the checker uses 1e-3)
+ * @param[in] absoluteTolerance tolerance times l (the checker uses 1e-9)
+ * @return one state per contact, in the order of environment_O
+ */
+ContactMode realisedMode(const std::vector<Contact>& environment_O, const Twist2& V_O, double characteristicLength,
+                         double relativeTolerance, double absoluteTolerance);
 
 /**
  * \brief The gravity wrench on the object.

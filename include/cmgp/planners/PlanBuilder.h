@@ -22,8 +22,8 @@ namespace cmgp {
  * edge becomes one `relocate` step. Steps before a relocation and the last step carry the static
  * equilibrium forces of the fingers kept (omitted when none exist). Theta is continuous along the
  * plan and the first pose is the problem's start exactly. `solved` is whether the last pose is in
- * the goal region. The plan is verified with checkPlan(): written forces it rejects (the QP's forces
- * of a step whose actual motion micro-slips against its commanded mode) are omitted.
+ * the goal region. The modes and forces of a move step are the integrator's: those of the motion
+ * actually taken, which fit the plan checker's rules by construction (ForwardIntegrator::step()).
  * @param[in] space the state space of `path`
  * @param[in] path a path over `space`, or null (or empty) for a plan of the problem's start and
  * initial fingers alone

@@ -211,7 +211,7 @@ const CommandRegistration registration({
     "  --max-nodes N       stop when the tree has N nodes (ContactModeRRT, ContactModeTree)\n"
     "  --max-iterations N  stop after N iterations (deterministic with --seed)\n"
     "  --planner NAME      ContactModeRRT (default), ContactModeTree, or OMPL's control RRT, KPIECE1, SST,\n"
-    "                      PDST (random contact modes, no mode guidance)\n"
+    "                      EST, PDST (random contact modes, no mode guidance)\n"
     "  --set KEY=VALUE     overrides a planner or physics parameter (after the problem's planner: block)\n"
     "  --svg, --html       also write the SVG figure / the animated HTML viewer of the plan\n"
     "  --quiet             no progress or summary lines on standard error\n"

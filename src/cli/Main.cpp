@@ -19,6 +19,11 @@ void printUsage(std::ostream& out) {
     }
 }
 
+// Prints one error line on stderr, "cmgp: <kind>: <message>"; the message is made one line.
+void printError(const char* kind, const std::string& message) {
+    std::cerr << "cmgp: " << kind << ": " << cmgp::singleLine(message) << "\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -30,7 +35,7 @@ int main(int argc, char** argv) {
     }
     const auto it = commands().find(arguments[0]);
     if (it == commands().end()) {
-        std::cerr << "cmgp: error: " << arguments[0] << ": unknown subcommand (see cmgp --help)\n";
+        printError("error", arguments[0] + ": unknown subcommand (see cmgp --help)");
         return kBadInput;
     }
     const Command& command = it->second;
@@ -44,13 +49,13 @@ int main(int argc, char** argv) {
     try {
         return command.run(rest);
     } catch (const UsageError& error) {
-        std::cerr << "cmgp: error: " << error.what() << "\n";
+        printError("error", error.what());
         return kBadInput;
     } catch (const cmgp::Exception& error) {
-        std::cerr << "cmgp: error: " << error.what() << "\n";
+        printError("error", error.what());
         return kBadInput;
     } catch (const std::exception& error) {
-        std::cerr << "cmgp: internal error: " << error.what() << "\n";
+        printError("internal error", error.what());
         return kInternalError;
     }
 }

@@ -28,6 +28,11 @@ constexpr double kUnitTolerance = 1e-6;
 // Values quoted in messages are cut to this many characters.
 constexpr std::size_t kMaxQuotedLength = 60;
 
+// Arrays and objects may nest this deep (a valid plan nests 6 levels: steps[i].env_contacts[j].point).
+// Deeper documents are rejected while parsing, before any recursive walk (quoting a value in a
+// message dumps it recursively) could overflow the stack.
+constexpr std::size_t kMaxNesting = 64;
+
 std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
 std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
@@ -50,25 +55,8 @@ std::string show(double value) {
     return out.str();
 }
 
-// Makes a message one line: control characters become escapes.
-std::string singleLine(const std::string& text) {
-    std::string out;
-    for (const char c : text) {
-        if (c == '\n') {
-            out += "\\n";
-        } else if (c == '\r') {
-            out += "\\r";
-        } else if (c == '\t') {
-            out += "\\t";
-        } else {
-            out += c;
-        }
-    }
-    return out;
-}
-
-// Tracks where the parser is, so that a duplicate key or a number out of range is reported with its
-// field path.
+// Tracks where the parser is, so that a duplicate key, a number out of range or nesting deeper than
+// kMaxNesting is reported with its field path.
 class DuplicateKeyDetector {
 public:
     explicit DuplicateKeyDetector(const std::string& source) : source_(source) {}
@@ -77,11 +65,10 @@ public:
         using Event = Json::parse_event_t;
         switch (event) {
             case Event::object_start:
-                frames_.emplace_back();
+                open(/*array=*/false);
                 break;
             case Event::array_start:
-                frames_.emplace_back();
-                frames_.back().array = true;
+                open(/*array=*/true);
                 break;
             case Event::object_end:
             case Event::array_end:
@@ -104,12 +91,7 @@ public:
     }
 
     /// Path of the value being parsed, e.g. "steps[1].pose[2]".
-    std::string path() const {
-        std::string result;
-        for (const Frame& frame : frames_)
-            result = frame.array ? indexed(result, frame.index) : join(result, frame.key);
-        return result;
-    }
+    std::string path() const { return path(frames_.size()); }
 
 private:
     struct Frame {
@@ -118,6 +100,30 @@ private:
         std::string key;       // the current key of an object
         std::set<std::string> keys;
     };
+
+    // Path of the value inside the outermost `depth` frames.
+    std::string path(std::size_t depth) const {
+        std::string result;
+        for (std::size_t i = 0; i < depth; ++i) {
+            const Frame& frame = frames_[i];
+            result = frame.array ? indexed(result, frame.index) : join(result, frame.key);
+        }
+        return result;
+    }
+
+    // Enters an object or an array, refusing the level past kMaxNesting. The message names the
+    // field whose value nests too deeply (the innermost key, e.g. "steps[0].pose"), not the list
+    // indexes below it.
+    void open(bool array) {
+        if (frames_.size() == kMaxNesting) {
+            const auto object = std::find_if(frames_.rbegin(), frames_.rend(), [](const Frame& f) { return !f.array; });
+            const std::string field = path(static_cast<std::size_t>(frames_.rend() - object));
+            const std::string prefix = field.empty() ? source_ + ": " : source_ + ": " + field + ": ";
+            throw Exception(prefix + "nested deeper than " + std::to_string(kMaxNesting) + " levels of lists and objects");
+        }
+        frames_.emplace_back();
+        frames_.back().array = array;
+    }
 
     void elementDone() {
         if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
@@ -321,7 +327,7 @@ Plan parsePlan(const std::string& json, const std::string& sourceName) {
         // in nlohmann's message; the detector knows which field it is.
         const std::string what = error.what();
         const std::size_t start = what.find("] ");
-        const std::string message = singleLine(start == std::string::npos ? what : what.substr(start + 2));
+        const std::string message = start == std::string::npos ? what : what.substr(start + 2);
         reader.fail(dynamic_cast<const Json::parse_error*>(&error) != nullptr ? "" : detector.path(), message);
     }
 

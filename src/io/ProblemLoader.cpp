@@ -1,5 +1,9 @@
 #include "cmgp/io/ProblemLoader.h"
 
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/mark.h>
+#include <yaml-cpp/parser.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -565,32 +569,89 @@ Problem readProblem(const YamlReader& reader, const YAML::Node& root, const Prob
     return problem;
 }
 
+// "line L, column C" (1-based) of a yaml-cpp mark.
+std::string position(const YAML::Mark& mark) {
+    return "line " + std::to_string(mark.line + 1) + ", column " + std::to_string(mark.column + 1);
+}
+
+// Counts the documents of a YAML stream without building them, and notices when yaml-cpp makes no
+// progress: on a token no node starts with (a ',' outside a flow collection), yaml-cpp 0.7 reports
+// an empty document without consuming the token, again and again, so its LoadAll() never returns
+// and allocates without bound (yaml-cpp issue #1040, fixed upstream by pull request #1319). Such a
+// document starts where the one before it did.
+class DocumentCounter final : public YAML::EventHandler {
+public:
+    std::size_t count() const { return count_; }
+    /// Whether the last document started at the same place as the one before it.
+    bool stalled() const { return stalled_; }
+    const YAML::Mark& lastStart() const { return lastStart_; }
+
+    void OnDocumentStart(const YAML::Mark& mark) override {
+        stalled_ = count_ > 0 && mark.pos == lastStart_.pos;
+        lastStart_ = mark;
+        ++count_;
+    }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
+    void OnAlias(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
+    void OnScalar(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                  const std::string& /*value*/) override {}
+    void OnSequenceStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                         YAML::EmitterStyle::value /*style*/) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                    YAML::EmitterStyle::value /*style*/) override {}
+    void OnMapEnd() override {}
+
+private:
+    std::size_t count_{0};
+    bool stalled_{false};
+    YAML::Mark lastStart_;
+};
+
+// The first document of the stream, and how many documents the stream holds: a counting pass that
+// stops where yaml-cpp would loop, then yaml-cpp's Load() of the first document (which parses no
+// further). yaml-cpp's errors become "<file>: line L, column C: ...".
+std::pair<YAML::Node, std::size_t> firstDocument(const YamlReader& reader, const std::string& yamlText) {
+    try {
+        std::istringstream stream(yamlText);
+        YAML::Parser parser(stream);
+        DocumentCounter counter;
+        while (parser.HandleNextDocument(counter)) {
+            if (counter.stalled()) {
+                const auto at = static_cast<std::size_t>(counter.lastStart().pos);
+                const std::string token = at < yamlText.size() ? " \"" + yamlText.substr(at, 1) + "\"" : "";
+                reader.fail("", position(counter.lastStart()) + ": YAML syntax error: unexpected token" + token);
+            }
+        }
+        if (counter.count() == 0) return {YAML::Node(), 0};
+        return {YAML::Load(yamlText), counter.count()};
+    } catch (const YAML::DeepRecursion& error) {
+        // yaml-cpp's parser recurses once per level and stops itself at a fixed depth (500 in 0.7).
+        reader.fail("", position(error.mark) + ": lists and maps nested deeper than " + std::to_string(error.depth()) +
+                            " levels");
+    } catch (const YAML::ParserException& error) {
+        reader.fail("", position(error.mark) + ": YAML syntax error: " + error.msg);
+    } catch (const YAML::Exception& error) {
+        reader.fail("", std::string("YAML error: ") + error.what());
+    }
+}
+
 }  // namespace
 
 Problem parseProblem(const std::string& yamlText, const std::string& sourceName, const ProblemLoadOptions& options) {
     CMGP_THROW_UNLESS(std::isfinite(options.maxPenetration) && options.maxPenetration >= 0.0,
                       "ProblemLoadOptions: maxPenetration must be finite and >= 0, got " << options.maxPenetration);
     const YamlReader reader(sourceName);
-    std::vector<YAML::Node> documents;
-    try {
-        documents = YAML::LoadAll(yamlText);
-    } catch (const YAML::ParserException& error) {
-        reader.fail("", "line " + std::to_string(error.mark.line + 1) + ", column " +
-                            std::to_string(error.mark.column + 1) + ": YAML syntax error: " + error.msg);
-    } catch (const YAML::Exception& error) {
-        reader.fail("", std::string("YAML error: ") + error.what());
-    }
-    if (documents.empty() || documents.front().IsNull()) {
+    const auto [root, documents] = firstDocument(reader, yamlText);
+    if (documents == 0 || root.IsNull()) {
         reader.fail("", std::string("the file is empty; expected a ") + kFormat + " map");
     }
-    if (documents.size() > 1) {
-        reader.fail("", "expected one YAML document, found " + std::to_string(documents.size()));
+    if (documents > 1) reader.fail("", "expected one YAML document, found " + std::to_string(documents));
+    if (!root.IsMap()) {
+        reader.fail("", std::string("expected a ") + kFormat + " map at the top level, got " + describe(root));
     }
-    if (!documents.front().IsMap()) {
-        reader.fail("",
-                    std::string("expected a ") + kFormat + " map at the top level, got " + describe(documents.front()));
-    }
-    Problem problem = readProblem(reader, documents.front(), options);
+    Problem problem = readProblem(reader, root, options);
     problem.sourcePath = sourceName;
     return problem;
 }

@@ -17,6 +17,18 @@
 namespace cmgp {
 
 /**
+ * \brief `text` on one line: each control character (a byte below 0x20, or 0x7f) becomes a C-style
+ * escape (a backslash and n, r or t, else a backslash, x and two hex digits); other bytes are kept.
+ *
+ * Every error message passes through it (cmgp::Exception's constructor and the cmgp executable's
+ * error lines), so a line break quoted from a file, a key or an argument cannot break the one-line
+ * "cmgp: error: <file>: <field path>: <what>" contract.
+ * @param[in] text any bytes
+ * @return `text` with its control characters escaped
+ */
+std::string singleLine(const std::string& text);
+
+/**
  * \brief The exception thrown for bad input at load time or at a public entry point.
  *
  * Derived from std::runtime_error, like ompl::Exception, so OMPL's Benchmark catches it. Loader
@@ -25,8 +37,8 @@ namespace cmgp {
 class Exception : public std::runtime_error {
 public:
     /// \brief An exception with the message `what`.
-    /// @param[in] what the message returned by what()
-    explicit Exception(const std::string& what) : std::runtime_error(what) {}
+    /// @param[in] what the message; what() returns singleLine(what)
+    explicit Exception(const std::string& what) : std::runtime_error(singleLine(what)) {}
 };
 
 }  // namespace cmgp

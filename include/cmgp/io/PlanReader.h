@@ -26,8 +26,9 @@ namespace cmgp {
  * @return the plan, in the units and frames of Plan
  * @throws cmgp::Exception "<file>: <field path>: <what is wrong>" for anything else, e.g.
  *         "plan.json: steps[3].pose: expected [x, y, theta] (3 finite numbers), got [1,2]",
- *         unknown or duplicate keys, wrong types, missing fields, and JSON syntax errors
- *         ("<file>: parse error at line L, column C: ...").
+ *         unknown or duplicate keys, wrong types, missing fields, lists and objects nested
+ *         deeper than 64 levels, and JSON syntax errors ("<file>: parse error at line L, column
+ *         C: ..."); the message is one line (control characters escaped, see singleLine()).
  */
 Plan parsePlan(const std::string& json, const std::string& sourceName);
 

@@ -3,15 +3,14 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
+
+#include "cmgp/common/Exception.h"
 
 namespace cmgp::internal {
 
 namespace {
 // Enough for the shortest round-trip form of any double ("-1.2345678901234567e-308").
 constexpr std::size_t kNumberBuffer = 32;
-// "\xNN" plus the terminator.
-constexpr std::size_t kEscapeBuffer = 8;
 }  // namespace
 
 std::string yamlNumber(double value) {
@@ -23,25 +22,14 @@ std::string yamlNumber(double value) {
 }
 
 std::string yamlQuoted(const std::string& text) {
-    std::string out = "\"";
+    std::string escaped;
+    escaped.reserve(text.size());
     for (const char c : text) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (c == '\n') {
-            out += "\\n";
-        } else if (c == '\t') {
-            out += "\\t";
-        } else if (byte < 0x20 || byte == 0x7f) {
-            std::array<char, kEscapeBuffer> escape{};
-            std::snprintf(escape.data(), escape.size(), "\\x%02x", static_cast<unsigned>(byte));
-            out += escape.data();
-        } else {
-            out += c;
-        }
+        if (c == '"' || c == '\\') escaped += '\\';
+        escaped += c;
     }
-    return out + "\"";
+    // YAML's double-quoted style knows the C escapes singleLine() writes (\n, \r, \t, \xNN).
+    return "\"" + singleLine(escaped) + "\"";
 }
 
 std::string yamlPoint(const Vector2& p) { return "[" + yamlNumber(p.x()) + ", " + yamlNumber(p.y()) + "]"; }

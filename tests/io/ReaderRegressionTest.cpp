@@ -1,0 +1,107 @@
+// Regression tests for hostile documents found by fuzzing (fuzz/, scripts/fuzz.sh) and by the
+// hostile-input tests: each input once crashed the reader or broke the one-line message contract
+// ("<file>: <field>: <what>" on one line, which the CLI prints as "cmgp: error: ..."). Each must now
+// be rejected with a cmgp::Exception whose message is one line naming the source and the field.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "cmgp/common/Exception.h"
+#include "cmgp/io/PlanReader.h"
+#include "cmgp/io/ProblemLoader.h"
+#include "support/TestUtilities.h"
+
+namespace cmgp {
+namespace {
+
+// Deep enough to overflow an 8 MiB stack in a recursive walk (each level is one call).
+constexpr std::size_t kDeepNesting = 100000;
+
+// The message of the cmgp::Exception `parse` throws (empty if it throws none).
+template <typename Parse>
+std::string rejection(Parse parse) {
+    try {
+        parse();
+    } catch (const Exception& error) {
+        return error.what();
+    }
+    return "";
+}
+
+::testing::AssertionResult isOneLineNaming(const std::string& message, const std::string& prefix) {
+    if (message.empty()) return ::testing::AssertionFailure() << "accepted";
+    if (message.find('\n') != std::string::npos || message.find('\r') != std::string::npos) {
+        return ::testing::AssertionFailure() << "more than one line: " << message;
+    }
+    if (message.rfind(prefix, 0) != 0) return ::testing::AssertionFailure() << "expected prefix " << prefix << ": " << message;
+    return ::testing::AssertionSuccess();
+}
+
+const std::string kStep = R"({"pose": [2.0, 1.0, 0.0], "fingers": [null, null], "env_contacts": [], "event": "start"})";
+
+std::string plan(const std::string& problem, const std::string& step) {
+    return R"({"format": "cmgp-plan/1", "problem": ")" + problem + R"(", "solved": false, "steps": [)" + step + "]}";
+}
+
+// A value nested 100000 levels deep where a string is expected: quoting it in the message walked
+// it recursively (nlohmann's dump) and overflowed the stack (SIGSEGV in `cmgp check`).
+TEST(PlanReaderRegression, DeeplyNestedValueIsRejectedWithoutOverflowingTheStack) {
+    const std::string deep = std::string(kDeepNesting, '[') + std::string(kDeepNesting, ']');
+    const std::string json = R"({"format": )" + deep + "}";
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(json, "deep.json"); }), "deep.json: format"));
+    const std::string inStep = plan("p", R"({"pose": )" + deep + "}");
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(inStep, "deep.json"); }), "deep.json: steps[0]"));
+}
+
+// Keys and strings are quoted in messages; a JSON escape "\n" in them made the message two lines.
+TEST(PlanReaderRegression, ControlCharactersInKeysAndValuesStayOnOneLine) {
+    const std::string unknownKey = R"({"format": "cmgp-plan/1", "a\nb": 1})";
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(unknownKey, "p.json"); }), "p.json: a"));
+    std::string badEvent = kStep;
+    badEvent.replace(badEvent.find("\"start\""), 7, R"("start\r\nmove")");
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(plan("p", badEvent), "p.json"); }), "p.json: steps[0].event"));
+    const std::string badFormat = R"({"format": "cmgp-plan/1\n"})";
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(badFormat, "p.json"); }), "p.json: format"));
+}
+
+// The same for the problem loader: YAML keys and values with line breaks are quoted on one line.
+TEST(ProblemLoaderRegression, ControlCharactersInKeysAndValuesStayOnOneLine) {
+    EXPECT_TRUE(isOneLineNaming(rejection([] { parseProblem("format: cmgp-problem/1\n\"a\\nb\": 1\n", "p.yaml"); }),
+                                "p.yaml: a"));
+    EXPECT_TRUE(isOneLineNaming(rejection([] { parseProblem("format: \"cmgp-problem/1\\n2\"\n", "p.yaml"); }),
+                                "p.yaml: format"));
+    std::string text = test::readFile(test::problemPath("01_move_and_pivot_block"));
+    text.replace(text.find("name: move_and_pivot_block"), 26, "name: \"bad\\nname\"");
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parseProblem(text, "p.yaml"); }), "p.yaml: name"));
+}
+
+// yaml-cpp 0.7 guards its recursion depth (500 levels, the top-level map included); the loader
+// turns that into a one-line error. Just below the limit, quoting the value in a message must not
+// overflow either.
+TEST(ProblemLoaderRegression, DeeplyNestedYamlIsASyntaxError) {
+    const std::string flow = "format: " + std::string(kDeepNesting, '[') + std::string(kDeepNesting, ']') + "\n";
+    const std::string flowMessage = rejection([&] { parseProblem(flow, "deep.yaml"); });
+    EXPECT_TRUE(isOneLineNaming(flowMessage, "deep.yaml: "));
+    EXPECT_NE(flowMessage.find("nested deeper than"), std::string::npos) << flowMessage;
+    std::string block = "format: cmgp-problem/1\n";
+    for (std::size_t i = 0; i < 2100; ++i) block += std::string(i, ' ') + "k" + std::to_string(i) + ":\n";
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parseProblem(block, "deep.yaml"); }), "deep.yaml: "));
+    const std::string belowLimit = "format: " + std::string(490, '[') + std::string(490, ']') + "\n";
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parseProblem(belowLimit, "deep.yaml"); }), "deep.yaml: format"));
+}
+
+// Found by scripts/fuzz.sh (a libFuzzer timeout): on a ',' that starts no node, yaml-cpp 0.7's
+// LoadAll() returns empty documents forever without consuming the token (yaml-cpp issue #1040), so
+// `cmgp contacts` on a 2-byte file hung and grew without bound. Now a one-line syntax error.
+TEST(ProblemLoaderRegression, StrayCommaIsASyntaxErrorNotAHang) {
+    for (const std::string& text : {std::string(",maT}-.inff"), std::string(","), std::string(",}"),
+                                    std::string("format: cmgp-problem/1\n---\n,\n")}) {
+        const std::string message = rejection([&] { parseProblem(text, "comma.yaml"); });
+        EXPECT_TRUE(isOneLineNaming(message, "comma.yaml: line ")) << text;
+        EXPECT_NE(message.find("unexpected token \",\""), std::string::npos) << message;
+    }
+}
+
+}  // namespace
+}  // namespace cmgp

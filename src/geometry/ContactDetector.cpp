@@ -33,6 +33,7 @@
 #include <fcl/narrowphase/collision_object.h>
 
 #include "cmgp/common/Exception.h"
+#include "internal/BoxIndex.h"
 
 namespace cmgp {
 
@@ -404,10 +405,16 @@ ContactDetector::ContactDetector(const std::vector<Polygon>& objectPieces, const
             groups.back().second = impl.environmentRings.size();
         }
     }
+    // Only the polygons whose outer ring's box contains a centroid can contain it (the box index
+    // keeps this linear in the number of pieces, and lists candidates in group order).
+    std::vector<Polygon> groupOuterRings;
+    for (const auto& group : groups) groupOuterRings.push_back(impl.environmentRings[group.first].vertices);
+    const internal::BoxIndex groupIndex(groupOuterRings, /*margin=*/0.0);
     impl.ringsOfPiece.resize(environmentPieces.size());
     for (std::size_t i = 0; i < environmentPieces.size(); ++i) {
         const Vector2 c = areaCentroid(environmentPieces[i]);
-        for (const auto& [first, last] : groups) {
+        for (const std::size_t g : groupIndex.containing(c)) {
+            const auto& [first, last] = groups[g];
             bool inside = insideRing(c, impl.environmentRings[first].vertices);
             for (std::size_t h = first + 1; h < last && inside; ++h) inside = !insideRing(c, impl.environmentRings[h].vertices);
             if (inside) {

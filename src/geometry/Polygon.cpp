@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <optional>
 
 // Boost 1.74's Boost.Geometry includes a header it deprecated itself, and its rescale policy
@@ -19,6 +20,7 @@
 #pragma GCC diagnostic pop
 
 #include "cmgp/common/Exception.h"
+#include "internal/BoxIndex.h"
 
 namespace cmgp {
 
@@ -101,11 +103,15 @@ Polygon cleanRing(Polygon ring, double tolerance) {
 // Rebuilds an output vertex of Boost's union from the input pieces: the nearest input vertex
 // within `tolerance`; else the intersection of the two least parallel input edges passing within
 // `tolerance`; else the projection onto the nearest input edge within `tolerance`; else unchanged.
-Vector2 snapToInput(const Vector2& v, const std::vector<Polygon>& pieces, double tolerance) {
+// `index` holds the pieces' boxes grown by at least `tolerance`: a piece whose box misses `v` is
+// farther than `tolerance` from it, so only the pieces whose box contains `v` are scanned.
+Vector2 snapToInput(const Vector2& v, const std::vector<Polygon>& pieces, const internal::BoxIndex& index,
+                    double tolerance) {
     double nearestVertex = tolerance;
     std::optional<Vector2> snapped;
     std::vector<Segment> nearEdges;
-    for (const Polygon& piece : pieces) {
+    for (const std::size_t p : index.containing(v)) {
+        const Polygon& piece = pieces[p];
         for (std::size_t i = 0; i < piece.size(); ++i) {
             const Vector2& a = piece[i];
             const Vector2& b = piece[(i + 1) % piece.size()];
@@ -167,15 +173,69 @@ Polygon toPolygon(const BoostRing& boostRing) {
     return ring;
 }
 
+// What turns Boost's output rings into cmgp's: the input pieces to snap to, with their boxes grown
+// by snapTolerance, and the clean-up tolerances.
+struct RingCleanup {
+    const std::vector<Polygon>& pieces;
+    const internal::BoxIndex& index;
+    double snapTolerance;
+    double tolerance;
+    double minArea;
+};
+
 // Snaps a ring to the input, cleans it, orients it (CCW when outer, CW when a hole) and appends it
 // unless degenerate.
-void appendRing(Polygon ring, bool outer, const std::vector<Polygon>& pieces, double snapTolerance, double tolerance,
-                double minArea, std::vector<Polygon>& rings) {
-    for (Vector2& v : ring) v = snapToInput(v, pieces, snapTolerance);
-    ring = cleanRing(std::move(ring), tolerance);
-    if (ring.size() < 3 || std::abs(signedArea(ring)) <= minArea) return;
+void appendRing(Polygon ring, bool outer, const RingCleanup& cleanup, std::vector<Polygon>& rings) {
+    for (Vector2& v : ring) v = snapToInput(v, cleanup.pieces, cleanup.index, cleanup.snapTolerance);
+    ring = cleanRing(std::move(ring), cleanup.tolerance);
+    if (ring.size() < 3 || std::abs(signedArea(ring)) <= cleanup.minArea) return;
     if ((signedArea(ring) > 0.0) != outer) std::reverse(ring.begin(), ring.end());
     rings.push_back(rotateToLowestVertex(std::move(ring)));
+}
+
+// The pieces in groups that may merge: pieces whose grown boxes meet, transitively (union-find).
+// Pieces of different groups are apart, so each group is united on its own. Groups are ordered by
+// their first piece, and list their pieces in ascending order.
+std::vector<std::vector<std::size_t>> overlapGroups(const internal::BoxIndex& index, std::size_t count) {
+    // Every set's root is its smallest piece: a merge links the larger root below the smaller one.
+    std::vector<std::size_t> parent(count);
+    std::iota(parent.begin(), parent.end(), std::size_t{0});
+    const auto root = [&parent](std::size_t i) {
+        while (parent[i] != i) i = parent[i] = parent[parent[i]];  // path halving
+        return i;
+    };
+    for (std::size_t i = 0; i < count; ++i) {
+        for (const std::size_t j : index.overlapping(i)) {
+            const std::size_t a = root(i);
+            const std::size_t b = root(j);
+            if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        }
+    }
+    std::vector<std::vector<std::size_t>> groups;
+    std::vector<std::size_t> groupOfRoot(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t r = root(i);
+        if (r == i) {
+            groupOfRoot[i] = groups.size();
+            groups.emplace_back();
+        }
+        groups[groupOfRoot[r]].push_back(i);
+    }
+    return groups;
+}
+
+// The union of the pieces members[first, last), by halves: each piece takes part in O(log n)
+// unions, where a running union would carry the whole result through n of them.
+BoostMultiPolygon unionOfRange(const std::vector<BoostPolygon>& pieces, const std::vector<std::size_t>& members,
+                               std::size_t first, std::size_t last) {
+    BoostMultiPolygon merged;
+    if (last - first == 1) {
+        bg::union_(BoostMultiPolygon{}, pieces[members[first]], merged);
+        return merged;
+    }
+    const std::size_t middle = first + (last - first + 1) / 2;
+    bg::union_(unionOfRange(pieces, members, first, middle), unionOfRange(pieces, members, middle, last), merged);
+    return merged;
 }
 
 // Integral over the triangle (c, a, b) of |x - c| dA, signed by the triangle's orientation
@@ -276,26 +336,28 @@ double signedDistanceToConvex(const Vector2& p, const Polygon& convexCcw) {
 
 std::vector<Polygon> unionRings(const std::vector<Polygon>& pieces) {
     const double extent = polygonExtent(pieces);
-    const double tolerance = kCleanupRelativeTolerance * extent;
     const double snapTolerance = kSnapRelativeTolerance * extent;
-    const double minArea = kSliverRelativeArea * extent * extent;
-
-    BoostMultiPolygon accumulated;
+    std::vector<BoostPolygon> boostPieces;
+    boostPieces.reserve(pieces.size());
     for (const Polygon& piece : pieces) {
         CMGP_THROW_UNLESS(piece.size() >= 3, "unionRings: a polygon needs at least 3 vertices");
         BoostPolygon boostPiece;
         for (const Vector2& v : piece) bg::append(boostPiece.outer(), BoostPoint(v.x(), v.y()));
         bg::correct(boostPiece);
-        BoostMultiPolygon merged;
-        bg::union_(accumulated, boostPiece, merged);
-        accumulated = std::move(merged);
+        boostPieces.push_back(std::move(boostPiece));
     }
 
+    // One box index serves both broad phases: grouping (boxes that meet) and snapping (boxes
+    // grown by the snap tolerance). Near-linear in the number of pieces, where uniting every piece
+    // with the running union and snapping every vertex against every piece was quadratic.
+    const internal::BoxIndex index(pieces, snapTolerance);
+    const RingCleanup cleanup{pieces, index, snapTolerance, kCleanupRelativeTolerance * extent,
+                              kSliverRelativeArea * extent * extent};
     std::vector<Polygon> rings;
-    for (const BoostPolygon& polygon : accumulated) {
-        appendRing(toPolygon(polygon.outer()), /*outer=*/true, pieces, snapTolerance, tolerance, minArea, rings);
-        for (const auto& hole : polygon.inners()) {
-            appendRing(toPolygon(hole), /*outer=*/false, pieces, snapTolerance, tolerance, minArea, rings);
+    for (const std::vector<std::size_t>& group : overlapGroups(index, pieces.size())) {
+        for (const BoostPolygon& polygon : unionOfRange(boostPieces, group, 0, group.size())) {
+            appendRing(toPolygon(polygon.outer()), /*outer=*/true, cleanup, rings);
+            for (const auto& hole : polygon.inners()) appendRing(toPolygon(hole), /*outer=*/false, cleanup, rings);
         }
     }
     return rings;

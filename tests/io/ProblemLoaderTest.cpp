@@ -1,6 +1,9 @@
 #include "cmgp/io/ProblemLoader.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -737,6 +740,47 @@ TEST(ProblemLoader, RejectsNonScalarPlannerValues) {
     expectRejected(mutated("goal_bias: \"0.25\"", "goal_bias:"), "planner.goal_bias: expected a single value");
     expectRejected(mutated("planner:\n  rotation_weight: 1.0\n  goal_bias: \"0.25\"\n", "planner: [1]\n"),
                    "planner: expected a map, got a list of 1");
+}
+
+// ---------------------------------------------------------------- scaling
+
+// Tries per timing; the fastest is the one least disturbed by other load on the machine.
+constexpr int kTimingTries = 3;
+
+// kBase with `count` more obstacles: 0.1 m boxes, each turned a little more, in rows of 50 spaced
+// 0.4 m apart above the bounds (y >= 5), so they stay apart from each other and from the block.
+std::string withSmallBoxes(int count) {
+    std::string boxes;
+    for (int k = 0; k < count; ++k) {
+        boxes += "  - {box: {center: [" + std::to_string(-10.0 + 0.4 * (k % 50)) + ", " +
+                 std::to_string(5.0 + 0.4 * (k / 50)) + "], size: [0.1, 0.1], angle: " + std::to_string(0.01 * k) +
+                 "}}\n";
+    }
+    return replaced(kBase, "friction: {environment", boxes + "friction: {environment");
+}
+
+double fastestParseSeconds(const std::string& yaml) {
+    double fastest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < kTimingTries; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        const Problem problem = parseProblem(yaml, "p.yaml");
+        fastest = std::min(fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        EXPECT_GT(problem.environment.size(), 2u);
+    }
+    return fastest;
+}
+
+TEST(ProblemLoader, LoadingTimeGrowsNearLinearlyWithTheObstacleCount) {
+    // 8 times the obstacles (500 -> 4000): the near-linear load takes 5 to 8 times as long; the
+    // quadratic union and snapping it replaced took about 50 times as long (0.13 s -> 6.5 s). The
+    // bound lies between the two, a factor of 2 or more from each.
+    constexpr int kFewObstacles = 500;
+    constexpr int kGrowth = 8;
+    constexpr double kMaxTimeGrowth = 24.0;
+    const double few = fastestParseSeconds(withSmallBoxes(kFewObstacles));
+    const double many = fastestParseSeconds(withSmallBoxes(kGrowth * kFewObstacles));
+    EXPECT_LT(many / few, kMaxTimeGrowth) << kFewObstacles << " obstacles: " << few << " s, " << kGrowth * kFewObstacles
+                                          << ": " << many << " s";
 }
 
 }  // namespace

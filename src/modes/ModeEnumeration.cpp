@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include "cmgp/common/Exception.h"
 
@@ -95,6 +96,13 @@ std::optional<double> classifyScaled(const ScaledRows& rows, const Vector3& V_s,
 struct Deduplication {
     std::vector<Contact> unique;
     std::vector<std::size_t> uniqueIndexOf;
+
+    /// The mode of the input contacts from one state per unique contact: duplicates share a letter.
+    ContactMode expand(const std::vector<ContactState>& uniqueStates) const {
+        std::vector<ContactState> states(uniqueIndexOf.size());
+        for (std::size_t i = 0; i < states.size(); ++i) states[i] = uniqueStates[uniqueIndexOf[i]];
+        return ContactMode(std::move(states));
+    }
 };
 
 Deduplication deduplicate(const std::vector<Contact>& contacts_O) {
@@ -301,10 +309,8 @@ std::vector<EnumeratedMode> enumerateContactModes(const std::vector<Contact>& co
     std::vector<EnumeratedMode> result;
     result.reserve(collector.entries().size());
     for (const ModeCollector::Entry& entry : collector.entries()) {
-        std::vector<ContactState> states(contacts_O.size());
-        for (std::size_t i = 0; i < contacts_O.size(); ++i) states[i] = entry.states[dedup.uniqueIndexOf[i]];
-        result.push_back(EnumeratedMode{ContactMode(std::move(states)),
-                                        unscaleTwist(entry.witness_s, parameters.characteristicLength)});
+        result.push_back(
+            EnumeratedMode{dedup.expand(entry.states), unscaleTwist(entry.witness_s, parameters.characteristicLength)});
     }
     std::sort(result.begin(), result.end(),
               [](const EnumeratedMode& p, const EnumeratedMode& q) { return p.mode < q.mode; });
@@ -317,12 +323,16 @@ ContactMode classifyTwist(const std::vector<Contact>& contacts_O, const Twist2& 
     for (std::size_t i = 0; i < contacts_O.size(); ++i) validateContact(contacts_O[i], i);
     CMGP_THROW_UNLESS(V_O.allFinite(), "classifyTwist: the twist is not finite");
 
-    const ScaledRows rows = buildScaledRows(contacts_O, parameters.characteristicLength);
+    // The contacts enumerateContactModes() identifies are classified as one, so the mode is always
+    // one of its modes (a near-duplicate 1e-5 m from its twin would otherwise separate by a sliver
+    // of the twist while its twin sticks: a mode the enumeration never lists).
+    const Deduplication dedup = deduplicate(contacts_O);
+    const ScaledRows rows = buildScaledRows(dedup.unique, parameters.characteristicLength);
     const Vector3 V_s(V_O.x(), V_O.y(), V_O.z() * parameters.characteristicLength);
     const double tolerance = parameters.tolerance * V_s.norm();
     std::vector<ContactState> states;
-    states.reserve(contacts_O.size());
-    for (std::size_t i = 0; i < contacts_O.size(); ++i) {
+    states.reserve(dedup.unique.size());
+    for (std::size_t i = 0; i < dedup.unique.size(); ++i) {
         if (signWithTolerance(rows.a[i].dot(V_s), tolerance) > 0) {
             states.push_back(ContactState::kSeparate);
             continue;
@@ -334,7 +344,7 @@ ContactMode classifyTwist(const std::vector<Contact>& contacts_O, const Twist2& 
             states.push_back(tangentSign > 0 ? ContactState::kRightSlide : ContactState::kLeftSlide);
         }
     }
-    return ContactMode(std::move(states));
+    return dedup.expand(states);
 }
 
 }  // namespace cmgp

@@ -491,6 +491,45 @@ TEST(ModeEnumeration, ClassifyTwistToleranceIsRelativeToTwistNorm) {
     EXPECT_EQ(classifyTwist(contacts, Twist2(1e-12, 0, 0)).toString(), "r");
 }
 
+TEST(ModeEnumeration, ClassifyTwistTreatsNearDuplicateContactsAsTheEnumerationDoes) {
+    // A block on a floor, its left corner contact detected twice, the copy 5e-5 m to the right
+    // (within the 1e-4 m duplicate tolerance). The enumeration merges the two: 10 modes of the two
+    // distinct contacts (E2), the copy sharing the corner's letter. The pivot about the corner
+    // (witness of "fsf") lifts the copy by 5e-5 |omega|: classified contact by contact, that read
+    // "fss", a mode the enumeration does not list. classifyTwist must name the enumerated mode.
+    const std::vector<Contact> contacts = {makeContact(-1, -1, 0, 1), makeContact(1, -1, 0, 1),
+                                           makeContact(-1 + 5e-5, -1, 0, 1)};
+    const std::vector<EnumeratedMode> modes = enumerateContactModes(contacts);
+    ASSERT_EQ(modes.size(), 10u);
+    for (const EnumeratedMode& m : modes) {
+        EXPECT_EQ(m.mode[0], m.mode[2]) << m.mode.toString();
+        EXPECT_EQ(classifyTwist(contacts, m.witness), m.mode) << m.mode.toString();
+    }
+    EXPECT_EQ(classifyTwist(contacts, Twist2(-1, 1, 1)).toString(), "fsf");
+}
+
+TEST(ModeEnumeration, WitnessesOfNearDuplicatedContactSetsClassifyAsTheirModes) {
+    // Random contacts on a unit square, each duplicated with an offset below the 1e-4 duplicate
+    // tolerance in point and normal: the witness of every enumerated mode classifies as that mode.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::uniform_real_distribution<double> offset(-3e-5, 3e-5);
+    for (int instance = 0; instance < 200; ++instance) {
+        std::vector<Contact> contacts;
+        for (int k = 0; k < 3; ++k) {
+            const double angle = kPi * unit(rng);
+            const Vector2 p(unit(rng), unit(rng));
+            contacts.push_back(makeContact(p.x(), p.y(), std::cos(angle), std::sin(angle)));
+            const double twinAngle = angle + offset(rng);
+            contacts.push_back(makeContact(p.x() + offset(rng), p.y() + offset(rng), std::cos(twinAngle),
+                                           std::sin(twinAngle)));
+        }
+        for (const EnumeratedMode& m : enumerateContactModes(contacts)) {
+            EXPECT_EQ(classifyTwist(contacts, m.witness), m.mode) << "instance " << instance << ": " << m.mode.toString();
+        }
+    }
+}
+
 TEST(ModeEnumeration, ClassifyTwistOfEmptyContactsIsEmpty) {
     EXPECT_TRUE(classifyTwist({}, Twist2(1, 2, 3)).empty());
 }

@@ -44,7 +44,9 @@ std::vector<EnumeratedMode> enumerateContactModes(const std::vector<Contact>& co
 
 /**
  * \brief The mode of twist V_O at the contacts (separate if a.V > tol, else fixed / right / left by
- * the sign of b.V), with the tolerance relative to the unit-normalised rows and |V|.
+ * the sign of b.V), with the tolerance relative to the unit-normalised rows and |V|. Duplicate
+ * contacts (same point and normal within 1e-4, as in enumerateContactModes()) are classified as
+ * one and get its letter, so classifyTwist(witness) is the mode of every enumerated witness.
  * @param[in] contacts_O n contacts in the object frame: points p_OC [m], normals n_O into the object
  * @param[in] V_O body twist (v_x [m/s], v_y [m/s], omega [rad/s]); any positive multiple gives the
  * same mode

@@ -49,6 +49,16 @@ ManipulationStateSpace::ManipulationStateSpace(std::shared_ptr<const Manipulatio
     setRotationWeight(rotationWeight);
 }
 
+ompl::base::State* ManipulationStateSpace::allocState() const {
+    // CompoundStateSpace would allocate a plain CompoundState, and the accessors' downcast to
+    // StateType would then be undefined behaviour (UBSan's vptr check reports it); OMPL's own
+    // SE2StateSpace allocates its StateType the same way. CompoundStateSpace::freeState deletes it
+    // through the virtual destructor of State.
+    auto* state = new StateType();
+    allocStateComponents(state);
+    return state;
+}
+
 void ManipulationStateSpace::setRotationWeight(double rotationWeight) {
     CMGP_THROW_UNLESS(rotationWeight > 0.0, "rotation_weight: must be > 0");
     rotationWeight_ = rotationWeight;

@@ -47,6 +47,20 @@ TEST(ManipulationStateSpace, DistanceIsTheWeightedSe2MetricPlusFingers) {
     EXPECT_NEAR(space->distance(a.get(), b.get()), 2.0 * M_PI - 6.0, 1e-12);
 }
 
+TEST(ManipulationStateSpace, StatesAreAllocatedAsItsStateType) {
+    // The accessors downcast to StateType; a plain CompoundState (CompoundStateSpace's allocation)
+    // made that undefined behaviour, which clang's UBSan reported on every planner run. Copies and
+    // space-information allocations go through allocState() too.
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    const auto& space = setup.manipulationSpace();
+    ompl::base::State* state = space->allocState();
+    EXPECT_NE(dynamic_cast<ManipulationStateSpace::StateType*>(state), nullptr);
+    ompl::base::State* copy = setup.getSpaceInformation()->cloneState(state);
+    EXPECT_NE(dynamic_cast<ManipulationStateSpace::StateType*>(copy), nullptr);
+    space->freeState(copy);
+    space->freeState(state);
+}
+
 TEST(ManipulationStateSpace, SamplingRespectsWorkspacesAndForbiddenSegments) {
     // Problem 06 confines finger 1 to x <= 0 and finger 2 to x >= 0 (world frame); problem 02
     // forbids the blade's short edges.

@@ -72,6 +72,10 @@ public:
     /// @return subspace 1
     const PerimeterStateSpace& perimeterSpace() const { return *perimeter_; }
 
+    /// \brief A new state of this space, allocated as StateType (so its typed accessors are valid).
+    /// @return the state; release it with freeState()
+    ompl::base::State* allocState() const override;
+
     /// \brief Sets the rotation weight w_r (the SO(2) weight inside SE(2)).
     /// @param[in] rotationWeight w_r [m/rad], > 0
     /// @throws cmgp::Exception "rotation_weight: must be > 0"

@@ -1059,7 +1059,17 @@ TEST(ActiveSetQpSolver, InputsUntouchedAndWorkspaceReusable) {
 }  // namespace
 }  // namespace cmgp
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+// ASan and TSan bring their own malloc, which must not be replaced. GCC announces them with
+// __SANITIZE_ADDRESS__ / __SANITIZE_THREAD__; clang (before 18) only through __has_feature.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define CMGP_SANITIZER_MALLOC 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define CMGP_SANITIZER_MALLOC 1
+#endif
+#endif
+
+#if defined(__GLIBC__) && !defined(CMGP_SANITIZER_MALLOC)
 #define CMGP_COUNT_ALLOCATIONS 1
 #include <atomic>
 #include <cstddef>

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan) and runs each for SECONDS (default 60).
 #   scripts/fuzz.sh [SECONDS]
-# Environment: CMGP_FUZZ_BUILD_DIR (default: <repo>/build-fuzz), CMGP_FUZZ_WORK_DIR (corpora and crash
-# artifacts; default: <build dir>/fuzz-work), CMGP_JOBS (build jobs, default 2).
+# The build tree is the fuzz tree of scripts/sanitizer-trees.sh (CMGP_FUZZ_BUILD_DIR, default
+# <repo>/build-fuzz). Environment: CMGP_FUZZ_WORK_DIR (corpora and crash artifacts; default: <build dir>/fuzz-work),
+# CMGP_JOBS (build jobs, default 2).
 # Seeds: examples/problems/*.yaml and fuzz/corpus/problem/ for the problem loader; fuzz/corpus/plan/ for
 # the plan reader. New inputs are kept in the work dir, so later runs continue from them.
 # Exit status: 0 when no target crashed, 1 otherwise (the crashing inputs are listed; each one
@@ -11,13 +12,13 @@ set -euo pipefail
 
 seconds="${1:-60}"
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${CMGP_FUZZ_BUILD_DIR:-$repo/build-fuzz}"
+# shellcheck source=scripts/sanitizer-trees.sh
+source "$repo/scripts/sanitizer-trees.sh"
+build="$fuzz_build"
 work="${CMGP_FUZZ_WORK_DIR:-$build/fuzz-work}"
 jobs="${CMGP_JOBS:-2}"
 
-CC=clang CXX=clang++ cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMGP_BUILD_FUZZERS=ON -DCMGP_SANITIZE=address,undefined \
-  -DCMGP_BUILD_TESTS=OFF -DCMGP_BUILD_BENCHMARKS=OFF -DCMGP_BUILD_EXAMPLES=OFF >/dev/null
+configure_fuzz_tree
 cmake --build "$build" --target ProblemLoaderFuzzer PlanReaderFuzzer -j"$jobs"
 
 # Undefined behaviour is a crash, not a warning; leaks are reported at exit of each input batch.

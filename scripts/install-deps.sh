@@ -10,6 +10,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   ompl-demos python3 python3-matplotlib sqlite3
   chromium
+  # reliability (scripts/sanitizer-trees.sh): clang for the libFuzzer targets, whose fuzzer and
+  # sanitizer runtimes are in libclang-rt-14-dev (only recommended by clang, so named here); llvm
+  # for llvm-symbolizer (readable sanitizer stacks). GCC's ASan, UBSan and TSan runtimes come with
+  # build-essential.
+  clang libclang-rt-14-dev llvm
 )
 
 missing=()

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Sanitizer jobs:
 #   scripts/sanitize.sh [asan|tsan|all] [TEST...]
-#   asan  builds the unit test executables with -fsanitize=address,undefined (CMGP_SANITIZE) and runs
-#         each one (all of tests/**/<Name>Test.cpp except the headless-browser test, or the TEST
-#         executables named, e.g. ModeQpTest PlanCheckerTest)
+#   asan  builds the unit test executables with -fsanitize=address,undefined (CMGP_SANITIZE) and
+#         runs each one (all of tests/**/<Name>Test.cpp except the
+#         headless-browser test, or the TEST executables named, e.g. ModeQpTest PlanCheckerTest);
+#         leak suppressions: scripts/lsan.supp, documented there
 #   tsan  builds ConcurrencyTest with -fsanitize=thread and runs it (suppressions:
 #         scripts/tsan.supp, documented there)
 #   all   both (default)
-# Environment: CMGP_ASAN_BUILD_DIR (default <repo>/build-asan), CMGP_TSAN_BUILD_DIR (default
-# <repo>/build-tsan), CMGP_JOBS (build and test jobs, default 2).
+# The build trees are those of scripts/sanitizer-trees.sh. Environment: CMGP_ASAN_BUILD_DIR,
+# CMGP_TSAN_BUILD_DIR, CMGP_JOBS (build and test jobs, default 2).
 # Any sanitizer report aborts the test executable that triggered it (halt_on_error), which counts as
 # a failure. Logs are kept in <build dir>/sanitize-logs/. Exit status 0 when every executable passed.
 set -euo pipefail
@@ -18,12 +19,11 @@ mode="${1:-all}"
 requested=("$@")
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="${CMGP_JOBS:-2}"
-# -O1 keeps the instrumented Eigen code fast enough; Debug keeps CMGP_ASSERT on.
-common=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" -DCMGP_BUILD_TESTS=ON
-        -DCMGP_BUILD_BENCHMARKS=OFF -DCMGP_BUILD_EXAMPLES=OFF)
+# shellcheck source=scripts/sanitizer-trees.sh
+source "$repo/scripts/sanitizer-trees.sh"
 
 run_asan() {
-  local build="${CMGP_ASAN_BUILD_DIR:-$repo/build-asan}" tests
+  local build="$asan_build" tests
   if [ "${#requested[@]}" -gt 0 ]; then
     tests=("${requested[@]}")
   else
@@ -35,9 +35,10 @@ run_asan() {
   for t in "${tests[@]}"; do
     if [ -e "$repo/tests/cli/$t.cpp" ]; then targets+=(cmgp); break; fi
   done
-  cmake -S "$repo" -B "$build" "${common[@]}" -DCMGP_SANITIZE=address,undefined >/dev/null
+  configure_asan_tree
   cmake --build "$build" --target "${targets[@]}" -j"$jobs"
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
+  export LSAN_OPTIONS="suppressions=$repo/scripts/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   local logs="$build/sanitize-logs"
   mkdir -p "$logs"
@@ -53,8 +54,8 @@ run_asan() {
 }
 
 run_tsan() {
-  local build="${CMGP_TSAN_BUILD_DIR:-$repo/build-tsan}"
-  cmake -S "$repo" -B "$build" "${common[@]}" -DCMGP_SANITIZE=thread >/dev/null
+  local build="$tsan_build"
+  configure_tsan_tree
   cmake --build "$build" --target ConcurrencyTest -j"$jobs"
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$repo/scripts/tsan.supp"
   # TSan needs a non-randomised address space on kernels with large mmap randomisation.
@@ -65,5 +66,5 @@ case "$mode" in
   asan) run_asan ;;
   tsan) run_tsan ;;
   all) run_asan; run_tsan ;;
-  *) echo "usage: scripts/sanitize.sh [asan|tsan|all] [CTEST_REGEX]" >&2; exit 1 ;;
+  *) echo "usage: scripts/sanitize.sh [asan|tsan|all] [TEST...]" >&2; exit 1 ;;
 esac

@@ -8,7 +8,7 @@ packages=(
   libompl-dev libfcl-dev libccd-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libboost-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  ompl-demos python3 python3-matplotlib sqlite3
+  ompl-demos python3 python3-matplotlib sqlite3 doxygen
   chromium
   # reliability (scripts/sanitizer-trees.sh): clang for the libFuzzer targets, whose fuzzer and
   # sanitizer runtimes are in libclang-rt-14-dev (only recommended by clang, so named here); llvm

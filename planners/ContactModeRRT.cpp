@@ -260,12 +260,13 @@ bool ContactModeRRT::passesStabilityFilter(const Motion& node, const ContactMode
 }
 
 IntegrationResult ContactModeRRT::integrate(const Pose2& start, const ContactMode& mode,
-                                            const std::vector<Contact>& fingers_O, const Pose2& target,
-                                            const ompl::base::PlannerTerminationCondition& ptc) {
+                                            const ompl::base::State* fingers, const std::vector<Contact>& fingers_O,
+                                            const Pose2& target, const ompl::base::PlannerTerminationCondition& ptc) {
     ScopedTimer timer(integrationSeconds_);
     ++integrations_;
     IntegrationResult result = space_->model().leaseIntegrator()->integrate(start, mode, fingers_O, target, 0,
                                                                             [&ptc] { return ptc.eval(); });
+    space_->keepFingersInWorkspaces(fingers, result);
     // An edge that passes through the goal region ends there (the authors' waypoint nodes get the
     // goal test along every edge too). Steps are a pure function of (pose, fingers, command), so
     // the first k steps of the edge are exactly what a replay of duration k reproduces.
@@ -296,7 +297,7 @@ ContactModePlannerStatistics ContactModeRRT::statistics() const {
 ContactModeRRT::Motion* ContactModeRRT::tryMove(Motion* node, Motion* moveParent, const ContactMode& mode,
                                                 const std::vector<Contact>& fingers_O, const Pose2& target,
                                                 const ompl::base::PlannerTerminationCondition& ptc) {
-    IntegrationResult result = integrate(node->pose, mode, fingers_O, target, ptc);
+    IntegrationResult result = integrate(node->pose, mode, moveParent->state, fingers_O, target, ptc);
     if (result.steps() == 0) return nullptr;
     ompl::base::State* state = si_->cloneState(moveParent->state);
     ManipulationStateSpace::setPose(state, result.path.back().pose);
@@ -375,7 +376,7 @@ bool ContactModeRRT::tryRelocations(Motion* node, const EnumeratedMode& mode, co
             continue;
         }
         ++relocations_;
-        IntegrationResult result = integrate(node->pose, mode.mode, fingers_O, target, ptc);
+        IntegrationResult result = integrate(node->pose, mode.mode, relocated, fingers_O, target, ptc);
         if (result.steps() == 0) continue;
         ompl::base::State* reached = si_->cloneState(relocated);
         ManipulationStateSpace::setPose(reached, result.path.back().pose);

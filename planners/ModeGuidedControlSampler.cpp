@@ -61,7 +61,8 @@ unsigned int ModeGuidedControlSampler::bestMove(ompl::control::Control* control,
     ManipulationModel::IntegratorLease integrator = model.leaseIntegrator();
     for (const EnumeratedMode& mode : modes) {
         const MoveCommand command = integrator->moveCommand(start, mode.mode, target);
-        const IntegrationResult result = integrator->integrate(start, fingers_O, command, siC_->getMaxControlDuration());
+        IntegrationResult result = integrator->integrate(start, fingers_O, command, siC_->getMaxControlDuration());
+        space_->keepFingersInWorkspaces(source, result);
         if (result.steps() == 0) continue;
         siC_->copyState(reached, source);
         ManipulationStateSpace::setPose(reached, result.path.back().pose);

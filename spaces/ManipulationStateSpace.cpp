@@ -4,6 +4,7 @@
 #include <ompl/base/spaces/RealVectorBounds.h>
 
 #include <cmath>
+#include <utility>
 
 #include "cmgp/common/Exception.h"
 
@@ -91,6 +92,27 @@ std::vector<Contact> ManipulationStateSpace::fingerContacts(const ompl::base::St
         if (PerimeterStateSpace::isOnObject(s)) contacts.push_back(model_->fingerContact(s));
     }
     return contacts;
+}
+
+void ManipulationStateSpace::keepFingersInWorkspaces(const ompl::base::State* fingers,
+                                                     IntegrationResult& result) const {
+    const std::vector<Box2>& workspaces = model_->problem().fingerWorkspaces;
+    if (workspaces.empty()) return;
+    std::vector<std::pair<unsigned int, Vector2>> held;  // finger index, contact point p_OC [m]
+    for (unsigned int i = 0; i < fingerCount(); ++i) {
+        const double s = finger(fingers, i);
+        if (PerimeterStateSpace::isOnObject(s)) held.emplace_back(i, model_->fingerContact(s).point);
+    }
+    if (held.size() == fingerCount()) return;
+    for (std::size_t k = 1; k < result.path.size(); ++k) {
+        const Pose2& X_WO = result.path[k].pose;
+        for (const auto& [i, p_O] : held) {
+            if (!workspaces[i].contains(X_WO.transformPoint(p_O))) {
+                result.path.resize(k);
+                return;
+            }
+        }
+    }
 }
 
 ompl::base::StateSamplerPtr ManipulationStateSpace::allocDefaultStateSampler() const {

@@ -305,7 +305,9 @@ ForwardIntegrator::Candidate ForwardIntegrator::evaluate(const Pose2& X_WO, cons
 
 bool ForwardIntegrator::fingersValid(const Pose2& X_WO, const std::vector<Contact>& fingers_O) const {
     // fingers_O lists the on-object fingers in finger order, some possibly lifted: finger k may
-    // only be finger i >= k, so workspaces are assigned by the earliest order-preserving match.
+    // only be finger i >= k, so workspaces are assigned by the earliest order-preserving match: a
+    // necessary condition. Callers that know which finger is which apply the exact rule afterwards
+    // (the planners: ManipulationStateSpace::keepFingersInWorkspaces).
     const std::vector<Box2>& workspaces = problem_.fingerWorkspaces;
     std::size_t nextWorkspace = 0;
     for (const Contact& finger : fingers_O) {

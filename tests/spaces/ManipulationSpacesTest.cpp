@@ -88,6 +88,50 @@ TEST(ManipulationStateSpace, SamplingRespectsWorkspacesAndForbiddenSegments) {
     }
 }
 
+// A synthetic edge of problem 01 (block at x = 2) that pushes finger 1, held on the block's left
+// face, from x = 1 (its workspace, x <= 2.4) to x = 3 (inside finger 0's workspace only) while
+// finger 0 is lifted. Matched in finger order, as the integrator must without the fingers'
+// identities, the lone finger fits workspace 0 at every pose; finger 1 itself leaves its workspace
+// at the last pose, so the edge keeps its first two poses.
+TEST(ManipulationStateSpace, EdgesEndWhereAFingerLeavesItsOwnWorkspace) {
+    Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
+    problem.fingerWorkspaces = {Box2{{2.6, -10.0}, {10.0, 10.0}}, Box2{{-10.0, -10.0}, {2.4, 10.0}}};
+    ManipulationSetup setup(problem);
+    setup.setup();
+    const auto& space = setup.manipulationSpace();
+    const double leftFace = 0.875 * problem.objectOutline.perimeter();
+    ASSERT_NEAR(setup.model().fingerContact(leftFace).point.x(), -1.0, 1e-12);
+    ompl::base::ScopedState<> fingers(space);
+    ManipulationStateSpace::setPose(fingers.get(), problem.start);
+    ManipulationStateSpace::setFinger(fingers.get(), 0, PerimeterStateSpace::kOffObject);
+    ManipulationStateSpace::setFinger(fingers.get(), 1, leftFace);
+    const auto edge = [] {
+        IntegrationResult result;
+        for (const double x : {2.0, 2.5, 4.0}) result.path.push_back(IntegrationState{Pose2(x, 1.0, 0.0), {}, {}, {}, {}});
+        return result;
+    };
+
+    IntegrationResult lifted = edge();
+    space->keepFingersInWorkspaces(fingers.get(), lifted);
+    EXPECT_EQ(lifted.steps(), 1u);
+    EXPECT_EQ(lifted.path.back().pose.translation.x(), 2.5);
+
+    // Both fingers held (finger 0 on the right face, in its workspace at every pose): the
+    // integrator's check is exact then, and nothing is cut here.
+    ManipulationStateSpace::setFinger(fingers.get(), 0, 0.375 * problem.objectOutline.perimeter());
+    IntegrationResult held = edge();
+    space->keepFingersInWorkspaces(fingers.get(), held);
+    EXPECT_EQ(held.steps(), 2u);
+
+    // Without workspaces nothing is cut either.
+    ManipulationSetup unconfined(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    unconfined.setup();
+    ManipulationStateSpace::setFinger(fingers.get(), 0, PerimeterStateSpace::kOffObject);
+    IntegrationResult anywhere = edge();
+    unconfined.manipulationSpace()->keepFingersInWorkspaces(fingers.get(), anywhere);
+    EXPECT_EQ(anywhere.steps(), 2u);
+}
+
 TEST(ContactModeControlSpace, SerializationRoundTripsEveryKind) {
     ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
     setup.setup();

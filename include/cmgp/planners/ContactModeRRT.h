@@ -232,9 +232,11 @@ private:
     bool fingersCanMove(const Motion& node, const std::vector<Contact>& environment_O, const ContactMode& mode,
                         const ompl::base::State* fingers, const std::vector<Contact>& fingers_O,
                         const std::vector<Twist2>& directions);
-    /// FORWARD-INTEGRATE with the statistics recorded.
-    IntegrationResult integrate(const Pose2& start, const ContactMode& mode, const std::vector<Contact>& fingers_O,
-                                const Pose2& target, const ompl::base::PlannerTerminationCondition& ptc);
+    /// FORWARD-INTEGRATE with the statistics recorded: the fingers of `fingers` (`fingers_O` their
+    /// contacts) held, the edge cut where it enters the goal region or a finger leaves its workspace.
+    IntegrationResult integrate(const Pose2& start, const ContactMode& mode, const ompl::base::State* fingers,
+                                const std::vector<Contact>& fingers_O, const Pose2& target,
+                                const ompl::base::PlannerTerminationCondition& ptc);
     /// Adds the node `reached` at the end of `result`'s move from `parent`. @return the node
     Motion* addMoveEdge(Motion* parent, const ompl::base::State* reached, const IntegrationResult& result);
     /// Integrates `mode` from `node` with `fingers_O`; adds the move node. @return the node, or null

@@ -109,6 +109,21 @@ public:
     /// point p_OC on the outline [m] and inward normal n_O, object frame
     std::vector<Contact> fingerContacts(const ompl::base::State* state) const;
 
+    /**
+     * \brief Ends an integrated edge before its first pose at which a finger is outside its own
+     * workspace.
+     *
+     * ForwardIntegrator is given the on-object fingers but not which fingers they are, so with a
+     * finger lifted it can only check that they fit the workspaces in finger order. This applies
+     * the validity checker's exact rule, finger i inside workspace i, to every pose of the edge.
+     * Nothing is cut when the problem has no workspaces or every finger is on the object (the
+     * integrator's check is then already exact).
+     * @param[in] fingers a state whose fingers were held along the edge (its pose is not used)
+     * @param[in,out] result an integration with those fingers; its path keeps the poses before the
+     * first violation (only the start when the first step violates, i.e. no step)
+     */
+    void keepFingersInWorkspaces(const ompl::base::State* fingers, IntegrationResult& result) const;
+
     /// \brief The default sampler.
     /// @return a ManipulationStateSampler of this space
     ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;

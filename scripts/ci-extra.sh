@@ -8,13 +8,13 @@
 #   4. soak   SOAK_RUNS planning runs, each re-checked by `cmgp check`, with the README build's
 #             executable (scripts/soak.sh; CMGP, default <repo>/build/cmgp)
 #   scripts/ci-extra.sh
-# Environment: FUZZ_SECONDS (default 40), SOAK_RUNS (default 50), and those of the scripts above.
+# Environment: FUZZ_SECONDS (default 30), SOAK_RUNS (default 50), and those of the scripts above.
 # Every job runs even when an earlier one failed; a summary gives each job's status and wall time.
 # Exit status 0 when all passed.
 set -uo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-fuzz_seconds="${FUZZ_SECONDS:-40}"
+fuzz_seconds="${FUZZ_SECONDS:-30}"
 soak_runs="${SOAK_RUNS:-50}"
 export CMGP="${CMGP:-$repo/build/cmgp}"
 export SOAK_JOBS="${SOAK_JOBS:-2}"

@@ -2,9 +2,10 @@
 # Sanitizer jobs:
 #   scripts/sanitize.sh [asan|tsan|all] [TEST...]
 #   asan  builds the unit test executables with -fsanitize=address,undefined (CMGP_SANITIZE) and
-#         runs each one (all of tests/**/<Name>Test.cpp except the
-#         headless-browser test, or the TEST executables named, e.g. ModeQpTest PlanCheckerTest);
-#         leak suppressions: scripts/lsan.supp, documented there
+#         runs each one in two gtest shards, CMGP_JOBS at a time (all of tests/**/<Name>Test.cpp
+#         except the headless-browser test and PackageTest, which installs the tree and builds a
+#         consumer project with the system compiler; or the TEST executables named, e.g. ModeQpTest
+#         PlanCheckerTest); leak suppressions: scripts/lsan.supp, documented there
 #   tsan  builds ConcurrencyTest with -fsanitize=thread and runs it (suppressions:
 #         scripts/tsan.supp, documented there)
 #   all   both (default)
@@ -28,28 +29,37 @@ run_asan() {
     tests=("${requested[@]}")
   else
     mapfile -t tests < <(find "$repo/tests" -name '*Test.cpp' -printf '%f\n' | sed 's/\.cpp$//' |
-                         grep -v '^HtmlViewerBrowserTest$' | sort)
+                         grep -v -e '^HtmlViewerBrowserTest$' -e '^PackageTest$' | sort)
   fi
-  # The CLI tests run the (instrumented) cmgp executable; build it only when one of them runs.
-  local targets=("${tests[@]}") t
-  for t in "${tests[@]}"; do
-    if [ -e "$repo/tests/cli/$t.cpp" ]; then targets+=(cmgp); break; fi
-  done
   configure_asan_tree
-  cmake --build "$build" --target "${targets[@]}" -j"$jobs"
+  if [ "${#requested[@]}" -gt 0 ]; then
+    # The CLI tests run the (instrumented) cmgp executable; build it only when one of them runs.
+    local targets=("${tests[@]}") t
+    for t in "${tests[@]}"; do
+      if [ -e "$repo/tests/cli/$t.cpp" ]; then targets+=(cmgp); break; fi
+    done
+    cmake --build "$build" --target "${targets[@]}" -j"$jobs"
+  else
+    # Everything at once: CMake's Makefiles build several --target goals one after another
+    # (.NOTPARALLEL), which leaves a core idle for every single-file test executable.
+    cmake --build "$build" -j"$jobs"
+  fi
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
   export LSAN_OPTIONS="suppressions=$repo/scripts/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   local logs="$build/sanitize-logs"
   mkdir -p "$logs"
-  export build logs
-  printf '%s\n' "${tests[@]}" | xargs -P "$jobs" -I{} bash -c \
-    'if "$build/tests/$1" >"$logs/$1.log" 2>&1; then echo "PASS $1"; else echo "FAIL $1 ($logs/$1.log)"; fi' _ {} |
+  # Two shards per executable keep both cores busy to the end: the longest executable
+  # (PlanBuilderTest, 10 plans per reference problem) would otherwise run alone for minutes.
+  export build logs GTEST_TOTAL_SHARDS=2
+  for t in "${tests[@]}"; do printf '%s %s\n' "$t" 0 "$t" 1; done | xargs -P "$jobs" -n 2 bash -c \
+    'if GTEST_SHARD_INDEX=$2 "$build/tests/$1" >"$logs/$1.$2.log" 2>&1; then echo "PASS $1 shard $2"
+     else echo "FAIL $1 shard $2 ($logs/$1.$2.log)"; fi' _ |
     tee "$logs/summary.txt"
   local passed failed
   passed=$(grep -c '^PASS' "$logs/summary.txt" || true)
   failed=$(grep -c '^FAIL' "$logs/summary.txt" || true)
-  echo "asan+ubsan: $passed passed, $failed failed"
+  echo "asan+ubsan: $passed shards passed, $failed failed"
   [ "$failed" -eq 0 ]
 }
 

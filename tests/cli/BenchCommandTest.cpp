@@ -85,7 +85,14 @@ TEST(BenchCommand, TinyBenchmarkGoesThroughOmplBenchmarkStatistics) {
     // Every run with a path (approximate ones included) has its plan checked; ContactModeRRT always
     // reports a path (at worst the approximate one of the root alone).
     EXPECT_EQ(query(database, "SELECT count(*) FROM runs WHERE path_nodes IS NOT NULL AND (plan_valid IS NULL OR "
-                              "path_contact_modes IS NULL OR plan_steps < path_nodes)"),
+                              "path_contact_modes IS NULL OR plan_steps IS NULL)"),
+              "0\n");
+    // Every ContactModeRRT node moved the object or its fingers, so each adds at least one plan step.
+    // Stock RRT keeps controls that leave the state as it was (an infeasible mode stays put), and
+    // when few iterations ran (a loaded machine, a sanitizer build) its approximate path can end on
+    // such a node: a step the replay rightly does not repeat.
+    EXPECT_EQ(query(database, "SELECT count(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE "
+                              "p.name = 'control_ContactModeRRT' AND plan_steps < path_nodes"),
               "0\n");
     EXPECT_EQ(query(database, "SELECT count(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE "
                               "p.name = 'control_ContactModeRRT' AND path_nodes >= 1"),

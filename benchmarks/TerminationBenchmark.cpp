@@ -1,6 +1,6 @@
 // Termination latency: how long solve() takes to return after its termination condition fires, for
 // every planner ManipulationSetup offers (ContactModeRRT, ContactModeTree and OMPL's control RRT,
-// KPIECE1 and SST) on every reference problem. The target is 50 ms.
+// KPIECE1, SST, EST and PDST) on every reference problem. The target is 50 ms.
 //
 // Two ways to fire, each at a pseudo-random moment 2-300 ms into the solve (log-uniform, fixed
 // sequence: many early moments, since ContactModeRRT solves most problems in well under a second),
@@ -12,7 +12,7 @@
 // max_ms (the number to compare with 50 ms), mean_ms, samples (solves still running when the
 // condition fired), early (solves that returned before it, solved; not latency samples).
 //
-// Run: build/benchmarks/TerminationBenchmark [--benchmark_filter=ContactModeTree] (about 5 minutes).
+// Run: build/benchmarks/TerminationBenchmark [--benchmark_filter=ContactModeTree] (about 3 minutes).
 
 #include <benchmark/benchmark.h>
 
@@ -41,7 +41,7 @@ constexpr double kMaxDelayMs = 300.0;
 constexpr std::uint_fast32_t kSeed = 20210530;
 constexpr double kMillisecondsPerSecond = 1e3;
 
-const std::vector<std::string> kPlanners{"ContactModeRRT", "ContactModeTree", "RRT", "KPIECE1", "SST"};
+const std::vector<std::string> kPlanners{"ContactModeRRT", "ContactModeTree", "RRT", "KPIECE1", "SST", "EST", "PDST"};
 const std::vector<std::string> kProblems{"01_move_and_pivot_block",  "02_pick_up_blade",  "03_unpacking",
                                          "04_block_up_cliff",        "05_obstacle_course", "06_inhand_t_shape",
                                          "07_narrow_passage_pushing"};

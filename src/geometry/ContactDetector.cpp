@@ -238,6 +238,25 @@ bool insideRing(const Vector2& p, const Polygon& ring) {
     return inside;
 }
 
+/// A point against an edge segment: the closest point of the segment and the signed distance.
+struct SegmentDistance {
+    Vector2 closest{Vector2::Zero()};
+    double distance{0.0};
+};
+
+// Signed distance of p to the segment a-b with unit outward normal `outward`: the perpendicular
+// distance (negative behind the edge) while p projects onto the segment; past an end, the distance
+// to that end, positive (p has left the edge).
+SegmentDistance toSegment(const Vector2& p, const Vector2& a, const Vector2& b, const Vector2& outward) {
+    const Vector2 d = b - a;
+    const double lengthSquared = d.squaredNorm();
+    const double s = lengthSquared > 0.0 ? (p - a).dot(d) / lengthSquared : 0.0;
+    SegmentDistance result;
+    result.closest = a + std::clamp(s, 0.0, 1.0) * d;
+    result.distance = s >= 0.0 && s <= 1.0 ? (p - a).dot(outward) : (p - result.closest).norm();
+    return result;
+}
+
 }  // namespace
 
 struct ContactDetector::Impl {
@@ -281,6 +300,22 @@ struct ContactDetector::Impl {
         std::sort(all.begin(), all.end());
         all.erase(std::unique(all.begin(), all.end()), all.end());
         return all;
+    }
+
+    // The environment ring of `feature`, after checking every index of the feature against the
+    // outlines.
+    const Ring& ringOf(const ContactFeature& feature) const {
+        CMGP_THROW_UNLESS(feature.environmentRing >= 0 &&
+                              static_cast<std::size_t>(feature.environmentRing) < environmentRings.size(),
+                          "ContactDetector: feature ring " << feature.environmentRing << " out of range");
+        const Ring& ring = environmentRings[static_cast<std::size_t>(feature.environmentRing)];
+        CMGP_THROW_UNLESS(feature.environmentIndex >= 0 &&
+                              static_cast<std::size_t>(feature.environmentIndex) < ring.vertices.size(),
+                          "ContactDetector: feature environment index " << feature.environmentIndex << " out of range");
+        CMGP_THROW_UNLESS(feature.objectIndex >= 0 &&
+                              static_cast<std::size_t>(feature.objectIndex) < objectRing.vertices.size(),
+                          "ContactDetector: feature object index " << feature.objectIndex << " out of range");
+        return ring;
     }
 
     std::vector<Polygon> posedObjectPieces(const Pose2& X_WO) const {
@@ -466,6 +501,55 @@ std::vector<Contact> ContactDetector::contacts(const Pose2& X_WO) const {
         if (!duplicate) merged.push_back(c);
     }
     return merged;
+}
+
+Contact ContactDetector::followPair(const ContactFeature& feature, const Pose2& X_WO) const {
+    const Impl& impl = *impl_;
+    const Ring& ring = impl.ringOf(feature);
+    const Ring& body = impl.objectRing;
+    const auto object = static_cast<std::size_t>(feature.objectIndex);
+    const auto environment = static_cast<std::size_t>(feature.environmentIndex);
+    Contact contact;
+    contact.feature = feature;
+    if (feature.kind == ContactFeature::Kind::kObjectVertex) {
+        // Object vertex (world) against environment edge (world).
+        const Vector2 v_W = X_WO.transformPoint(body.vertices[object]);
+        const Vector2& a_W = ring.vertices[environment];
+        const Vector2& b_W = ring.vertices[(environment + 1) % ring.vertices.size()];
+        const SegmentDistance segment = toSegment(v_W, a_W, b_W, ring.outwardNormals[environment]);
+        contact.point = segment.closest;
+        contact.normal = ring.outwardNormals[environment];
+        contact.distance = segment.distance;
+        return contact;
+    }
+    // Environment vertex against object edge, measured in the object frame.
+    const Vector2 v_O = X_WO.inverseTransformPoint(ring.vertices[environment]);
+    const Vector2& a_O = body.vertices[object];
+    const Vector2& b_O = body.vertices[(object + 1) % body.vertices.size()];
+    const SegmentDistance segment = toSegment(v_O, a_O, b_O, body.outwardNormals[object]);
+    contact.point = X_WO.transformPoint(segment.closest);
+    contact.normal = -X_WO.rotateVector(body.outwardNormals[object]);
+    contact.distance = segment.distance;
+    return contact;
+}
+
+double ContactDetector::pairSlip(const ContactFeature& feature, const Pose2& X1, const Pose2& X2) const {
+    const Impl& impl = *impl_;
+    const Ring& ring = impl.ringOf(feature);
+    const Ring& body = impl.objectRing;
+    const auto object = static_cast<std::size_t>(feature.objectIndex);
+    const auto environment = static_cast<std::size_t>(feature.environmentIndex);
+    if (feature.kind == ContactFeature::Kind::kObjectVertex) {
+        // The material point is the object vertex; the environment edge's t_W is fixed in the world.
+        const Vector2& v_O = body.vertices[object];
+        const Vector2 t_W = contactTangent(ring.outwardNormals[environment]);
+        return (X2.transformPoint(v_O) - X1.transformPoint(v_O)).dot(t_W);
+    }
+    // The environment vertex moves along the object edge by X2^-1 v - X1^-1 v; the object's
+    // material point moves the other way relative to the environment.
+    const Vector2& v_W = ring.vertices[environment];
+    const Vector2 t_O = contactTangent(Vector2(-body.outwardNormals[object]));
+    return -(X2.inverseTransformPoint(v_W) - X1.inverseTransformPoint(v_W)).dot(t_O);
 }
 
 bool ContactDetector::sameCorner(const ContactFeature& a, const ContactFeature& b) const {

@@ -518,6 +518,113 @@ TEST(ContactDetector, RejectsInvalidInput) {
     EXPECT_EQ(target.parameters().contactBand, kBand);
 }
 
+// ---- following a pair through a motion (followPair, pairSlip) ----
+
+// The band of the plan checker's candidate pairs [m].
+const ContactDetectorParameters kPairingParameters{1e-2, 1e-3};
+// The unit square's object-frame bottom corners and bottom edge (edge 0 runs from corner 0 to 1).
+const Vector2 kBottomLeft(-0.5, -0.5);
+const Vector2 kBottomRight(0.5, -0.5);
+constexpr int kBottomEdge = 0;
+
+// The contact of `contacts` with this kind and object feature index; fails the test if absent.
+Contact pairWith(const std::vector<Contact>& contacts, ContactFeature::Kind kind, int objectIndex) {
+    for (const Contact& c : contacts) {
+        if (c.feature.kind == kind && c.feature.objectIndex == objectIndex) return c;
+    }
+    ADD_FAILURE() << "no pair of object feature " << objectIndex << " in\n" << describe(contacts);
+    return Contact{};
+}
+
+// The pose X rotated by angle about the world point p_W.
+Pose2 rotatedAbout(const Pose2& X, const Vector2& p_W, double angle) {
+    return Pose2(p_W, angle) * Pose2(-p_W, 0.0) * X;
+}
+
+TEST(ContactDetectorPairs, FollowingAtTheFirstPoseReproducesTheContact) {
+    const ContactDetector detector(kUnitSquare, {kTable}, kPairingParameters);
+    const Pose2 X1(0.0, 0.5 + 0.004, 0.0);
+    for (const Contact& c : detector.contacts(X1)) {
+        const Contact followed = detector.followPair(c.feature, X1);
+        EXPECT_NEAR(followed.distance, c.distance, kTight);
+        EXPECT_LE((followed.normal - c.normal).norm(), kTight);
+        EXPECT_TRUE(followed.feature == c.feature);
+    }
+}
+
+TEST(ContactDetectorPairs, ObjectVertexTranslatedAlongPlusXSlidesRight) {
+    // The floor's normal is +y, so t = (n_y, -n_x) = +x: moving the block along +x is a right-slide.
+    const ContactDetector detector(kUnitSquare, {kTable}, kPairingParameters);
+    const Pose2 X1(0.0, 0.5, 0.0);
+    const Pose2 X2(0.1, 0.503, 0.0);
+    const Contact corner = pairWith(detector.contacts(X1), ContactFeature::Kind::kObjectVertex, 1);
+    const Contact followed = detector.followPair(corner.feature, X2);
+    EXPECT_NEAR(followed.distance, 0.003, kTight);
+    EXPECT_LE((followed.point - Vector2(0.6, 0.0)).norm(), kTight);
+    EXPECT_LE((followed.normal - kUp).norm(), kTight);
+    EXPECT_NEAR(detector.pairSlip(corner.feature, X1, X2), 0.1, kTight);
+    EXPECT_NEAR(detector.pairSlip(corner.feature, X2, X1), -0.1, kTight);
+}
+
+TEST(ContactDetectorPairs, RotationAboutTheContactVertexDoesNotSlip) {
+    const ContactDetector detector(kUnitSquare, {kTable}, kPairingParameters);
+    const Pose2 X1(0.0, 0.5, 0.0);
+    const Vector2 pivot_W = X1.transformPoint(kBottomRight);
+    const double angle = -0.2;  // clockwise: the left corner lifts
+    const Pose2 X2 = rotatedAbout(X1, pivot_W, angle);
+    const std::vector<Contact> contacts = detector.contacts(X1);
+    const Contact pivot = pairWith(contacts, ContactFeature::Kind::kObjectVertex, 1);
+    EXPECT_NEAR(detector.pairSlip(pivot.feature, X1, X2), 0.0, kTight);
+    EXPECT_NEAR(detector.followPair(pivot.feature, X2).distance, 0.0, kTight);
+    // The left corner, one side length from the pivot, rises by sin 0.2 and moves 1 - cos 0.2 along +x.
+    const Contact lifted = pairWith(contacts, ContactFeature::Kind::kObjectVertex, 0);
+    EXPECT_NEAR(detector.followPair(lifted.feature, X2).distance, std::sin(0.2), kTight);
+    EXPECT_NEAR(detector.pairSlip(lifted.feature, X1, X2), 1.0 - std::cos(0.2), kTight);
+}
+
+TEST(ContactDetectorPairs, VertexPastTheEndOfTheSegmentMeasuresToTheEndpoint) {
+    // The right corner starts exactly on the table's end (2, 0) and moves 3 cm beyond it.
+    const ContactDetector detector(kUnitSquare, {kTable}, kPairingParameters);
+    const Pose2 X1(1.5, 0.5, 0.0);
+    const Contact corner = pairWith(detector.contacts(X1), ContactFeature::Kind::kObjectVertex, 1);
+    const Vector2 tableEnd(2.0, 0.0);
+    const double expected = std::hypot(0.03, 0.004);
+    for (const double dy : {0.004, -0.004}) {  // above or below the edge's line: it has left the edge
+        const Contact followed = detector.followPair(corner.feature, Pose2(1.53, 0.5 + dy, 0.0));
+        EXPECT_NEAR(followed.distance, expected, kTight) << "dy = " << dy;
+        EXPECT_LE((followed.point - tableEnd).norm(), kTight);
+    }
+}
+
+TEST(ContactDetectorPairs, EnvironmentVertexOnObjectEdge) {
+    // The table's corner (2, 0) under the block's bottom edge: normal = the edge's inward normal (+y).
+    const ContactDetector detector(kUnitSquare, {kTable}, kPairingParameters);
+    const Pose2 X1(1.8, 0.5, 0.0);
+    const Contact corner = pairWith(detector.contacts(X1), ContactFeature::Kind::kEnvironmentVertex, kBottomEdge);
+    const Pose2 X2(1.9, 0.502, 0.0);
+    const Contact followed = detector.followPair(corner.feature, X2);
+    EXPECT_NEAR(followed.distance, 0.002, kTight);
+    EXPECT_LE((followed.point - Vector2(2.0, 0.002)).norm(), kTight);
+    EXPECT_LE((followed.normal - kUp).norm(), kTight);
+    // The block's material point over the corner moves along +x: a right-slide, as for a vertex.
+    EXPECT_NEAR(detector.pairSlip(corner.feature, X1, X2), 0.1, kTight);
+    // Rotating about the table corner keeps it at the same point of the edge: no slip, still touching.
+    const Pose2 tilted = rotatedAbout(X1, Vector2(2.0, 0.0), 0.2);
+    EXPECT_NEAR(detector.pairSlip(corner.feature, X1, tilted), 0.0, kTight);
+    EXPECT_NEAR(detector.followPair(corner.feature, tilted).distance, 0.0, kTight);
+}
+
+TEST(ContactDetectorPairs, RejectsFeaturesOutOfRange) {
+    const ContactDetector detector(kUnitSquare, {kTable}, kPairingParameters);
+    const std::vector<Contact> contacts = detector.contacts(Pose2(0.0, 0.5, 0.0));
+    ContactFeature feature = pairWith(contacts, ContactFeature::Kind::kObjectVertex, 1).feature;
+    feature.environmentRing = 7;
+    CMGP_EXPECT_THROW_WITH(detector.followPair(feature, Pose2()), "ring");
+    feature.environmentRing = 0;
+    feature.objectIndex = 4;
+    CMGP_EXPECT_THROW_WITH(detector.pairSlip(feature, Pose2(), Pose2()), "object index");
+}
+
 // ---- the reference problems' start poses ----
 
 ContactDetector detectorFor(const Problem& problem) {

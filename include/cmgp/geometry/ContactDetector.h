@@ -74,6 +74,36 @@ public:
     std::vector<Contact> contacts(const Pose2& X_WO) const;
 
     /**
+     * \brief The pair `feature` (from contacts()) evaluated at pose X_WO whatever its distance, so a
+     * contact can be followed through a motion (plan-format.md rule 3). For an object vertex against
+     * an environment edge: the signed distance of the vertex to the edge *segment* (positive outside
+     * the environment), the closest point on the segment (world), the edge's normal into the object;
+     * for an environment vertex against an object edge, the same with the roles swapped (normal =
+     * the object edge's inward normal, world frame). A vertex whose projection falls past an end of
+     * the segment has left that edge: its distance is the (positive) distance to that end.
+     * @param[in] feature a feature reported by contacts() of this detector
+     * @param[in] X_WO object pose in the world
+     * @return point p_W [m] on the edge segment, unit normal n_W into the object, signed distance [m],
+     * `feature` copied through
+     * @throws cmgp::Exception if an index of `feature` is out of range
+     */
+    Contact followPair(const ContactFeature& feature, const Pose2& X_WO) const;
+
+    /**
+     * \brief Exact slip of the pair from X1 to X2 [m]: how far the object's material contact point
+     * moves relative to the environment along t = (n_y, -n_x) of the pair's normal at X1 (positive =
+     * right-slide, docs/contacts.md). Object vertex on an environment edge: (p_W(X2) - p_W(X1)) . t_W
+     * of the vertex. Environment vertex v on an object edge: -(X2^-1 v - X1^-1 v) . t_O (t_O in the
+     * object frame).
+     * @param[in] feature a feature reported by contacts() of this detector
+     * @param[in] X1 object pose at the start of the motion
+     * @param[in] X2 object pose at its end
+     * @return the slip along +t [m]
+     * @throws cmgp::Exception if an index of `feature` is out of range
+     */
+    double pairSlip(const ContactFeature& feature, const Pose2& X1, const Pose2& X2) const;
+
+    /**
      * \brief The exact signed distance of the object to the environment [m]: minus the largest
      * penetration depth (per convex pair, by SAT) when overlapping, else the separation; capped at
      * `cap` (returned when nothing is closer than cap).

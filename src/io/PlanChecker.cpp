@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <optional>
 #include <utility>
@@ -36,11 +37,14 @@ constexpr const char* kRuleQuasistatic = "quasistatic";
 constexpr const char* kRuleRelocatePose = "relocate-pose";
 constexpr const char* kRuleRelocateEquilibrium = "relocate-equilibrium";
 constexpr const char* kRuleDense = "dense";
+constexpr const char* kRuleRest = "rest";
+constexpr const char* kRuleLabels = "labels";
 constexpr const char* kRuleForces = "forces";
 
 /// Regularisation of the least-residual QP that only sizes the unbalanced wrench for messages
 /// (generator magnitudes scaled by the force scale).
 constexpr double kResidualRegularization = 1e-8;
+constexpr double kMillimetresPerMetre = 1e3;
 /// Used as the force scale when the problem has neither weight nor support force [N].
 constexpr double kFallbackForceScale = 1.0;
 
@@ -55,6 +59,9 @@ std::string precise(double value) {
     std::snprintf(buffer, sizeof buffer, "%.9g", value);
     return buffer;
 }
+
+/// A length given in metres, written in millimetres: "4.85 mm".
+std::string millimetres(double metres) { return number(metres * kMillimetresPerMetre) + " mm"; }
 
 std::string point(const Vector2& p) { return "(" + number(p.x()) + ", " + number(p.y()) + ")"; }
 
@@ -167,45 +174,240 @@ struct FingerContact {
     Vector2 normal{Vector2::UnitX()};
 };
 
-class Checker {
+/// A candidate pair of rule 3 followed through the motion X1 -> X2 (X2 = X1 at rest).
+struct FollowedPair {
+    Contact contact_O;       ///< at X1, object frame: the vertex, the pair's normal into the object
+    double firstGap{0.0};    ///< signed distance to the edge segment at X1 [m]
+    double secondGap{0.0};   ///< the same at X2 [m]
+    double slip{0.0};        ///< ContactDetector::pairSlip from X1 to X2 [m], + = right-slide
+
+    /// The larger of the two gaps [m]: the pair may carry force only if it is <= eps_gap.
+    double gap() const { return std::max(firstGap, secondGap); }
+};
+
+/// The problem's scales, its pairs and the balance tests: what rules 3, 4, 5 and 7 share, and all
+/// that restViolation() needs.
+class Mechanics {
 public:
-    Checker(const Problem& problem, const PlanCheckerTolerances& tolerances)
+    Mechanics(const Problem& problem, const PlanCheckerTolerances& tolerances)
         : problem_(problem),
           tolerances_(tolerances),
+          // Pairs deeper than eps_pen are still listed (rule 2 reports the penetration).
           detector_(problem.objectPieces, environmentPolygons(problem),
-                    ContactDetectorParameters{tolerances.pairingBand, tolerances.maxPenetration}),
-          length_(problem.characteristicLength()),
-          forceScale_(forceScale(problem)) {}
+                    ContactDetectorParameters{tolerances.pairingBand, tolerances.pairingBand}),
+          object_(ObjectTolerances::forArea(problem.objectOutline.area())),
+          length_(std::sqrt(problem.objectOutline.area())),
+          forceScale_(forceScale(problem)),
+          balanceFraction_(problem.worldType == WorldType::kPlanar ? tolerances.planarBalance
+                                                                   : tolerances.verticalBalance) {}
 
-    PlanCheckReport run(const Plan& plan) {
-        PlanCheckReport report;
-        report.steps = plan.steps.size();
-        if (plan.steps.empty()) {
-            log_.add(0, kRuleStart, "the plan has no steps; it must begin at the start pose");
-            report.violations = log_.release();
-            return report;
+    const ContactDetector& detector() const { return detector_; }
+    const ObjectTolerances& object() const { return object_; }
+    /// L = sqrt(object area) [m]: torque limits are force limits times this.
+    double length() const { return length_; }
+    /// The weight (vertical) or the support's max_force (planar) [N].
+    double forceScale() const { return forceScale_; }
+    /// Rules 3-5 and 7: the largest net force forces may leave [N] (times L: net torque [N m]).
+    double balanceTolerance() const { return balanceFraction_ * forceScale_; }
+    /// Rule 7: the slack of cone, edge and zero-force conditions [N].
+    double declaredForceTolerance() const { return tolerances_.declaredForceTolerance * forceScale_; }
+
+    /// The candidates among `candidates_W` (contacts at X1) within the pairing band of their edge
+    /// segment at X1, followed to X2.
+    std::vector<FollowedPair> follow(const std::vector<Contact>& candidates_W, const Pose2& X1, const Pose2& X2) const {
+        std::vector<FollowedPair> pairs;
+        for (const Contact& candidate : candidates_W) {
+            if (const std::optional<FollowedPair> pair = followOne(candidate, X1, X2)) pairs.push_back(*pair);
         }
-        const std::size_t n = plan.steps.size();
-        finite_.assign(n, false);
-        contacts_W_.assign(n, {});
-        contacts_O_.assign(n, {});
-        for (std::size_t k = 0; k < n; ++k) checkStep(k, plan.steps[k]);
-        checkStart(plan.steps.front());
-        for (std::size_t k = 1; k < n; ++k) checkTransition(k, plan.steps[k - 1], plan.steps[k]);
-        for (std::size_t k = 0; k < n; ++k) {
-            checkWrittenForces(k, plan.steps[k], k + 1 < n ? &plan.steps[k + 1] : nullptr);
-        }
-        if (plan.solved && finite_.back() && !problem_.goal.contains(plan.steps.back().pose)) {
-            log_.add(n - 1, kRuleGoal,
-                     "the plan is marked solved but its last pose " + poseText(plan.steps.back().pose) +
-                         " is outside the goal region (normalized distance " +
-                         number(problem_.goal.normalizedDistance(plan.steps.back().pose)) + " > 1)");
-        }
-        report.violations = log_.release();
-        return report;
+        return pairs;
     }
 
+    /// One candidate followed from X1 to X2; nothing when it lies beyond the pairing band at X1.
+    std::optional<FollowedPair> followOne(const Contact& candidate_W, const Pose2& X1, const Pose2& X2) const {
+        FollowedPair pair;
+        pair.firstGap = detector_.followPair(candidate_W.feature, X1).distance;
+        if (pair.firstGap > tolerances_.pairingBand) return std::nullopt;
+        pair.secondGap = detector_.followPair(candidate_W.feature, X2).distance;
+        pair.slip = detector_.pairSlip(candidate_W.feature, X1, X2);
+        pair.contact_O = toObjectFrame(candidate_W, X1);
+        return pair;
+    }
+
+    bool carriesForce(const FollowedPair& pair) const { return pair.gap() <= object_.gap; }
+    /// +1 / -1 when the pair slides along +t / -t (|slip| > eps_slip), 0 when it sticks.
+    int slipSign(const FollowedPair& pair) const {
+        if (std::abs(pair.slip) <= object_.slip) return 0;
+        return pair.slip > 0.0 ? 1 : -1;
+    }
+
+    /// The generators of a pair: none across a gap, the cone edge opposing a slip, else the cone.
+    void addPair(Generators& generators, const FollowedPair& pair) const {
+        if (!carriesForce(pair)) return;
+        const ContactRows rows = contactRows(pair.contact_O.point, pair.contact_O.normal);
+        const int sign = slipSign(pair);
+        if (sign == 0) {
+            generators.addSticking(rows, problem_.muEnvironment, -1);
+        } else {
+            generators.addSliding(rows, problem_.muEnvironment, sign);
+        }
+    }
+
+    void addFingers(Generators& generators, const std::vector<FingerContact>& fingers) const {
+        for (const FingerContact& finger : fingers) {
+            generators.addSticking(contactRows(finger.point, finger.normal), problem_.muManipulator, finger.index);
+        }
+    }
+
+    Vector2 fingerNormal(const Vector2& p_O) const {
+        return problem_.objectOutline.at(problem_.objectOutline.project(p_O)).inwardNormal;
+    }
+
+    std::vector<FingerContact> fingerContacts(const std::vector<std::optional<Vector2>>& fingers_O) const {
+        std::vector<FingerContact> contacts;
+        for (std::size_t j = 0; j < fingers_O.size(); ++j) {
+            if (fingers_O[j]) {
+                contacts.push_back(FingerContact{static_cast<int>(j), *fingers_O[j], fingerNormal(*fingers_O[j])});
+            }
+        }
+        return contacts;
+    }
+
+    /// Whether a body displacement is no motion at all (every component within holdTolerance).
+    bool atRest(const Twist2& xi) const { return xi.cwiseAbs().maxCoeff() <= tolerances_.holdTolerance; }
+
+    /**
+     * The wrench the contact forces must balance during body displacement xi from X_WO: gravity
+     * (vertical), or the exact limit-surface support wrench (planar, mechanics.md 5.4); empty in the
+     * planar world at rest, where the support supplies whatever is needed inside its limit surface.
+     */
+    std::optional<Wrench2> externalWrench(const Pose2& X_WO, const Twist2& xi) const {
+        if (problem_.worldType == WorldType::kVertical) return gravityWrench(X_WO);
+        const double fMax = problem_.supportMaxForce;
+        const double c = fMax > 0.0 ? problem_.supportMaxTorque / fMax : 0.0;
+        const Vector2& r_G = problem_.centerOfMass;
+        const Vector2 v_G = xi.head<2>() + xi.z() * perpendicular(r_G);
+        const double norm = std::sqrt(v_G.squaredNorm() + c * c * xi.z() * xi.z());
+        if (atRest(xi) || norm == 0.0) return std::nullopt;
+        const Vector2 f = -fMax * v_G / norm;
+        const double tau_G = -fMax * c * c * xi.z() / norm;
+        Wrench2 wrench;
+        wrench << f, tau_G + cross2(r_G, f);
+        return wrench;
+    }
+
+    /// w' A w for a support wrench about the object origin (1 on the limit surface).
+    double limitSurfaceValue(const Wrench2& w_O) const {
+        const Vector2 f = w_O.head<2>();
+        const double tau_G = w_O.z() - cross2(problem_.centerOfMass, f);
+        const double forceRatio = problem_.supportMaxForce > 0.0 ? f.norm() / problem_.supportMaxForce : 0.0;
+        const double torqueRatio = problem_.supportMaxTorque > 0.0 ? tau_G / problem_.supportMaxTorque : 0.0;
+        return std::sqrt(forceRatio * forceRatio + torqueRatio * torqueRatio);
+    }
+
+    /// Whether a net wrench is within the balance tolerance: |force| and |torque| / L.
+    bool withinBalance(const Wrench2& residual) const {
+        return residual.head<2>().norm() <= balanceTolerance() && std::abs(residual.z()) <= balanceTolerance() * length_;
+    }
+
+    /**
+     * Whether generator magnitudes alpha >= 0 (finger sums within max_normal_force) exist whose net
+     * wrench with `external` is within the balance tolerance. Decided by min 1/2 |alpha|^2 over that
+     * polytope (magnitudes in units of the force scale W, torques in W L; the disk of net forces is
+     * replaced by its inscribed octagon, so an accepted balance is within the limit); when
+     * infeasible, a second QP finds the least-squares residual for the message.
+     */
+    Balance balance(const Generators& generators, const Wrench2& external) {
+        const Eigen::DiagonalMatrix<double, 3> toScaled(1.0, 1.0, 1.0 / length_);
+        const int n = static_cast<int>(generators.wrenches.size());
+        MatrixX G(3, n);
+        for (int j = 0; j < n; ++j) G.col(j) = toScaled * generators.wrenches[static_cast<std::size_t>(j)];
+        const Vector3 F = toScaled * external / forceScale_;
+
+        Balance result;
+        if (n == 0) {
+            result.residual = external;
+            result.balanced = withinBalance(external);
+            return result;
+        }
+        const auto [bounds, boundValues] = fingerLimits(generators);
+
+        // Octagon rows: |d_i . r_f| <= fraction cos(pi / 8) for d_i at multiples of pi / 4.
+        MatrixX D(kOctagonDirections, 3);
+        for (int i = 0; i < kOctagonDirections; ++i) {
+            const double angle = kPi * i / kOctagonDirections;
+            D.row(i) << std::cos(angle), std::sin(angle), 0.0;
+        }
+        const VectorX forceSlack = VectorX::Constant(kOctagonDirections, balanceFraction_ * std::cos(kPi / 8.0));
+        const Vector3 torqueRow(0.0, 0.0, 1.0);
+        const int rows = static_cast<int>(bounds.rows()) + 2 * kOctagonDirections + 2;
+        QpProblem feasibility;
+        feasibility.H = MatrixX::Identity(n, n);
+        feasibility.g = VectorX::Zero(n);
+        feasibility.A_E = MatrixX::Zero(0, n);
+        feasibility.b_E = VectorX::Zero(0);
+        feasibility.A_I.resize(rows, n);
+        feasibility.A_I << bounds, D * G, -D * G, torqueRow.transpose() * G, -torqueRow.transpose() * G;
+        feasibility.b_I.resize(rows);
+        feasibility.b_I << boundValues, -D * F - forceSlack, D * F - forceSlack, -F.z() - balanceFraction_,
+            F.z() - balanceFraction_;
+        const QpResult& solved = solver_.solve(feasibility);
+        result.status = solved.status;
+        if (solved.optimal()) {
+            result.balanced = true;
+            result.residual = forceScale_ * (toScaled.inverse() * (G * solved.x + F));
+            return result;
+        }
+
+        QpProblem leastResidual;
+        leastResidual.H = G.transpose() * G + kResidualRegularization * MatrixX::Identity(n, n);
+        leastResidual.g = G.transpose() * F;
+        leastResidual.A_E = MatrixX::Zero(0, n);
+        leastResidual.b_E = VectorX::Zero(0);
+        leastResidual.A_I = bounds;
+        leastResidual.b_I = boundValues;
+        const QpResult& best = solver_.solve(leastResidual);
+        const Vector3 residual = best.x.size() == n ? Vector3(G * best.x + F) : F;
+        result.residual = forceScale_ * (toScaled.inverse() * residual);
+        return result;
+    }
+
+    /// "10 N and 0 N m unbalanced (limit 0.05 N, 0.1 N m)", with the QP status if it failed.
+    std::string unbalancedText(const Balance& balance) const {
+        std::string text = number(balance.residual.head<2>().norm()) + " N and " +
+                           number(balance.residual.z()) + " N m unbalanced (limit " + number(balanceTolerance()) +
+                           " N, " + number(balanceTolerance() * length_) + " N m)";
+        if (balance.status != QpStatus::kInfeasible && balance.status != QpStatus::kOptimal) {
+            text += std::string(" [force QP: ") + qpStatusName(balance.status) + "]";
+        }
+        return text;
+    }
+
+    /// Rules 4 and 5: static equilibrium at X_WO with `fingers` and the pairs of `candidates_W`
+    /// within eps_gap, all sticking; empty when it holds (always in the planar world).
+    std::optional<std::string> staticViolation(const Pose2& X_WO, const std::vector<Contact>& candidates_W,
+                                               const std::vector<FingerContact>& fingers) {
+        if (problem_.worldType == WorldType::kPlanar) return std::nullopt;
+        Generators generators;
+        std::size_t touching = 0;
+        for (const FollowedPair& pair : follow(candidates_W, X_WO, X_WO)) {
+            touching += carriesForce(pair) ? 1 : 0;
+            addPair(generators, pair);
+        }
+        addFingers(generators, fingers);
+        const Balance result = balance(generators, gravityWrench(X_WO));
+        if (result.balanced) return std::nullopt;
+        return std::to_string(fingers.size()) + " finger(s) and " + std::to_string(touching) +
+               " environment pair(s) within the gap limit of " + millimetres(object_.gap) + " leave " +
+               unbalancedText(result);
+    }
+
+    /// The environment contacts at X_WO: every pair within the pairing band (world frame).
+    std::vector<Contact> candidates(const Pose2& X_WO) const { return detector_.contacts(X_WO); }
+
 private:
+    static constexpr int kOctagonDirections = 4;
+    static constexpr double kPi = 3.14159265358979323846;
+
     static std::vector<Polygon> environmentPolygons(const Problem& problem) {
         std::vector<Polygon> polygons;
         polygons.reserve(problem.environment.size());
@@ -220,6 +422,118 @@ private:
         return scale > 0.0 ? scale : kFallbackForceScale;
     }
 
+    /// Gravity m g at the centre of mass, object frame of pose X_WO, about the object origin.
+    Wrench2 gravityWrench(const Pose2& X_WO) const {
+        const Vector2 f_O = X_WO.inverseRotateVector(problem_.mass * problem_.gravity);
+        Wrench2 wrench;
+        wrench << f_O, cross2(problem_.centerOfMass, f_O);
+        return wrench;
+    }
+
+    /// alpha >= 0 and, per finger, the sum of its generator magnitudes <= max_normal_force / W.
+    std::pair<MatrixX, VectorX> fingerLimits(const Generators& generators) const {
+        const int n = static_cast<int>(generators.wrenches.size());
+        std::vector<int> limitedFingers;
+        if (problem_.fingerMaxNormalForce) {
+            for (int finger : generators.finger) {
+                if (finger >= 0 &&
+                    std::find(limitedFingers.begin(), limitedFingers.end(), finger) == limitedFingers.end()) {
+                    limitedFingers.push_back(finger);
+                }
+            }
+        }
+        const int limits = static_cast<int>(limitedFingers.size());
+        MatrixX bounds = MatrixX::Zero(n + limits, n);
+        VectorX values = VectorX::Zero(n + limits);
+        bounds.topRows(n).setIdentity();
+        for (int l = 0; l < limits; ++l) {
+            for (int j = 0; j < n; ++j) {
+                if (generators.finger[static_cast<std::size_t>(j)] == limitedFingers[static_cast<std::size_t>(l)]) {
+                    bounds(n + l, j) = -1.0;
+                }
+            }
+            values(n + l) = -*problem_.fingerMaxNormalForce / forceScale_;
+        }
+        return {bounds, values};
+    }
+
+    const Problem& problem_;
+    PlanCheckerTolerances tolerances_;
+    ContactDetector detector_;
+    ObjectTolerances object_;
+    double length_{1.0};
+    double forceScale_{1.0};
+    double balanceFraction_{kPlanVerticalBalance};
+    ActiveSetQpSolver solver_;
+};
+
+/// How the pairs of a move may carry force, for messages.
+class PairCensus {
+public:
+    void add(const FollowedPair& pair, const Mechanics& mechanics) {
+        if (!mechanics.carriesForce(pair)) {
+            ++apart_;
+            nearestApart_ = std::min(nearestApart_, pair.gap());
+        } else if (mechanics.slipSign(pair) == 0) {
+            ++sticking_;
+        } else {
+            ++sliding_;
+        }
+    }
+
+    /// "pairs: 1 sticking, 0 sliding, 2 apart (gap >= 3 mm, limit 1 mm)".
+    std::string text(const Mechanics& mechanics) const {
+        std::string text = "pairs: " + std::to_string(sticking_) + " sticking, " + std::to_string(sliding_) +
+                           " sliding, " + std::to_string(apart_) + " apart";
+        if (apart_ > 0) {
+            text += " (gap >= " + millimetres(nearestApart_) + ", limit " + millimetres(mechanics.object().gap) + ")";
+        }
+        return text;
+    }
+
+private:
+    std::size_t sticking_{0};
+    std::size_t sliding_{0};
+    std::size_t apart_{0};
+    double nearestApart_{std::numeric_limits<double>::infinity()};
+};
+
+class Checker {
+public:
+    Checker(const Problem& problem, const PlanCheckerTolerances& tolerances)
+        : problem_(problem), tolerances_(tolerances), mechanics_(problem, tolerances) {}
+
+    PlanCheckReport run(const Plan& plan) {
+        PlanCheckReport report;
+        report.steps = plan.steps.size();
+        if (plan.steps.empty()) {
+            log_.add(0, kRuleStart, "the plan has no steps; it must begin at the start pose");
+            report.violations = log_.release();
+            return report;
+        }
+        const std::size_t n = plan.steps.size();
+        finite_.assign(n, false);
+        candidates_W_.assign(n, {});
+        for (std::size_t k = 0; k < n; ++k) checkStep(k, plan.steps[k]);
+        checkStart(plan.steps.front());
+        for (std::size_t k = 1; k < n; ++k) checkTransition(k, plan.steps[k - 1], plan.steps[k]);
+        checkRest(plan);
+        for (std::size_t k = 0; k < n; ++k) {
+            const PlanStep* next = k + 1 < n ? &plan.steps[k + 1] : nullptr;
+            checkLabels(k, plan.steps[k], next);
+            checkDeclaredForces(k, plan.steps[k], next);
+        }
+        if (plan.solved && finite_.back() && !problem_.goal.contains(plan.steps.back().pose)) {
+            log_.add(n - 1, kRuleGoal,
+                     "the plan is marked solved but its last pose " + poseText(plan.steps.back().pose) +
+                         " is outside the goal region (normalized distance " +
+                         number(problem_.goal.normalizedDistance(plan.steps.back().pose)) + " > 1)");
+        }
+        report.violations = log_.release();
+        return report;
+    }
+
+private:
     // ---- rule 1 ----
 
     void checkStart(const PlanStep& first) {
@@ -238,7 +552,7 @@ private:
         }
     }
 
-    // ---- rule 2 and rule 5 (finite) ----
+    // ---- rule 2 and rule 6 (finite) ----
 
     void checkStep(std::size_t k, const PlanStep& step) {
         if (k > 0 && step.event == PlanEvent::kStart) {
@@ -255,28 +569,29 @@ private:
         }
         finite_[k] = true;
         const Pose2& X_WO = step.pose;
-        const double depth = detector_.penetrationDepth(X_WO);
-        if (depth > tolerances_.maxPenetration) {
+        const double maxPenetration = mechanics_.object().penetration;
+        const double depth = mechanics_.detector().penetrationDepth(X_WO);
+        if (depth > maxPenetration) {
             log_.add(k, kRulePenetration,
-                     "the object penetrates the environment by " + number(depth) + " m (limit " +
-                         number(tolerances_.maxPenetration) + " m)");
+                     "the object penetrates the environment by " + millimetres(depth) + " (limit " +
+                         millimetres(maxPenetration) + ")");
         }
         for (std::size_t j = 0; j < step.fingers.size(); ++j) {
             if (step.fingers[j]) checkFinger(k, j, *step.fingers[j], X_WO);
         }
-        contacts_W_[k] = detector_.contacts(X_WO);
-        contacts_O_[k] = toObjectFrame(contacts_W_[k], X_WO);
+        candidates_W_[k] = mechanics_.candidates(X_WO);
     }
 
     void checkFinger(std::size_t k, std::size_t j, const Vector2& p_O, const Pose2& X_WO) {
         const std::string name = "finger " + std::to_string(j);
         const Vector2 p_W = X_WO.transformPoint(p_O);
-        const double clearance = detector_.fingerClearance(p_W, problem_.fingerRadius);
-        if (clearance < -tolerances_.maxPenetration) {
+        const double maxPenetration = mechanics_.object().penetration;
+        const double clearance = mechanics_.detector().fingerClearance(p_W, problem_.fingerRadius);
+        if (clearance < -maxPenetration) {
             log_.add(k, kRuleFingerPenetration,
                      name + " (disk of radius " + number(problem_.fingerRadius) + " m at " + point(p_W) +
-                         ") penetrates the environment by " + number(-clearance) + " m (limit " +
-                         number(tolerances_.maxPenetration) + " m)");
+                         ") penetrates the environment by " + millimetres(-clearance) + " (limit " +
+                         millimetres(maxPenetration) + ")");
         }
         const double offOutline = problem_.objectOutline.distance(p_O);
         if (offOutline > tolerances_.onOutlineTolerance) {
@@ -305,7 +620,7 @@ private:
         }
     }
 
-    // ---- rules 3, 4 and 5 (dense) ----
+    // ---- rules 3, 4 and 6 (dense) ----
 
     void checkTransition(std::size_t k, const PlanStep& previous, const PlanStep& step) {
         if (!finite_[k - 1] || !finite_[k]) return;
@@ -319,15 +634,16 @@ private:
         if (step.event == PlanEvent::kRelocate) {
             checkRelocation(k, previous, step, d);
         } else {
+            checkHeldFingers(k, previous, step);
             checkMove(k, previous, step);
         }
     }
 
-    void checkMove(std::size_t k, const PlanStep& previous, const PlanStep& step) {
-        const std::size_t common = std::min(previous.fingers.size(), step.fingers.size());
+    void checkHeldFingers(std::size_t k, const PlanStep& previous, const PlanStep& step) {
         if (previous.fingers.size() != step.fingers.size()) {
             log_.add(k, kRuleFingersChanged, "the number of fingers changed during a move");
         }
+        const std::size_t common = std::min(previous.fingers.size(), step.fingers.size());
         for (std::size_t j = 0; j < common; ++j) {
             const auto& before = previous.fingers[j];
             const auto& after = step.fingers[j];
@@ -341,28 +657,30 @@ private:
                              number(tolerances_.holdTolerance) + " m)");
             }
         }
+    }
 
-        const Pose2& X_k = previous.pose;
-        const Twist2 xi = logarithm(X_k, step.pose);
-        const std::vector<Contact>& environment_O = contacts_O_[k - 1];
-        Generators generators;
-        std::string modes;
-        for (const Contact& contact : environment_O) {
-            const ContactState state = classify(contact, xi);
-            modes += contactStateLetter(state);
-            addEnvironmentGenerators(generators, contact, state, xi);
-        }
-        const std::vector<FingerContact> fingers = fingerContacts(previous.fingers);
-        addFingerGenerators(generators, fingers);
-
-        const std::optional<Wrench2> external = externalWrench(X_k, xi);
+    /// Rule 3 for the move from step k - 1 (pose X1, its fingers held) to step k (pose X2).
+    void checkMove(std::size_t k, const PlanStep& previous, const PlanStep& step) {
+        const Pose2& X1 = previous.pose;
+        const Pose2& X2 = step.pose;
+        const Twist2 xi = logarithm(X1, X2);
+        const std::optional<Wrench2> external = mechanics_.externalWrench(X1, xi);
         if (!external) return;  // planar world at rest: the support holds the object
-        const Balance balance = balanceWrench(generators, *external);
+
+        Generators generators;
+        PairCensus census;
+        for (const FollowedPair& pair : mechanics_.follow(candidates_W_[k - 1], X1, X2)) {
+            census.add(pair, mechanics_);
+            mechanics_.addPair(generators, pair);
+        }
+        const std::vector<FingerContact> fingers = mechanics_.fingerContacts(previous.fingers);
+        mechanics_.addFingers(generators, fingers);
+        const Balance balance = mechanics_.balance(generators, *external);
         if (!balance.balanced) {
             log_.add(k, kRuleQuasistatic,
                      "no contact forces make the move from step " + std::to_string(k - 1) +
-                         " quasi-static (body twist " + twistText(xi) + ", environment contacts \"" + modes + "\", " +
-                         std::to_string(fingers.size()) + " finger(s)): " + unbalancedText(balance));
+                         " quasi-static (body twist " + twistText(xi) + "; " + census.text(mechanics_) + "; " +
+                         std::to_string(fingers.size()) + " finger(s)): the best forces leave " + mechanics_.unbalancedText(balance));
         }
     }
 
@@ -372,10 +690,6 @@ private:
                      "the object moved by (" + number(d.x()) + ", " + number(d.y()) + ", " + number(d.z()) +
                          ") during a finger relocation (limit " + number(tolerances_.holdTolerance) + ")");
         }
-        // Planar world: at rest the support supplies any wrench inside its limit surface, zero
-        // included, so the object is in equilibrium with all contact forces zero.
-        if (problem_.worldType == WorldType::kPlanar) return;
-
         std::vector<std::optional<Vector2>> kept(std::min(previous.fingers.size(), step.fingers.size()));
         std::string keptNames;
         for (std::size_t j = 0; j < kept.size(); ++j) {
@@ -386,137 +700,205 @@ private:
                 keptNames += (keptNames.empty() ? "" : ", ") + std::to_string(j);
             }
         }
-        Generators generators;
-        for (const Contact& contact : contacts_O_[k]) {
-            addEnvironmentGenerators(generators, contact, ContactState::kFixed, Twist2::Zero());
-        }
-        addFingerGenerators(generators, fingerContacts(kept));
-        const Balance balance = balanceWrench(generators, gravityWrench(step.pose));
-        if (!balance.balanced) {
-            log_.add(
-                k, kRuleRelocateEquilibrium,
-                "the kept fingers [" + keptNames + "] and the " + std::to_string(contacts_O_[k].size()) +
-                    " environment contact(s) cannot hold the object in static equilibrium: " + unbalancedText(balance));
+        const std::optional<std::string> reason =
+            mechanics_.staticViolation(step.pose, candidates_W_[k], mechanics_.fingerContacts(kept));
+        if (reason) {
+            log_.add(k, kRuleRelocateEquilibrium,
+                     "the kept fingers [" + keptNames + "] and the environment cannot hold the object: " + *reason);
         }
     }
 
-    // ---- forces written in the plan ----
+    // ---- rule 5 ----
 
-    void checkWrittenForces(std::size_t k, const PlanStep& step, const PlanStep* next) {
+    void checkRest(const Plan& plan) {
+        const std::size_t last = plan.steps.size() - 1;
+        if (finite_[0]) {
+            std::vector<std::optional<Vector2>> initial(problem_.initialFingers.begin(), problem_.initialFingers.end());
+            const std::optional<std::string> reason = mechanics_.staticViolation(
+                plan.steps[0].pose, candidates_W_[0], mechanics_.fingerContacts(initial));
+            if (reason) {
+                log_.add(0, kRuleRest,
+                         "the object is not at rest at the start with the problem's initial fingers: " + *reason);
+            }
+        }
+        if (finite_[last]) {
+            const std::optional<std::string> reason = mechanics_.staticViolation(
+                plan.steps[last].pose, candidates_W_[last], mechanics_.fingerContacts(plan.steps[last].fingers));
+            if (reason) log_.add(last, kRuleRest, "the object is not at rest at the last step: " + *reason);
+        }
+    }
+
+    // ---- rule 7: what the plan declares ----
+
+    /// The motion a step's labels and forces belong to: to the next step when it is a move, else
+    /// none (the step before a relocation and the last step are at rest).
+    const PlanStep* motionTarget(std::size_t k, const PlanStep* next) const {
+        if (next == nullptr || !finite_[k + 1] || next->event == PlanEvent::kRelocate) return nullptr;
+        return next;
+    }
+
+    /// The pair a declared contact of step k stands for, followed through the step's motion.
+    std::optional<FollowedPair> declaredPair(std::size_t k, const PlanStep& step, const PlanStep* target,
+                                             const PlanContact& declared) const {
+        const std::optional<std::size_t> match = matchContact(k, declared);
+        if (!match) return std::nullopt;
+        const Pose2& X2 = target != nullptr ? target->pose : step.pose;
+        return mechanics_.followOne(candidates_W_[k][*match], step.pose, X2);
+    }
+
+    void checkLabels(std::size_t k, const PlanStep& step, const PlanStep* next) {
+        if (!finite_[k]) return;
+        const PlanStep* target = motionTarget(k, next);
+        const double limit = mechanics_.object().slip;
+        for (std::size_t i = 0; i < step.envContacts.size(); ++i) {
+            const PlanContact& declared = step.envContacts[i];
+            if (declared.mode == ContactState::kSeparate) continue;
+            const std::optional<FollowedPair> pair = declaredPair(k, step, target, declared);
+            if (!pair) continue;
+            const std::string name = "env_contacts[" + std::to_string(i) + "] is declared " +
+                                     contactStateName(declared.mode) + " but slips " + millimetres(std::abs(pair->slip)) +
+                                     (pair->slip > 0.0 ? " along +t" : " along -t") + " to the next step (limit " +
+                                     millimetres(limit);
+            const bool fixedSlips = declared.mode == ContactState::kFixed && std::abs(pair->slip) > limit;
+            const bool rightGoesLeft = declared.mode == ContactState::kRightSlide && pair->slip < -limit;
+            const bool leftGoesRight = declared.mode == ContactState::kLeftSlide && pair->slip > limit;
+            if (fixedSlips) log_.add(k, kRuleLabels, name + ")");
+            if (rightGoesLeft || leftGoesRight) log_.add(k, kRuleLabels, name + " the other way)");
+        }
+    }
+
+    void checkDeclaredForces(std::size_t k, const PlanStep& step, const PlanStep* next) {
         bool present = !step.fingerForces.empty();
         for (const PlanContact& contact : step.envContacts) present = present || contact.force.has_value();
         if (!present || !finite_[k]) return;
 
-        const Pose2& X_WO = step.pose;
-        const bool moving = next != nullptr && finite_[k + 1] && next->event != PlanEvent::kRelocate;
-        const Twist2 xi = moving ? logarithm(X_WO, next->pose) : Twist2::Zero();
-        const double tolerance = tolerances_.forceTolerance * forceScale_;
-        Wrench2 total = Wrench2::Zero();
+        const PlanStep* target = motionTarget(k, next);
+        const Twist2 xi = target != nullptr ? logarithm(step.pose, target->pose) : Twist2::Zero();
+        const Wrench2 total = declaredFingerWrench(k, step) + declaredEnvironmentWrench(k, step, target);
+        checkDeclaredBalance(k, step.pose, xi, total);
+    }
 
+    /// Checks the declared finger forces of step k; their net wrench (object frame, about the origin).
+    Wrench2 declaredFingerWrench(std::size_t k, const PlanStep& step) {
+        const double tolerance = mechanics_.declaredForceTolerance();
         if (!step.fingerForces.empty() && step.fingerForces.size() != step.fingers.size()) {
             log_.add(k, kRuleForces,
                      std::to_string(step.fingerForces.size()) + " finger forces for " +
                          std::to_string(step.fingers.size()) + " fingers");
         }
-        const std::size_t fingerEntries = std::min(step.fingerForces.size(), step.fingers.size());
-        for (std::size_t j = 0; j < fingerEntries; ++j) {
+        Wrench2 total = Wrench2::Zero();
+        const std::size_t entries = std::min(step.fingerForces.size(), step.fingers.size());
+        for (std::size_t j = 0; j < entries; ++j) {
             const std::string name = "finger " + std::to_string(j);
             const Vector2 force = step.fingerForces[j].value_or(Vector2::Zero());
             if (!step.fingers[j]) {
-                if (force.cwiseAbs().maxCoeff() > tolerance) {
+                if (force.norm() > tolerance) {
                     log_.add(k, kRuleForces,
-                             name + " does not touch the object but carries force " + point(force) + " N");
+                             name + " does not touch the object but carries " + number(force.norm()) + " N");
                 }
                 continue;
             }
             const Vector2& p_O = *step.fingers[j];
-            checkCone(k, name, force, problem_.muManipulator, tolerance);
+            checkCone(k, name, force, problem_.muManipulator);
             if (problem_.fingerMaxNormalForce && force.x() > *problem_.fingerMaxNormalForce + tolerance) {
                 log_.add(k, kRuleForces,
                          name + " normal force " + number(force.x()) + " N exceeds max_normal_force " +
                              number(*problem_.fingerMaxNormalForce) + " N");
             }
-            const ContactRows rows = contactRows(p_O, fingerNormal(p_O));
+            const ContactRows rows = contactRows(p_O, mechanics_.fingerNormal(p_O));
             total += force.x() * rows.a + force.y() * rows.b;
         }
+        return total;
+    }
 
+    /// Checks the declared environment forces of step k against the pairs they stand for, followed
+    /// through the motion to `target` (none: at rest); their net wrench on the object.
+    Wrench2 declaredEnvironmentWrench(std::size_t k, const PlanStep& step, const PlanStep* target) {
+        const double tolerance = mechanics_.declaredForceTolerance();
+        const double mu = problem_.muEnvironment;
+        Wrench2 total = Wrench2::Zero();
         for (std::size_t i = 0; i < step.envContacts.size(); ++i) {
-            const PlanContact& written = step.envContacts[i];
-            if (!written.force) continue;
-            const Vector2& force = *written.force;
+            const PlanContact& declared = step.envContacts[i];
+            if (!declared.force) continue;
+            const Vector2& force = *declared.force;
+            const bool loaded = force.norm() > tolerance;
             const std::string name = "env_contacts[" + std::to_string(i) + "]";
-            const std::optional<std::size_t> match = matchContact(k, written);
-            if (!match) {
-                if (force.cwiseAbs().maxCoeff() > tolerance) {
+            const std::optional<FollowedPair> pair = declaredPair(k, step, target, declared);
+            if (!pair) {
+                if (loaded) {
                     log_.add(k, kRuleForces,
-                             name + " at " + point(written.point) + " carries force " + point(force) +
-                                 " N but the object does not touch the environment there");
+                             name + " at " + point(declared.point) + " carries " + number(force.norm()) +
+                                 " N but no object-environment pair within " + millimetres(tolerances_.pairingBand) +
+                                 " has that point and normal " + point(declared.normal));
                 }
                 continue;
             }
-            const Contact& contact = contacts_O_[k][*match];
-            const ContactState state = moving ? classify(contact, xi) : ContactState::kFixed;
-            checkCone(k, name, force, problem_.muEnvironment, tolerance);
-            const double mu = problem_.muEnvironment;
-            if (state == ContactState::kSeparate && force.cwiseAbs().maxCoeff() > tolerance) {
+            checkCone(k, name, force, mu);
+            const int sign = mechanics_.slipSign(*pair);
+            if (declared.mode == ContactState::kSeparate && loaded) {
+                log_.add(k, kRuleForces, name + " is declared separate but carries " + number(force.norm()) + " N");
+            } else if (!mechanics_.carriesForce(*pair) && loaded) {
                 log_.add(k, kRuleForces,
-                         name + " separates in the motion to the next step but carries force " + point(force) + " N");
-            } else if (state == ContactState::kRightSlide && std::abs(force.y() + mu * force.x()) > tolerance) {
+                         name + " carries " + number(force.norm()) + " N across a gap of " +
+                             millimetres(pair->gap()) + " (limit " + millimetres(mechanics_.object().gap) + ")");
+            } else if (sign != 0 && std::abs(force.y() + sign * mu * force.x()) > tolerance) {
                 log_.add(k, kRuleForces,
-                         name + " slides along +t: its tangential force must be -mu * normal = " +
-                             number(-mu * force.x()) + " N, not " + number(force.y()) + " N");
-            } else if (state == ContactState::kLeftSlide && std::abs(force.y() - mu * force.x()) > tolerance) {
-                log_.add(k, kRuleForces,
-                         name + " slides along -t: its tangential force must be mu * normal = " +
-                             number(mu * force.x()) + " N, not " + number(force.y()) + " N");
+                         name + " slides " + millimetres(std::abs(pair->slip)) + (sign > 0 ? " along +t" : " along -t") +
+                             ": its tangential force must be " + number(-sign * mu * force.x()) + " N, not " +
+                             number(force.y()) + " N");
             }
-            const ContactRows rows = contactRows(contact.point, contact.normal);
+            const ContactRows rows = contactRows(pair->contact_O.point, pair->contact_O.normal);
             total += force.x() * rows.a + force.y() * rows.b;
         }
+        return total;
+    }
 
-        if (const std::optional<Wrench2> external = externalWrench(X_WO, xi)) {
+    void checkDeclaredBalance(std::size_t k, const Pose2& X_WO, const Twist2& xi, const Wrench2& total) {
+        if (const std::optional<Wrench2> external = mechanics_.externalWrench(X_WO, xi)) {
             const Wrench2 residual = total + *external;
-            if (residual.head<2>().norm() > tolerance || std::abs(residual.z()) > tolerance * length_) {
+            if (!mechanics_.withinBalance(residual)) {
+                const double limit = mechanics_.balanceTolerance();
                 log_.add(k, kRuleForces,
-                         "the written forces leave a net force of " + number(residual.head<2>().norm()) +
-                             " N and a net torque of " + number(residual.z()) + " N m on the object (limit " +
-                             number(tolerance) + " N, " + number(tolerance * length_) + " N m)");
+                         "the declared forces leave " + number(residual.head<2>().norm()) + " N and " +
+                             number(residual.z()) + " N m unbalanced (limit " + number(limit) + " N, " +
+                             number(limit * mechanics_.length()) + " N m)");
             }
-        } else {
-            // Planar world at rest: the support must be able to supply -total.
-            const double excess = limitSurfaceValue(-total);
-            if (excess > 1.0 + tolerances_.forceTolerance) {
-                log_.add(k, kRuleForces,
-                         "the written forces push the resting object with a wrench outside the support's limit "
-                         "surface (value " +
-                             number(excess) + " > 1)");
-            }
+            return;
+        }
+        // Planar world at rest: the support must be able to supply -total.
+        const double value = mechanics_.limitSurfaceValue(-total);
+        if (value > 1.0 + tolerances_.planarBalance) {
+            log_.add(k, kRuleForces,
+                     "the declared forces push the resting object with a wrench outside the support's limit "
+                     "surface (value " +
+                         number(value) + ", limit " + number(1.0 + tolerances_.planarBalance) + ")");
         }
     }
 
-    void checkCone(std::size_t k, const std::string& name, const Vector2& force, double mu, double tolerance) {
+    void checkCone(std::size_t k, const std::string& name, const Vector2& force, double mu) {
+        const double tolerance = mechanics_.declaredForceTolerance();
         if (force.x() < -tolerance) {
             log_.add(k, kRuleForces, name + " pulls: normal force " + number(force.x()) + " N < 0");
         } else if (std::abs(force.y()) > mu * force.x() + tolerance) {
             log_.add(k, kRuleForces,
-                     name + " force " + point(force) +
-                         " N is outside its friction cone (|tangential| <= " + number(mu) + " * normal)");
+                     name + " force " + point(force) + " N is outside its friction cone (|tangential| <= " +
+                         number(mu) + " * normal)");
         }
     }
 
-    /// The detected contact (index into contacts at step k) that a written contact stands for.
-    std::optional<std::size_t> matchContact(std::size_t k, const PlanContact& written) const {
-        // Several contacts can share a point (a corner on a corner) with nearly parallel normals:
+    /// The candidate (index into candidates_W_[k]) that a declared contact stands for.
+    std::optional<std::size_t> matchContact(std::size_t k, const PlanContact& declared) const {
+        // Several pairs can share a point (a corner on a corner) with nearly parallel normals:
         // take the closest point, and among points equally close the best-aligned normal.
         std::optional<std::size_t> best;
         double bestDistance = tolerances_.pairingBand;
         double bestCosine = tolerances_.normalMatchCosine;
-        const double normalNorm = written.normal.norm();
+        const double normalNorm = declared.normal.norm();
         if (normalNorm == 0.0) return best;
-        for (std::size_t i = 0; i < contacts_W_[k].size(); ++i) {
-            const Contact& detected = contacts_W_[k][i];
-            const double distance = (detected.point - written.point).norm();
-            const double cosine = detected.normal.dot(written.normal) / normalNorm;
+        for (std::size_t i = 0; i < candidates_W_[k].size(); ++i) {
+            const Contact& candidate = candidates_W_[k][i];
+            const double distance = (candidate.point - declared.point).norm();
+            const double cosine = candidate.normal.dot(declared.normal) / normalNorm;
             if (distance > tolerances_.pairingBand || cosine < tolerances_.normalMatchCosine) continue;
             const bool closer = distance < bestDistance - kSamePointDistance;
             const bool asClose = std::abs(distance - bestDistance) <= kSamePointDistance;
@@ -528,192 +910,13 @@ private:
         return best;
     }
 
-    // ---- mechanics ----
-
-    /// The state of a contact under body displacement xi (see PlanCheckerTolerances::velocityTolerance).
-    ContactState classify(const Contact& contact_O, const Twist2& xi) const {
-        const ContactRows rows = contactRows(contact_O.point, contact_O.normal);
-        const double scale = std::sqrt(xi.head<2>().squaredNorm() + length_ * length_ * xi.z() * xi.z());
-        const double tolerance = tolerances_.velocityTolerance * scale + std::max(0.0, -contact_O.distance) +
-                                 tolerances_.absoluteVelocityTolerance * length_;
-        const double normalVelocity = rows.a.dot(xi);
-        const double slip = rows.b.dot(xi);
-        if (normalVelocity > tolerance) return ContactState::kSeparate;
-        if (std::abs(slip) <= tolerance) return ContactState::kFixed;
-        return slip > 0.0 ? ContactState::kRightSlide : ContactState::kLeftSlide;
-    }
-
-    void addEnvironmentGenerators(Generators& generators, const Contact& contact_O, ContactState state,
-                                  const Twist2& xi) const {
-        const ContactRows rows = contactRows(contact_O.point, contact_O.normal);
-        const double mu = problem_.muEnvironment;
-        switch (state) {
-            case ContactState::kSeparate:
-                return;
-            case ContactState::kFixed:
-                generators.addSticking(rows, mu, -1);
-                return;
-            case ContactState::kRightSlide:
-            case ContactState::kLeftSlide:
-                generators.addSliding(rows, mu, rows.b.dot(xi) > 0.0 ? 1.0 : -1.0);
-                return;
-        }
-    }
-
-    void addFingerGenerators(Generators& generators, const std::vector<FingerContact>& fingers) const {
-        for (const FingerContact& finger : fingers) {
-            generators.addSticking(contactRows(finger.point, finger.normal), problem_.muManipulator, finger.index);
-        }
-    }
-
-    Vector2 fingerNormal(const Vector2& p_O) const {
-        return problem_.objectOutline.at(problem_.objectOutline.project(p_O)).inwardNormal;
-    }
-
-    std::vector<FingerContact> fingerContacts(const std::vector<std::optional<Vector2>>& fingers) const {
-        std::vector<FingerContact> contacts;
-        for (std::size_t j = 0; j < fingers.size(); ++j) {
-            if (fingers[j])
-                contacts.push_back(FingerContact{static_cast<int>(j), *fingers[j], fingerNormal(*fingers[j])});
-        }
-        return contacts;
-    }
-
-    /// Gravity m g at the centre of mass, object frame of pose X_WO, about the object origin.
-    Wrench2 gravityWrench(const Pose2& X_WO) const {
-        const Vector2 f_O = X_WO.inverseRotateVector(problem_.mass * problem_.gravity);
-        Wrench2 wrench;
-        wrench << f_O, cross2(problem_.centerOfMass, f_O);
-        return wrench;
-    }
-
-    /**
-     * The wrench the contact forces must balance during body displacement xi from X_WO: gravity
-     * (vertical), or the exact limit-surface support wrench (planar, mechanics.md 5.4); empty in the
-     * planar world at rest, where the support supplies whatever is needed inside its limit surface.
-     */
-    std::optional<Wrench2> externalWrench(const Pose2& X_WO, const Twist2& xi) const {
-        if (problem_.worldType == WorldType::kVertical) return gravityWrench(X_WO);
-        const double fMax = problem_.supportMaxForce;
-        const double c = fMax > 0.0 ? problem_.supportMaxTorque / fMax : 0.0;
-        const Vector2& r_G = problem_.centerOfMass;
-        const Vector2 v_G = xi.head<2>() + xi.z() * perpendicular(r_G);
-        const double norm = std::sqrt(v_G.squaredNorm() + c * c * xi.z() * xi.z());
-        const double scale = std::sqrt(xi.head<2>().squaredNorm() + length_ * length_ * xi.z() * xi.z());
-        if (scale <= tolerances_.absoluteVelocityTolerance * length_ || norm == 0.0) return std::nullopt;
-        const Vector2 f = -fMax * v_G / norm;
-        const double tau_G = -fMax * c * c * xi.z() / norm;
-        Wrench2 wrench;
-        wrench << f, tau_G + cross2(r_G, f);
-        return wrench;
-    }
-
-    /// w' A w for a support wrench about the object origin (1 on the limit surface).
-    double limitSurfaceValue(const Wrench2& w_O) const {
-        const Vector2 f = w_O.head<2>();
-        const double tau_G = w_O.z() - cross2(problem_.centerOfMass, f);
-        const double forceRatio = problem_.supportMaxForce > 0.0 ? f.norm() / problem_.supportMaxForce : 0.0;
-        const double torqueRatio = problem_.supportMaxTorque > 0.0 ? tau_G / problem_.supportMaxTorque : 0.0;
-        return std::sqrt(forceRatio * forceRatio + torqueRatio * torqueRatio);
-    }
-
-    /**
-     * Whether generator magnitudes alpha >= 0 (finger sums within max_normal_force) exist with
-     * |sum alpha_j w_j + external| within the equilibrium tolerance. Decided by
-     * min 1/2 |alpha|^2 over that polytope (magnitudes in units of the force scale W, torques in W l);
-     * when infeasible, a second QP finds the least-squares residual for the message.
-     */
-    Balance balanceWrench(const Generators& generators, const Wrench2& external) {
-        const Eigen::DiagonalMatrix<double, 3> toScaled(1.0, 1.0, 1.0 / length_);
-        const int n = static_cast<int>(generators.wrenches.size());
-        MatrixX G(3, n);
-        for (int j = 0; j < n; ++j) G.col(j) = toScaled * generators.wrenches[static_cast<std::size_t>(j)];
-        const Vector3 F = toScaled * external / forceScale_;
-        const double tau = tolerances_.equilibriumTolerance;
-
-        Balance balance;
-        if (n == 0) {
-            balance.balanced = F.cwiseAbs().maxCoeff() <= tau;
-            balance.residual = external;
-            return balance;
-        }
-
-        // Finger force limits: sum of a finger's generator magnitudes <= max_normal_force / W.
-        std::vector<int> limitedFingers;
-        if (problem_.fingerMaxNormalForce) {
-            for (int finger : generators.finger) {
-                if (finger >= 0 &&
-                    std::find(limitedFingers.begin(), limitedFingers.end(), finger) == limitedFingers.end()) {
-                    limitedFingers.push_back(finger);
-                }
-            }
-        }
-        const int limits = static_cast<int>(limitedFingers.size());
-        MatrixX bounds = MatrixX::Zero(n + limits, n);
-        VectorX boundValues = VectorX::Zero(n + limits);
-        bounds.topRows(n).setIdentity();
-        for (int l = 0; l < limits; ++l) {
-            for (int j = 0; j < n; ++j) {
-                if (generators.finger[static_cast<std::size_t>(j)] == limitedFingers[static_cast<std::size_t>(l)]) {
-                    bounds(n + l, j) = -1.0;
-                }
-            }
-            boundValues(n + l) = -*problem_.fingerMaxNormalForce / forceScale_;
-        }
-
-        QpProblem feasibility;
-        feasibility.H = MatrixX::Identity(n, n);
-        feasibility.g = VectorX::Zero(n);
-        feasibility.A_E = MatrixX::Zero(0, n);
-        feasibility.b_E = VectorX::Zero(0);
-        feasibility.A_I.resize(n + limits + 6, n);
-        feasibility.A_I << bounds, G, -G;
-        feasibility.b_I.resize(n + limits + 6);
-        feasibility.b_I << boundValues, -F - Vector3::Constant(tau), F - Vector3::Constant(tau);
-        const QpResult& result = solver_.solve(feasibility);
-        balance.status = result.status;
-        if (result.optimal()) {
-            balance.balanced = true;
-            balance.residual = forceScale_ * (toScaled.inverse() * (G * result.x + F));
-            return balance;
-        }
-
-        QpProblem leastResidual;
-        leastResidual.H = G.transpose() * G + kResidualRegularization * MatrixX::Identity(n, n);
-        leastResidual.g = G.transpose() * F;
-        leastResidual.A_E = MatrixX::Zero(0, n);
-        leastResidual.b_E = VectorX::Zero(0);
-        leastResidual.A_I = bounds;
-        leastResidual.b_I = boundValues;
-        const QpResult& best = solver_.solve(leastResidual);
-        const Vector3 residual = best.x.size() == n ? Vector3(G * best.x + F) : F;
-        balance.residual = forceScale_ * (toScaled.inverse() * residual);
-        return balance;
-    }
-
-    std::string unbalancedText(const Balance& balance) const {
-        std::string text = "the smallest net wrench the contacts leave is " +
-                           number(balance.residual.head<2>().norm()) + " N, " + number(balance.residual.z()) +
-                           " N m (limit " + number(tolerances_.equilibriumTolerance * forceScale_) + " N, " +
-                           number(tolerances_.equilibriumTolerance * forceScale_ * length_) + " N m)";
-        if (balance.status != QpStatus::kInfeasible && balance.status != QpStatus::kOptimal) {
-            text += std::string(" [force QP: ") + qpStatusName(balance.status) + "]";
-        }
-        return text;
-    }
-
     const Problem& problem_;
     PlanCheckerTolerances tolerances_;
-    ContactDetector detector_;
-    double length_{1.0};
-    double forceScale_{1.0};
-    ActiveSetQpSolver solver_;
+    Mechanics mechanics_;
     ViolationLog log_;
     std::vector<bool> finite_;
-    std::vector<std::vector<Contact>> contacts_W_;
-    std::vector<std::vector<Contact>> contacts_O_;
+    std::vector<std::vector<Contact>> candidates_W_;  ///< per step: every pair within the pairing band
 };
-
 }  // namespace
 
 std::size_t PlanCheckReport::count(const std::string& rule) const {
@@ -723,6 +926,12 @@ std::size_t PlanCheckReport::count(const std::string& rule) const {
 
 PlanCheckReport checkPlan(const Problem& problem, const Plan& plan, const PlanCheckerTolerances& tolerances) {
     return Checker(problem, tolerances).run(plan);
+}
+
+std::optional<std::string> restViolation(const Problem& problem, const Pose2& X_WO,
+                                         const std::vector<std::optional<Vector2>>& fingers_O) {
+    Mechanics mechanics(problem, PlanCheckerTolerances{});
+    return mechanics.staticViolation(X_WO, mechanics.candidates(X_WO), mechanics.fingerContacts(fingers_O));
 }
 
 std::string formatViolation(const PlanViolation& violation) {

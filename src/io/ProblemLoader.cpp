@@ -23,6 +23,7 @@
 #include "cmgp/geometry/ContactDetector.h"
 #include "cmgp/geometry/Polygon.h"
 #include "cmgp/io/AtomicFile.h"
+#include "cmgp/io/PlanChecker.h"
 
 namespace cmgp {
 
@@ -523,6 +524,15 @@ void checkStart(const YamlReader& reader, const Problem& problem, const ProblemL
     }
 }
 
+// plan-format.md rule 5: the object is at rest at the start with the initial fingers (none: the
+// environment alone), so that a plan never starts with an object that is already falling or sliding.
+void checkStartAtRest(const YamlReader& reader, const Problem& problem) {
+    const std::vector<std::optional<Vector2>> fingers(problem.initialFingers.begin(), problem.initialFingers.end());
+    if (const std::optional<std::string> reason = restViolation(problem, problem.start, fingers)) {
+        reader.fail("start", "the object is not at rest at the start pose: " + *reason);
+    }
+}
+
 Problem readProblem(const YamlReader& reader, const YAML::Node& root, const ProblemLoadOptions& options) {
     const Map document(reader, Field{root, ""},
                        {"format", "name", "description", "world", "object", "environment", "friction", "fingers",
@@ -566,6 +576,7 @@ Problem readProblem(const YamlReader& reader, const YAML::Node& root, const Prob
     if (const auto plannerField = document.optional("planner")) readPlanner(reader, *plannerField, problem);
 
     checkStart(reader, problem, options);
+    checkStartAtRest(reader, problem);
     return problem;
 }
 

@@ -137,7 +137,8 @@ TEST(PlanChecker, LiftingWithWeakFingersIsNotQuasistatic) {
         makePlan(problem, {makeStep(problem.start, pinch, PlanEvent::kStart), makeStep(Pose2(2.0, 1.05, 0.0), pinch)});
     const PlanCheckReport report = checkPlan(problem, plan);
     EXPECT_TRUE(reported(report, 1, "quasistatic")) << describe(report);
-    EXPECT_EQ(report.violations.size(), 1u) << describe(report);
+    EXPECT_TRUE(reported(report, 1, "rest")) << describe(report);  // the plan ends in mid-air
+    EXPECT_EQ(report.violations.size(), 2u) << describe(report);
 }
 
 TEST(PlanChecker, TeleportIsNotDense) {
@@ -165,6 +166,7 @@ TEST(PlanChecker, UnsupportedRelocationIsReported) {
     // the 10 N weight.
     Problem problem = loadProblem(test::problemPath("03_unpacking"));
     problem.start = Pose2(0.5, 3.0, 0.0);
+    problem.initialFingers = {Vector2(-0.39, 0.0), Vector2(0.39, 0.0)};  // at rest at the start (rule 5)
     const Fingers pinch{Vector2(-0.39, 0.0), Vector2(0.39, 0.0)};
     const Fingers moved{Vector2(-0.39, 0.0), Vector2(0.39, 0.5)};
     const Plan plan =

@@ -2,81 +2,75 @@
 
 /**
  * \file
- * \brief Independent re-verification of a plan (`cmgp-plan/1`) against the five validity rules of
- * the plan format ("What makes a plan valid").
+ * \brief Independent re-verification of a plan (`cmgp-plan/1`) against the validity rules of the
+ * plan format ("What makes a plan valid", rules 1-7).
  *
- * The checker trusts nothing the plan says about physics: at every pose it detects the
- * object-environment contacts itself (pairs within the pairing band), derives the body twist of
- * every move from the two poses (the true SE(2) logarithm), classifies each contact from that twist
- * and decides with its own feasibility QP whether forces exist that make the motion quasi-static.
- * Modes written in the plan are ignored; forces written in the plan are checked on top (they must
- * balance the object when present).
+ * A controller executes what the plan says, so the checker trusts nothing in it and rebuilds the
+ * physics from the poses alone: which pairs can push (a pair carries force only if its gap is at
+ * most eps_gap at both poses of a motion, so nothing is held across a gap), and how (sticking or
+ * sliding from the exact slip of the followed pair, not from a linearised twist). Tolerances scale
+ * with the object (ObjectTolerances, L = sqrt(area)), so a 10 cm block is held to its own millimetre.
+ * Balances allow the spec's 0.5 % of the weight (vertical) or 3 % of the support's max_force
+ * (planar), which is what lets a plan rounded to 1e-6 stay valid; what the plan declares (labels,
+ * forces) must then agree with that reconstruction, within 1e-4 of the same force scale.
  *
  * Rules and their stable ids (PlanViolation::rule):
- * - 1 `start` (first pose is the problem's start), `event` ("start" on the first step and only
- *   there), `goal` (a solved plan ends in the goal region).
- * - 2 `penetration` (object), `finger-penetration` (finger disk), `finger-count` (one entry per
- *   finger), `finger-off-outline`, `finger-forbidden` (within the on-outline tolerance of a forbidden
- *   segment and farther than it from both ends: a corner shared with an allowed edge is allowed),
- *   `finger-workspace` (world-frame box, same slack).
- * - 3 `fingers-changed` (fingers held during a move), `quasistatic` (the move is feasible).
- * - 4 `relocate-pose` (the object does not move), `relocate-equilibrium` (static equilibrium with
- *   the kept fingers and the environment).
- * - 5 `dense` (step length), `finite` (every number finite).
- * - `forces`: forces written in the plan are in their cones (on the right edge for sliding
- *   contacts, zero for separating ones, within the finger limit) and balance the object.
+ * - 1 `start`, `event` ("start" on the first step and only there), `goal`.
+ * - 2 `penetration` (object, eps_pen), `finger-penetration` (finger disk, eps_pen), `finger-count`,
+ *   `finger-off-outline`, `finger-forbidden` (a corner shared with an allowed edge is allowed),
+ *   `finger-workspace`.
+ * - 3 `fingers-changed`, `quasistatic` (forces exist in the cones of the pairs that may carry force
+ *   and of the held fingers that balance gravity or the limit-surface support wrench).
+ * - 4 `relocate-pose` (unchanged within kPlanUnchangedPose), `relocate-equilibrium` (kept fingers
+ *   and pairs within eps_gap, all sticking).
+ * - 5 `rest` (the start with the problem's initial fingers, the last step with its own).
+ * - 6 `dense`, `finite`.
+ * - 7 `labels` (a declared mode agrees with the slip of the motion to the next step) and `forces`
+ *   (declared forces in their cones, on the edge opposing a slip, zero across a gap or when
+ *   separating, and balancing the object).
  */
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cmgp/common/PlanTolerances.h"
+#include "cmgp/common/Types.h"
 #include "cmgp/io/Plan.h"
 #include "cmgp/io/Problem.h"
+#include "cmgp/math/Pose2.h"
 
 namespace cmgp {
 
-/// \brief Rule 1: the first pose equals the problem's start within this, per component [m, m, rad].
-inline constexpr double kPlanStartTolerance = 1e-6;
-/// \brief Rule 2: the object and every finger disk may penetrate the environment by at most this [m].
-inline constexpr double kPlanMaxPenetration = 2e-3;
-/// \brief Rule 3: object-environment pairs closer than this are contacts [m].
-inline constexpr double kPlanPairingBand = 1e-2;
-/// \brief Rule 2: a finger point lies within this of the object outline [m].
-inline constexpr double kPlanOnOutlineTolerance = 1e-6;
-/// \brief Rule 5: consecutive poses differ by at most this in |dx| + |dy| + |dtheta| (dtheta wrapped).
-inline constexpr double kPlanMaxStepLength = 0.25;
+/// \brief Rules 3-5 and 7, vertical world: forces balance gravity within this fraction of the weight.
+inline constexpr double kPlanVerticalBalance = 5e-3;
+/// \brief Rules 3 and 7, planar world: forces balance the support within this fraction of max_force.
+inline constexpr double kPlanPlanarBalance = 3e-2;
+/// \brief Rule 7: cone, edge and zero-force conditions hold within this fraction of the force scale.
+inline constexpr double kPlanDeclaredForceTolerance = 1e-4;
 
 /**
- * \brief The checker's tolerances. The first five are the plan format's numbers; the others are the
- * checker's own numerical choices, relative to the problem's scales: the characteristic length l
- * (Problem::characteristicLength()) and the force scale W (the weight in the vertical world, the
- * support's f_max in the planar world).
+ * \brief The checker's tolerances: the plan format's numbers by default (the eps_* that scale with
+ * the object come from ObjectTolerances::forArea of the problem's outline), and the checker's own
+ * numerical choices. Torque limits are the force limits times L = sqrt(object area).
  */
 struct PlanCheckerTolerances {
     double startTolerance{kPlanStartTolerance};          ///< [m, m, rad], per component
-    double maxPenetration{kPlanMaxPenetration};          ///< [m]
-    double pairingBand{kPlanPairingBand};                ///< [m]
+    double pairingBand{kPlanPairingBand};                ///< candidate pairs at the first pose [m]
     double onOutlineTolerance{kPlanOnOutlineTolerance};  ///< [m]; also the forbidden-segment and workspace slack
     double maxStepLength{kPlanMaxStepLength};            ///< [m + rad]
-    /// Slack on the step-length limit for rounding in written poses [m + rad].
-    double stepLengthSlack{1e-9};
-    /// "Unchanged": fingers held during a move, kept fingers and the pose of a relocation [m, rad].
-    double holdTolerance{1e-9};
-    /**
-     * Contact classification from the twist xi of a move, relative to |xi|_W = |(v_x, v_y, l omega)|:
-     * a contact separates when a.xi > tol and slides when |b.xi| > tol, with
-     * tol = velocityTolerance |xi|_W + max(0, -d) + absoluteVelocityTolerance l (d the signed distance:
-     * closing a penetration of depth -d in one step still counts as contacting).
-     */
-    double velocityTolerance{1e-3};
-    double absoluteVelocityTolerance{1e-9};  ///< the absolute part of that tolerance, times l
-    /// The checker's own QP may leave a net wrench of this times W (forces) and W l (torques).
-    double equilibriumTolerance{1e-6};
-    /// Forces written in the plan: cone, edge and balance slack, times W (and W l for torques).
-    double forceTolerance{1e-4};
-    /// A written environment force is matched to a detected contact whose normal has at least this
-    /// dot product with the written one (and whose point is within the pairing band).
+    /// Slack on the step-length limit: both poses rounded to kPlanRounding move each of the three
+    /// components by up to kPlanRounding [m + rad].
+    double stepLengthSlack{3.0 * kPlanRounding};
+    /// "Unchanged": fingers held during a move, kept fingers and the pose of a relocation, and a
+    /// motion counted as at rest [m, rad].
+    double holdTolerance{kPlanUnchangedPose};
+    double verticalBalance{kPlanVerticalBalance};  ///< fraction of the weight
+    double planarBalance{kPlanPlanarBalance};      ///< fraction of the support's max_force
+    double declaredForceTolerance{kPlanDeclaredForceTolerance};  ///< fraction of the force scale
+    /// A declared environment contact is matched to a pair at its step whose normal has at least
+    /// this dot product with the declared one (and whose point is within the pairing band).
     double normalMatchCosine{0.98};
 };
 
@@ -103,34 +97,41 @@ struct PlanCheckReport {
 /**
  * \brief Checks a plan against every validity rule of the plan format.
  *
- * Move steps (rule 3): contacts detected at the first pose (world frame, within the pairing band),
- * twist xi = log(X_k, X_k+1); per environment contact with rows a = (n; p x n), b = (t; p x t)
- * (object frame): separating -> no force; sticking -> any force in the cone of mu_environment;
- * sliding -> a force on the cone edge opposing the slip. Fingers are always sticking with
- * mu_manipulator and normal force <= max_normal_force. The move is feasible when cone-generator
- * magnitudes alpha >= 0 exist with sum alpha_j w_j + F = 0 (within equilibriumTolerance), F the
- * gravity wrench m g at the centre of mass at pose k (vertical world) or the exact limit-surface
- * support wrench w_s = -f_max D xi_G / sqrt(xi_G' D xi_G), D = diag(1, 1, (m_max / f_max)^2), about the
- * centre of mass, moved to the object origin (planar world).
+ * Move k -> k+1 (rule 3): the candidate pairs are ContactDetector::contacts() at X_k within the
+ * pairing band, each measured to its edge segment (followPair) at X_k and X_k+1; a pair carries
+ * force only if both gaps are <= eps_gap; it slides when |pairSlip| > eps_slip (force on the cone
+ * edge opposing the slip of mu_environment), else sticks (anywhere in the cone). Fingers stick
+ * (mu_manipulator, normal force <= max_normal_force). Forces must balance gravity at the centre of
+ * mass (vertical) or the limit-surface support wrench w_s = -f_max D xi_G / sqrt(xi_G' D xi_G),
+ * D = diag(1, 1, (m_max / f_max)^2), of the body twist xi = log(X_k^-1 X_k+1) (planar).
  *
- * Relocations (rule 4): static equilibrium at the pose with only the kept fingers (non-null and
- * unchanged in both steps) and every environment contact sticking. In the planar world a resting
- * object is held by the support, which supplies any wrench inside its limit surface; with all
- * contact forces zero the object is in equilibrium, so the condition always holds there.
+ * Relocations (rule 4) and the two ends (rule 5): static equilibrium with the given fingers and the
+ * pairs within eps_gap, all sticking; a resting object in the planar world is held by the support.
  *
- * Forces written in the plan at step k belong to the motion k -> k+1: they must balance the object
- * for that twist when step k+1 is a move, and statically otherwise (a relocation or the last step).
- * Environment forces are applied at the detected contact they match.
+ * Declared labels and forces at step k (rule 7) belong to the motion k -> k+1, or to rest before a
+ * relocation and at the last step; declared environment contacts are matched to the pairs of step k
+ * by point and normal, and their forces applied there.
  *
  * @param[in] problem the loaded problem the plan claims to solve (its name is not compared)
  * @param[in] plan the plan; any content is accepted (bad content is reported, never thrown)
  * @param[in] tolerances the rule limits and the checker's numerical tolerances
  * @return the violations found and the number of steps checked
- * @throws cmgp::Exception only if the problem's geometry or tolerances.pairingBand /
- *         tolerances.maxPenetration are rejected by ContactDetector (never for a loaded problem and
- *         the default tolerances)
+ * @throws cmgp::Exception only if the problem's geometry or tolerances.pairingBand are rejected by
+ *         ContactDetector (never for a loaded problem and the default tolerances)
  */
 PlanCheckReport checkPlan(const Problem& problem, const Plan& plan, const PlanCheckerTolerances& tolerances = {});
+
+/**
+ * \brief Rule 5, and the loader's at-rest rule: whether the object is in static equilibrium at X_WO
+ * with the fingers `fingers_O` and the environment pairs whose gap is at most eps_gap, all sticking
+ * (vertical world; in the planar world the support holds a resting object).
+ * @param[in] problem a loaded problem (outline, centre of mass and environment derived)
+ * @param[in] X_WO object pose in the world
+ * @param[in] fingers_O finger contact points p_OF [m], object frame; nullopt (or no entry) = not touching
+ * @return nothing when at rest; else one clause with the unbalanced force and torque and their limits
+ */
+std::optional<std::string> restViolation(const Problem& problem, const Pose2& X_WO,
+                                         const std::vector<std::optional<Vector2>>& fingers_O);
 
 /// \brief One line for a violation.
 /// @param[in] violation a violation from checkPlan()

@@ -50,7 +50,7 @@ constexpr double kFallbackForceScale = 1.0;
 
 std::string number(double value) {
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.4g", value);
+    std::snprintf(buffer, sizeof buffer, "%.4g", value + 0.0);  // + 0.0: -0 prints as 0
     return buffer;
 }
 

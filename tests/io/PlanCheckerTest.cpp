@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cmgp/common/PlanTolerances.h"
 #include "cmgp/io/Plan.h"
 #include "cmgp/io/PlanChecker.h"
 #include "cmgp/io/Problem.h"
@@ -344,6 +346,287 @@ TEST(PlanChecker, PlanarRotationAboutTheFingerIsNotQuasistatic) {
     steps.push_back(makeStep(exponential(problem.start, xi), fingers));
     const PlanCheckReport report = checkPlan(problem, makePlan(problem, steps));
     EXPECT_TRUE(reported(report, 1, "quasistatic")) << describe(report);
+}
+
+// ---- the revised rules (plan-format.md rules 3, 5 and 7; issues 13 and 18) ----
+
+/// Whether the violation of `rule` at `step` exists and its message holds every one of `parts`.
+::testing::AssertionResult reportedWith(const PlanCheckReport& report, std::size_t step, const std::string& rule,
+                                        const std::vector<std::string>& parts) {
+    for (const PlanViolation& violation : report.violations) {
+        if (violation.step != step || violation.rule != rule) continue;
+        for (const std::string& part : parts) {
+            if (violation.message.find(part) == std::string::npos) {
+                return ::testing::AssertionFailure() << "\"" << part << "\" not in: " << formatViolation(violation);
+            }
+        }
+        return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure() << "no " << rule << " at step " << step << " in:\n" << describe(report);
+}
+
+/// A number rounded to the plan format's text resolution kPlanRounding.
+double rounded(double value) { return std::round(value / kPlanRounding) * kPlanRounding; }
+Vector2 rounded(const Vector2& v) { return Vector2(rounded(v.x()), rounded(v.y())); }
+std::optional<Vector2> rounded(const std::optional<Vector2>& v) {
+    return v ? std::optional<Vector2>(rounded(*v)) : std::nullopt;
+}
+
+/// The plan with every pose, finger point, contact point and force rounded to kPlanRounding, as a
+/// plan written with six decimals reads back.
+Plan roundedPlan(Plan plan) {
+    for (PlanStep& step : plan.steps) {
+        step.pose = Pose2(rounded(step.pose.x()), rounded(step.pose.y()), rounded(step.pose.theta));
+        for (auto& finger : step.fingers) finger = rounded(finger);
+        for (auto& force : step.fingerForces) force = rounded(force);
+        for (PlanContact& contact : step.envContacts) {
+            contact.point = rounded(contact.point);
+            contact.normal = rounded(contact.normal);
+            contact.force = rounded(contact.force);
+        }
+    }
+    return plan;
+}
+
+/// The body twist of a rotation by omega about the body point c: v = -omega J c.
+Twist2 rotationAbout(const Vector2& c, double omega) {
+    return Twist2(-omega * perpendicular(c).x(), -omega * perpendicular(c).y(), omega);
+}
+
+/// A plan of `steps` exact SE(2) rotations by omega about the body point `pivot_O` from the start,
+/// `fingers` held; every step declares the pivot on the floor (normal +y) fixed.
+Plan pivotPlan(const Problem& problem, const Fingers& fingers, const Vector2& pivot_O, double omega, int steps) {
+    std::vector<PlanStep> plan{makeStep(problem.start, fingers, PlanEvent::kStart)};
+    for (int k = 1; k <= steps; ++k) plan.push_back(makeStep(exponential(plan.back().pose, rotationAbout(pivot_O, omega)), fingers));
+    for (PlanStep& step : plan) {
+        step.envContacts = {PlanContact{step.pose.transformPoint(pivot_O), Vector2(0.0, 1.0), ContactState::kFixed, std::nullopt}};
+    }
+    return makePlan(problem, plan);
+}
+
+/// Problem 01: pivot clockwise about the bottom-right corner (body (1, -1)) in steps of 0.08 rad,
+/// the largest that keep |dx| + |dy| + |dtheta| <= 0.25 (the centre, sqrt 2 from the pivot, moves
+/// by at most 2 * 0.08); fingers on the left face and on the top face near the pivot.
+Plan blockPivotPlan() {
+    return pivotPlan(blockProblem(), {Vector2(-1.0, 0.9), Vector2(0.8, 1.0)}, Vector2(1.0, -1.0), -0.08, 8);
+}
+
+/// Problem 01 scaled to a 0.1 m block (x 0.05, same mass and forces): the table's top at y = 0.
+const Problem& smallBlockProblem() {
+    static const Problem problem = parseProblem(R"(format: cmgp-problem/1
+name: small_block
+world: {type: vertical, gravity: [0.0, -10.0]}
+object:
+  pieces:
+    - [[-0.05, -0.05], [0.05, -0.05], [0.05, 0.05], [-0.05, 0.05]]
+  mass: 1.0
+environment:
+  - {name: table, box: {center: [0.0, -0.075], size: [1.0, 0.15], angle: 0.0}}
+friction: {environment: 0.3, manipulator: 0.8}
+fingers: {count: 2, radius: 0.0075, max_normal_force: 6.0}
+start: [0.1, 0.05, 0.0]
+goal: {pose: [0.1, 0.05, -1.5707963267948966], tolerance: [0.0316, 0.0316, 0.0632]}
+bounds: [[0.0, 0.2], [0.0, 0.2], [-6.3, 6.3]]
+)",
+                                                "small_block.yaml");
+    return problem;
+}
+
+/// The 0.1 m block pivoted about its bottom-right corner in exact steps of 0.2 rad (dense: the
+/// centre moves by at most 2 * 0.05 * 0.2 per step), fingers at the scaled points of blockPivotPlan.
+Plan smallBlockPivotPlan() {
+    return pivotPlan(smallBlockProblem(), {Vector2(-0.05, 0.045), Vector2(0.04, 0.05)}, Vector2(0.05, -0.05), -0.2, 3);
+}
+
+TEST(PlanCheckerRevised, PivotAboutAFixedCornerIsValid) {
+    const Plan plan = blockPivotPlan();
+    EXPECT_TRUE(test::matricesNear(plan.steps.back().pose.transformPoint(Vector2(1.0, -1.0)), Vector2(3.0, 0.0), 1e-12));
+    const PlanCheckReport report = checkPlan(blockProblem(), plan);
+    EXPECT_TRUE(report.valid()) << describe(report);
+}
+
+TEST(PlanCheckerRevised, PivotOfTheSmallBlockIsValid) {
+    const PlanCheckReport report = checkPlan(smallBlockProblem(), smallBlockPivotPlan());
+    EXPECT_TRUE(report.valid()) << describe(report);
+}
+
+TEST(PlanCheckerRevised, ValidPlansRoundedToMicrometresStayValid) {
+    const std::vector<std::pair<const Problem*, Plan>> plans{
+        {&blockProblem(), pushPlanWithForces(3.0, 1.0)},
+        {&blockProblem(), blockPivotPlan()},
+        {&smallBlockProblem(), smallBlockPivotPlan()},
+    };
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+        const PlanCheckReport exact = checkPlan(*plans[i].first, plans[i].second);
+        EXPECT_TRUE(exact.valid()) << "plan " << i << ":\n" << describe(exact);
+        const PlanCheckReport report = checkPlan(*plans[i].first, roundedPlan(plans[i].second));
+        EXPECT_TRUE(report.valid()) << "plan " << i << ":\n" << describe(report);
+    }
+}
+
+TEST(PlanCheckerRevised, PlanarPushRoundedToMicrometresStaysValid) {
+    const Problem problem = loadProblem(test::problemPath("07_narrow_passage_pushing"));
+    const Fingers fingers{Vector2(-0.5, 0.0)};
+    std::vector<PlanStep> steps{makeStep(problem.start, fingers, PlanEvent::kStart)};
+    for (int k = 1; k <= 3; ++k) {
+        steps.push_back(makeStep(Pose2(problem.start.x() + 0.05 * k, problem.start.y(), 0.0), fingers));
+    }
+    const PlanCheckReport report = checkPlan(problem, roundedPlan(makePlan(problem, steps)));
+    EXPECT_TRUE(report.valid()) << describe(report);
+}
+
+TEST(PlanCheckerRevised, BlockRisingWithoutFingersIsRejected) {
+    // Nothing holds the 10 N block once its corners leave the table: 3 mm after the first step.
+    const Problem& problem = blockProblem();
+    const Fingers none{std::nullopt, std::nullopt};
+    std::vector<PlanStep> steps{makeStep(problem.start, none, PlanEvent::kStart)};
+    for (int k = 1; k <= 4; ++k) steps.push_back(makeStep(Pose2(2.0, 1.0 + 0.003 * k, 0.0), none));
+    const PlanCheckReport report = checkPlan(problem, makePlan(problem, steps));
+    EXPECT_TRUE(reportedWith(report, 1, "quasistatic", {"2 apart (gap >= 3 mm, limit 1 mm)", "leave 10 N"}));
+    EXPECT_EQ(report.count("quasistatic"), 4u) << describe(report);
+    EXPECT_TRUE(reportedWith(report, 4, "rest", {"leave 10 N"}));
+}
+
+TEST(PlanCheckerRevised, PushFloatingAboveTheTableIsRejected) {
+    // Pushed 0.5 m by a finger at mid-height while floating 9 mm above the table: the corners are
+    // candidates (within 1 cm) but may carry no force, and one finger cannot hold 10 N.
+    Problem problem = blockProblem();
+    problem.start = Pose2(2.0, 1.009, 0.0);
+    const Fingers fingers{Vector2(-1.0, 0.0), std::nullopt};
+    std::vector<PlanStep> steps{makeStep(problem.start, fingers, PlanEvent::kStart)};
+    for (int k = 1; k <= 10; ++k) steps.push_back(makeStep(Pose2(2.0 + 0.05 * k, 1.009, 0.0), fingers));
+    const PlanCheckReport report = checkPlan(problem, makePlan(problem, steps));
+    EXPECT_EQ(report.count("quasistatic"), 10u) << describe(report);
+    EXPECT_TRUE(reportedWith(report, 1, "quasistatic", {"2 apart (gap >= 9 mm, limit 1 mm)", "1 finger(s)"}));
+    EXPECT_TRUE(reportedWith(report, 0, "rest", {"0 environment pair(s) within the gap limit of 1 mm"}));
+}
+
+TEST(PlanCheckerRevised, PivotCornerSlippingTheWrongWayIsRejected) {
+    // One step of the pivot also moves the block 5 mm along -x: the corner declared fixed slips
+    // 5 mm along -t, and the fingers cannot make that slide quasi-static.
+    Plan plan = blockPivotPlan();
+    constexpr std::size_t kSlipStep = 3;
+    for (std::size_t k = kSlipStep; k < plan.steps.size(); ++k) {
+        plan.steps[k].pose.translation.x() -= 0.005;
+        plan.steps[k].envContacts[0].point.x() -= 0.005;
+    }
+    const PlanCheckReport report = checkPlan(blockProblem(), plan);
+    EXPECT_TRUE(reportedWith(report, kSlipStep - 1, "labels",
+                             {"env_contacts[0] is declared fixed but slips 5 mm along -t", "(limit 0.1 mm)"}));
+    EXPECT_TRUE(reportedWith(report, kSlipStep, "quasistatic", {"0 sticking, 1 sliding"}));
+    EXPECT_EQ(report.count("labels"), 1u) << describe(report);
+}
+
+TEST(PlanCheckerRevised, FingerNearACornerPushingWithTheNeighbouringFaceConeIsRejected) {
+    // Finger 0 is 0.5 mm from the top-left corner on the top face (inward normal -y), not on the
+    // left face (+x). Sliding the block along +x then needs 0.8 f >= 0.3 (10 + f), f >= 6 N, above
+    // the 5 N limit; the declared forces are those of a left-face push at the corner (3 N along +x,
+    // floor normals 2 N and 8 N), which in the top face's frame push 3 N down and nothing along +x.
+    Problem problem = blockProblem();
+    problem.fingerMaxNormalForce = 5.0;
+    const Fingers fingers{Vector2(-1.0 + 5e-4, 1.0), std::nullopt};
+    std::vector<PlanStep> steps{makeStep(problem.start, fingers, PlanEvent::kStart)};
+    for (int k = 1; k <= 3; ++k) steps.push_back(makeStep(Pose2(2.0 + 0.05 * k, 1.0, 0.0), fingers));
+    for (std::size_t k = 0; k + 1 < steps.size(); ++k) {
+        const double x = steps[k].pose.x();
+        steps[k].fingerForces = {Vector2(3.0, 0.0), std::nullopt};
+        steps[k].envContacts = {
+            PlanContact{Vector2(x - 1.0, 0.0), Vector2(0.0, 1.0), ContactState::kRightSlide, Vector2(2.0, -0.6)},
+            PlanContact{Vector2(x + 1.0, 0.0), Vector2(0.0, 1.0), ContactState::kRightSlide, Vector2(8.0, -2.4)},
+        };
+    }
+    const PlanCheckReport report = checkPlan(problem, makePlan(problem, steps));
+    EXPECT_TRUE(reportedWith(report, 1, "quasistatic", {"0 sticking, 2 sliding", "1 finger(s)"}));
+    EXPECT_TRUE(reportedWith(report, 0, "forces", {"the declared forces leave 4.243 N"}));
+}
+
+TEST(PlanCheckerRevised, BlockOnASteepSlopeWithoutFingersIsNotAtRest) {
+    // A unit block on a 30 degree slope: tan 30 deg = 0.577 > mu = 0.3, so it slides away.
+    Problem problem = parseProblem(R"(format: cmgp-problem/1
+name: slope
+world: {type: vertical, gravity: [0.0, -10.0]}
+object:
+  pieces:
+    - [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]
+  mass: 1.0
+environment:
+  - {name: slope, box: {center: [0.5, -0.8660254037844386], size: [20.0, 2.0], angle: 0.5235987755982988}}
+friction: {environment: 0.7, manipulator: 0.8}
+fingers: {count: 1, radius: 0.1}
+start: [-0.25, 0.4330127018922193, 0.5235987755982988]
+goal: {pose: [-0.25, 0.4330127018922193, 0.5235987755982988], tolerance: [0.1, 0.1, 0.1]}
+bounds: [[-5.0, 5.0], [-5.0, 5.0], [-3.2, 3.2]]
+)",
+                                   "slope.yaml");
+    const Plan plan = makePlan(problem, {makeStep(problem.start, {std::nullopt}, PlanEvent::kStart)}, true);
+    EXPECT_TRUE(checkPlan(problem, plan).valid()) << describe(checkPlan(problem, plan));
+    problem.muEnvironment = 0.3;  // the loader rejects this problem; the checker must too
+    const PlanCheckReport report = checkPlan(problem, plan);
+    EXPECT_TRUE(reportedWith(report, 0, "rest",
+                             {"not at rest at the start", "2 environment pair(s) within the gap limit of 1 mm",
+                              "leave 2.3", "(limit 0.05 N, 0.05 N m)"}));
+    EXPECT_EQ(report.violations.size(), 1u) << describe(report);
+}
+
+/// The valid push with forces, forged by `forge` at every step that declares forces.
+PlanCheckReport checkForgedPush(const std::function<void(PlanStep&)>& forge) {
+    Plan plan = pushPlanWithForces(3.0, 1.0);
+    for (PlanStep& step : plan.steps) forge(step);
+    return checkPlan(blockProblem(), plan);
+}
+
+TEST(PlanCheckerRevised, SwappedModeLabelsAreRejected) {
+    const PlanCheckReport left = checkForgedPush([](PlanStep& step) {
+        for (PlanContact& contact : step.envContacts) contact.mode = ContactState::kLeftSlide;
+    });
+    EXPECT_TRUE(reportedWith(left, 0, "labels",
+                             {"env_contacts[0] is declared left-slide but slips 50 mm along +t", "the other way"}));
+    const PlanCheckReport fixed = checkForgedPush([](PlanStep& step) {
+        for (PlanContact& contact : step.envContacts) contact.mode = ContactState::kFixed;
+    });
+    EXPECT_TRUE(reportedWith(fixed, 0, "labels", {"declared fixed but slips 50 mm along +t", "(limit 0.1 mm)"}));
+    const PlanCheckReport separate = checkForgedPush([](PlanStep& step) {
+        for (PlanContact& contact : step.envContacts) contact.mode = ContactState::kSeparate;
+    });
+    EXPECT_TRUE(reportedWith(separate, 0, "forces", {"env_contacts[0] is declared separate but carries 3.654 N"}));
+}
+
+TEST(PlanCheckerRevised, PulledScaledAndZeroedForcesAreRejected) {
+    const PlanCheckReport pulled = checkForgedPush([](PlanStep& step) {
+        for (PlanContact& contact : step.envContacts) contact.force = -*contact.force;
+    });
+    EXPECT_TRUE(reportedWith(pulled, 0, "forces", {"env_contacts[0] pulls: normal force -3.5 N < 0"}));
+    const PlanCheckReport scaled = checkForgedPush([](PlanStep& step) {
+        for (PlanContact& contact : step.envContacts) contact.force = 3.0 * *contact.force;
+        for (auto& force : step.fingerForces) force = force ? std::optional<Vector2>(3.0 * *force) : std::nullopt;
+    });
+    EXPECT_TRUE(reportedWith(scaled, 0, "forces", {"the declared forces leave 20 N", "(limit 0.05 N, 0.1 N m)"}));
+    const PlanCheckReport zeroed = checkForgedPush([](PlanStep& step) {
+        for (PlanContact& contact : step.envContacts) contact.force = Vector2::Zero();
+        for (auto& force : step.fingerForces) force = force ? std::optional<Vector2>(Vector2::Zero()) : std::nullopt;
+    });
+    EXPECT_TRUE(reportedWith(zeroed, 0, "forces", {"the declared forces leave 10 N"}));
+}
+
+TEST(PlanCheckerRevised, FlippedNormalsAndDeletedFingersAreRejected) {
+    const PlanCheckReport flipped = checkForgedPush([](PlanStep& step) {
+        for (PlanContact& contact : step.envContacts) contact.normal = -contact.normal;
+    });
+    EXPECT_TRUE(reportedWith(flipped, 0, "forces",
+                             {"env_contacts[0] at (1, 0) carries 3.654 N but no object-environment pair within 10 mm"}));
+    const PlanCheckReport deleted = checkForgedPush([](PlanStep& step) { step.fingers[0] = std::nullopt; });
+    EXPECT_TRUE(reportedWith(deleted, 0, "forces", {"finger 0 does not touch the object but carries 3 N"}));
+    EXPECT_TRUE(reportedWith(deleted, 1, "quasistatic", {"0 finger(s)", "2 sliding"}));
+}
+
+TEST(PlanCheckerRevised, ForceAcrossAGapIsRejected) {
+    // The push lifted 1.5 mm off the table while the corners keep their declared forces.
+    Plan plan = pushPlanWithForces(3.0, 1.0);
+    for (PlanStep& step : plan.steps) step.pose.translation.y() += 0.0015;
+    Problem problem = blockProblem();
+    problem.start = plan.steps[0].pose;
+    const PlanCheckReport report = checkPlan(problem, plan);
+    EXPECT_TRUE(reportedWith(report, 0, "forces", {"env_contacts[0] carries 3.654 N across a gap of 1.5 mm (limit 1 mm)"}));
 }
 
 TEST(PlanChecker, FormatsViolationsAndSummaries) {

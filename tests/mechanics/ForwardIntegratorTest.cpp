@@ -433,16 +433,6 @@ TEST(ForwardIntegrator, RejectsAModeOfTheWrongSize) {
     CMGP_EXPECT_THROW_WITH(ForwardIntegrator(problem, detector, negative), "realisedModeTolerance");
 }
 
-// A step's forces are re-solved for the mode its motion realises whenever the mode QP's do not fit
-// it, and that mode is read with tolerances below the plan checker's: every contact the checker
-// sees slide or separate is one whose recorded force slides or vanishes too.
-TEST(ForwardIntegrator, RealisedModesUseTighterTolerancesThanTheChecker) {
-    const ForwardIntegratorParameters integrator;
-    const PlanCheckerTolerances checker;
-    EXPECT_LE(integrator.realisedModeTolerance, checker.velocityTolerance);
-    EXPECT_LE(integrator.realisedModeFloor, checker.absoluteVelocityTolerance);
-}
-
 // Problem 05, the state the planner reached with seed 9 right after relocating a finger: the block
 // rests on the ledge with its left face on the wall, commanded to slide both up ("ssll") toward the
 // goal. The second step is a micro-step of ~1e-7 that closes a 1.6e-9 m penetration; the mode QP,

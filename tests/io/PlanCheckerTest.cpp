@@ -450,6 +450,23 @@ TEST(PlanCheckerRevised, PivotOfTheSmallBlockIsValid) {
     EXPECT_TRUE(report.valid()) << describe(report);
 }
 
+TEST(PlanCheckerRevised, RelocationLeavingATiltedSmallBlockOnOneCornerIsRejected) {
+    // The 0.1 m block pivoted by 0.6 rad onto its right corner, then both fingers let go: its
+    // centre of mass lies to the left of the corner and the left corner is far above the table.
+    Plan plan = smallBlockPivotPlan();
+    PlanStep released = plan.steps.back();
+    released.fingers = {std::nullopt, std::nullopt};
+    released.event = PlanEvent::kRelocate;
+    plan.steps.push_back(released);
+    const std::size_t last = plan.steps.size() - 1;
+    const PlanCheckReport report = checkPlan(smallBlockProblem(), plan);
+    EXPECT_TRUE(reportedWith(report, last, "relocate-equilibrium",
+                             {"the kept fingers []", "0 finger(s) and 1 environment pair(s) within the gap limit of 1 mm",
+                              "(limit 0.05 N, 0.005 N m)"}));
+    EXPECT_TRUE(reportedWith(report, last, "rest", {"not at rest at the last step"}));
+    EXPECT_EQ(report.violations.size(), 2u) << describe(report);
+}
+
 TEST(PlanCheckerRevised, ValidPlansRoundedToMicrometresStayValid) {
     const std::vector<std::pair<const Problem*, Plan>> plans{
         {&blockProblem(), pushPlanWithForces(3.0, 1.0)},

@@ -9,7 +9,7 @@
  * physics from the poses alone: which pairs can push (a pair carries force only if its gap is at
  * most eps_gap at both poses of a motion, so nothing is held across a gap), and how (sticking or
  * sliding from the exact slip of the followed pair, not from a linearised twist). Tolerances scale
- * with the object (ObjectTolerances, L = sqrt(area)), so a 10 cm block is held to its own millimetre.
+ * with the object (ObjectTolerances, L = sqrt(area)), so a small block is held to gaps of its own size.
  * Balances allow the spec's 0.5 % of the weight (vertical) or 3 % of the support's max_force
  * (planar), which is what lets a plan rounded to 1e-6 stay valid; what the plan declares (labels,
  * forces) must then agree with that reconstruction, within 1e-4 of the same force scale.
@@ -57,7 +57,9 @@ inline constexpr double kPlanDeclaredForceTolerance = 1e-4;
  */
 struct PlanCheckerTolerances {
     double startTolerance{kPlanStartTolerance};          ///< [m, m, rad], per component
-    double pairingBand{kPlanPairingBand};                ///< candidate pairs at the first pose [m]
+    /// Candidate pairs lie within this of their edge segment at the first pose of a step; pairs
+    /// penetrating up to this deep are still listed (rule 2 reports beyond eps_pen) [m].
+    double pairingBand{kPlanPairingBand};
     double onOutlineTolerance{kPlanOnOutlineTolerance};  ///< [m]; also the forbidden-segment and workspace slack
     double maxStepLength{kPlanMaxStepLength};            ///< [m + rad]
     /// Slack on the step-length limit: both poses rounded to kPlanRounding move each of the three
@@ -76,7 +78,9 @@ struct PlanCheckerTolerances {
 
 /// \brief One broken rule at one step.
 struct PlanViolation {
-    std::size_t step{0};  ///< index into Plan::steps (the later step of a transition)
+    /// Index into Plan::steps: the later step of a transition (rules 3, 4, 6), the step that
+    /// declares them (rule 7: its labels and forces belong to the motion to the next step).
+    std::size_t step{0};
     std::string rule;     ///< stable id, see the file comment
     std::string message;  ///< what is wrong, with the numbers and their limits
 };
@@ -135,8 +139,8 @@ std::optional<std::string> restViolation(const Problem& problem, const Pose2& X_
 
 /// \brief One line for a violation.
 /// @param[in] violation a violation from checkPlan()
-/// @return "step <k>: <rule>: <message>", e.g. "step 12: penetration: object penetrates the
-/// environment by 0.0031 m (limit 0.002 m)"
+/// @return "step <k>: <rule>: <message>", e.g. "step 12: penetration: the object penetrates the
+/// environment by 3.1 mm (limit 2 mm)"
 std::string formatViolation(const PlanViolation& violation);
 
 /// \brief One line for a report.

@@ -755,15 +755,15 @@ private:
             if (declared.mode == ContactState::kSeparate) continue;
             const std::optional<FollowedPair> pair = declaredPair(k, step, target, declared);
             if (!pair) continue;
-            const std::string name = "env_contacts[" + std::to_string(i) + "] is declared " +
-                                     contactStateName(declared.mode) + " but slips " + millimetres(std::abs(pair->slip)) +
-                                     (pair->slip > 0.0 ? " along +t" : " along -t") + " to the next step (limit " +
-                                     millimetres(limit);
             const bool fixedSlips = declared.mode == ContactState::kFixed && std::abs(pair->slip) > limit;
             const bool rightGoesLeft = declared.mode == ContactState::kRightSlide && pair->slip < -limit;
             const bool leftGoesRight = declared.mode == ContactState::kLeftSlide && pair->slip > limit;
-            if (fixedSlips) log_.add(k, kRuleLabels, name + ")");
-            if (rightGoesLeft || leftGoesRight) log_.add(k, kRuleLabels, name + " the other way)");
+            if (!fixedSlips && !rightGoesLeft && !leftGoesRight) continue;
+            log_.add(k, kRuleLabels,
+                     "env_contacts[" + std::to_string(i) + "] is declared " + contactStateName(declared.mode) +
+                         " but slips " + millimetres(std::abs(pair->slip)) +
+                         (pair->slip > 0.0 ? " along +t" : " along -t") + " to the next step (limit " +
+                         millimetres(limit) + (fixedSlips ? ")" : " the other way)"));
         }
     }
 

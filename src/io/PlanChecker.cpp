@@ -834,7 +834,7 @@ private:
                 continue;
             }
             checkCone(k, name, force, mu);
-            const int sign = mechanics_.slipSign(*pair);
+            const int sign = slidingSign(declared.mode, *pair, target != nullptr);
             if (declared.mode == ContactState::kSeparate && loaded) {
                 log_.add(k, kRuleForces, name + " is declared separate but carries " + number(force.norm()) + " N");
             } else if (!mechanics_.carriesForce(*pair) && loaded) {
@@ -843,14 +843,26 @@ private:
                              millimetres(pair->gap()) + " (limit " + millimetres(mechanics_.object().gap) + ")");
             } else if (sign != 0 && std::abs(force.y() + sign * mu * force.x()) > tolerance) {
                 log_.add(k, kRuleForces,
-                         name + " slides " + millimetres(std::abs(pair->slip)) + (sign > 0 ? " along +t" : " along -t") +
-                             ": its tangential force must be " + number(-sign * mu * force.x()) + " N, not " +
+                         name + " slides along " + (sign > 0 ? "+t" : "-t") + " (declared " +
+                             contactStateName(declared.mode) + ", slip " + millimetres(pair->slip) +
+                             "): its tangential force must be " + number(-sign * mu * force.x()) + " N, not " +
                              number(force.y()) + " N");
             }
             const ContactRows rows = contactRows(pair->contact_O.point, pair->contact_O.normal);
             total += force.x() * rows.a + force.y() * rows.b;
         }
         return total;
+    }
+
+    /// The direction a declared force must oppose (+1: sliding along +t, 0: anywhere in the cone): the
+    /// slip of the motion when it exceeds eps_slip, else the declared slide of a moving step (a
+    /// controller commanding a slide pushes on the cone edge).
+    int slidingSign(ContactState declared, const FollowedPair& pair, bool moving) const {
+        const int actual = mechanics_.slipSign(pair);
+        if (actual != 0 || !moving) return actual;
+        if (declared == ContactState::kRightSlide) return 1;
+        if (declared == ContactState::kLeftSlide) return -1;
+        return 0;
     }
 
     void checkDeclaredBalance(std::size_t k, const Pose2& X_WO, const Twist2& xi, const Wrench2& total) {

@@ -608,6 +608,19 @@ TEST(PlanCheckerRevised, SwappedModeLabelsAreRejected) {
     EXPECT_TRUE(reportedWith(separate, 0, "forces", {"env_contacts[0] is declared separate but carries 3.654 N"}));
 }
 
+TEST(PlanCheckerRevised, DeclaredSlideNeedsItsForceOnTheConeEdge) {
+    // The pivot corner sticks, but a step that declares it right-sliding commands a slide: its
+    // force must lie on the cone edge opposing +t, tangential -0.3 * 5 N.
+    Plan plan = blockPivotPlan();
+    plan.steps[0].envContacts[0].mode = ContactState::kRightSlide;
+    plan.steps[0].envContacts[0].force = Vector2(5.0, 0.0);
+    const PlanCheckReport report = checkPlan(blockProblem(), plan);
+    EXPECT_TRUE(reportedWith(report, 0, "forces",
+                             {"env_contacts[0] slides along +t (declared right-slide, slip ",
+                              "its tangential force must be -1.5 N, not 0 N"}));
+    EXPECT_EQ(report.count("labels"), 0u) << describe(report);
+}
+
 TEST(PlanCheckerRevised, PulledScaledAndZeroedForcesAreRejected) {
     const PlanCheckReport pulled = checkForgedPush([](PlanStep& step) {
         for (PlanContact& contact : step.envContacts) contact.force = -*contact.force;

@@ -306,7 +306,8 @@ public:
 
     /// Whether a net wrench is within the balance tolerance: |force| and |torque| / L.
     bool withinBalance(const Wrench2& residual) const {
-        return residual.head<2>().norm() <= balanceTolerance() && std::abs(residual.z()) <= balanceTolerance() * length_;
+        const double limit = balanceTolerance();
+        return residual.head<2>().norm() <= limit && std::abs(residual.z()) <= limit * length_;
     }
 
     /**
@@ -680,7 +681,8 @@ private:
             log_.add(k, kRuleQuasistatic,
                      "no contact forces make the move from step " + std::to_string(k - 1) +
                          " quasi-static (body twist " + twistText(xi) + "; " + census.text(mechanics_) + "; " +
-                         std::to_string(fingers.size()) + " finger(s)): the best forces leave " + mechanics_.unbalancedText(balance));
+                         std::to_string(fingers.size()) +
+                         " finger(s)): the best forces leave " + mechanics_.unbalancedText(balance));
         }
     }
 

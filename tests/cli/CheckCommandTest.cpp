@@ -102,7 +102,8 @@ TEST(CheckCommand, PivotWrittenWithSixDecimalsIsValid) {
         const Vector2 corner = X.transformPoint(pivot);
         steps.push_back("  {\"pose\": [" + std::to_string(X.x()) + ", " + std::to_string(X.y()) + ", " +
                         std::to_string(X.theta) + "], " + fingers + ", \"env_contacts\": [{\"point\": " +
-                        pair(corner.x(), corner.y()) + ", \"normal\": [0.0, 1.0], \"mode\": \"fixed\"}], \"event\": \"" +
+                        pair(corner.x(), corner.y()) + ", \"normal\": [0.0, 1.0], \"mode\": \"fixed\"}], " +
+                        "\"event\": \"" +
                         (k == 0 ? "start" : "move") + "\"}");
     }
     const std::string path = test::writeFile(test::makeTempDir(), "plan.json", planJson(steps));

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -397,9 +398,11 @@ Twist2 rotationAbout(const Vector2& c, double omega) {
 /// `fingers` held; every step declares the pivot on the floor (normal +y) fixed.
 Plan pivotPlan(const Problem& problem, const Fingers& fingers, const Vector2& pivot_O, double omega, int steps) {
     std::vector<PlanStep> plan{makeStep(problem.start, fingers, PlanEvent::kStart)};
-    for (int k = 1; k <= steps; ++k) plan.push_back(makeStep(exponential(plan.back().pose, rotationAbout(pivot_O, omega)), fingers));
+    const Twist2 xi = rotationAbout(pivot_O, omega);
+    for (int k = 1; k <= steps; ++k) plan.push_back(makeStep(exponential(plan.back().pose, xi), fingers));
     for (PlanStep& step : plan) {
-        step.envContacts = {PlanContact{step.pose.transformPoint(pivot_O), Vector2(0.0, 1.0), ContactState::kFixed, std::nullopt}};
+        const Vector2 pivot_W = step.pose.transformPoint(pivot_O);
+        step.envContacts = {PlanContact{pivot_W, Vector2(0.0, 1.0), ContactState::kFixed, std::nullopt}};
     }
     return makePlan(problem, plan);
 }
@@ -411,42 +414,75 @@ Plan blockPivotPlan() {
     return pivotPlan(blockProblem(), {Vector2(-1.0, 0.9), Vector2(0.8, 1.0)}, Vector2(1.0, -1.0), -0.08, 8);
 }
 
-/// Problem 01 scaled to a 0.1 m block (x 0.05, same mass and forces): the table's top at y = 0.
+/// A number as YAML, exactly.
+std::string yamlNumber(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", value);
+    return buffer;
+}
+
+/// Problem 01's scene scaled by `scale` (a block of side 2 scale on the table, top at y = 0; the same
+/// mass, friction and finger force): its statics are problem 01's with every torque times `scale`.
+Problem scaledBlockProblem(double scale) {
+    const std::string h = yamlNumber(scale);
+    const std::string minusH = yamlNumber(-scale);
+    const std::string start = yamlNumber(2.0 * scale) + ", " + h;
+    const std::string yaml =
+        "format: cmgp-problem/1\nname: scaled_block\nworld: {type: vertical, gravity: [0.0, -10.0]}\n"
+        "object:\n  pieces:\n    - [[" + minusH + ", " + minusH + "], [" + h + ", " + minusH + "], [" + h + ", " + h +
+        "], [" + minusH + ", " + h + "]]\n  mass: 1.0\n"
+        "environment:\n  - {name: table, box: {center: [0.0, " + yamlNumber(-1.5 * scale) + "], size: [" +
+        yamlNumber(20.0 * scale) + ", " + yamlNumber(3.0 * scale) + "], angle: 0.0}}\n"
+        "friction: {environment: 0.3, manipulator: 0.8}\n"
+        "fingers: {count: 2, radius: " + yamlNumber(0.15 * scale) + ", max_normal_force: 6.0}\n"
+        "start: [" + start + ", 0.0]\n"
+        "goal: {pose: [" + start + ", -1.5707963267948966], tolerance: [" + yamlNumber(0.632 * scale) + ", " +
+        yamlNumber(0.632 * scale) + ", 0.0632]}\n"
+        "bounds: [[0.0, " + yamlNumber(4.0 * scale) + "], [0.0, " + yamlNumber(4.0 * scale) + "], [-6.3, 6.3]]\n";
+    return parseProblem(yaml, "scaled_block.yaml");
+}
+
+constexpr double kSmallScale = 0.05;  // a 0.1 m block
+constexpr double kLargeScale = 10.0;  // a 20 m block
+
 const Problem& smallBlockProblem() {
-    static const Problem problem = parseProblem(R"(format: cmgp-problem/1
-name: small_block
-world: {type: vertical, gravity: [0.0, -10.0]}
-object:
-  pieces:
-    - [[-0.05, -0.05], [0.05, -0.05], [0.05, 0.05], [-0.05, 0.05]]
-  mass: 1.0
-environment:
-  - {name: table, box: {center: [0.0, -0.075], size: [1.0, 0.15], angle: 0.0}}
-friction: {environment: 0.3, manipulator: 0.8}
-fingers: {count: 2, radius: 0.0075, max_normal_force: 6.0}
-start: [0.1, 0.05, 0.0]
-goal: {pose: [0.1, 0.05, -1.5707963267948966], tolerance: [0.0316, 0.0316, 0.0632]}
-bounds: [[0.0, 0.2], [0.0, 0.2], [-6.3, 6.3]]
-)",
-                                                "small_block.yaml");
+    static const Problem problem = scaledBlockProblem(kSmallScale);
     return problem;
 }
 
-/// The 0.1 m block pivoted about its bottom-right corner in exact steps of 0.2 rad (dense: the
-/// centre moves by at most 2 * 0.05 * 0.2 per step), fingers at the scaled points of blockPivotPlan.
-Plan smallBlockPivotPlan() {
-    return pivotPlan(smallBlockProblem(), {Vector2(-0.05, 0.045), Vector2(0.04, 0.05)}, Vector2(0.05, -0.05), -0.2, 3);
+const Problem& largeBlockProblem() {
+    static const Problem problem = scaledBlockProblem(kLargeScale);
+    return problem;
 }
+
+/// blockPivotPlan scaled: fingers and pivot at the scaled points, `steps` rotations by omega.
+Plan scaledPivotPlan(const Problem& problem, double scale, double omega, int steps) {
+    return pivotPlan(problem, {Vector2(-1.0, 0.9) * scale, Vector2(0.8, 1.0) * scale}, Vector2(1.0, -1.0) * scale,
+                     omega, steps);
+}
+
+/// The 0.1 m block pivoted in exact steps of 0.2 rad (dense: the centre moves by at most
+/// 2 * 0.05 * 0.2 per step).
+Plan smallBlockPivotPlan() { return scaledPivotPlan(smallBlockProblem(), kSmallScale, -0.2, 3); }
+
+/// The 20 m block pivoted in exact steps of 0.01 rad (the centre moves by at most 2 * 10 * 0.01).
+Plan largeBlockPivotPlan() { return scaledPivotPlan(largeBlockProblem(), kLargeScale, -0.01, 8); }
 
 TEST(PlanCheckerRevised, PivotAboutAFixedCornerIsValid) {
     const Plan plan = blockPivotPlan();
-    EXPECT_TRUE(test::matricesNear(plan.steps.back().pose.transformPoint(Vector2(1.0, -1.0)), Vector2(3.0, 0.0), 1e-12));
+    const Vector2 pivot_W = plan.steps.back().pose.transformPoint(Vector2(1.0, -1.0));
+    EXPECT_TRUE(test::matricesNear(pivot_W, Vector2(3.0, 0.0), 1e-12));  // the corner stays put
     const PlanCheckReport report = checkPlan(blockProblem(), plan);
     EXPECT_TRUE(report.valid()) << describe(report);
 }
 
 TEST(PlanCheckerRevised, PivotOfTheSmallBlockIsValid) {
     const PlanCheckReport report = checkPlan(smallBlockProblem(), smallBlockPivotPlan());
+    EXPECT_TRUE(report.valid()) << describe(report);
+}
+
+TEST(PlanCheckerRevised, PivotOfTheLargeBlockIsValid) {
+    const PlanCheckReport report = checkPlan(largeBlockProblem(), largeBlockPivotPlan());
     EXPECT_TRUE(report.valid()) << describe(report);
 }
 
@@ -461,7 +497,8 @@ TEST(PlanCheckerRevised, RelocationLeavingATiltedSmallBlockOnOneCornerIsRejected
     const std::size_t last = plan.steps.size() - 1;
     const PlanCheckReport report = checkPlan(smallBlockProblem(), plan);
     EXPECT_TRUE(reportedWith(report, last, "relocate-equilibrium",
-                             {"the kept fingers []", "0 finger(s) and 1 environment pair(s) within the gap limit of 1 mm",
+                             {"the kept fingers []",
+                              "0 finger(s) and 1 environment pair(s) within the gap limit of 1 mm",
                               "(limit 0.05 N, 0.005 N m)"}));
     EXPECT_TRUE(reportedWith(report, last, "rest", {"not at rest at the last step"}));
     EXPECT_EQ(report.violations.size(), 2u) << describe(report);
@@ -472,6 +509,7 @@ TEST(PlanCheckerRevised, ValidPlansRoundedToMicrometresStayValid) {
         {&blockProblem(), pushPlanWithForces(3.0, 1.0)},
         {&blockProblem(), blockPivotPlan()},
         {&smallBlockProblem(), smallBlockPivotPlan()},
+        {&largeBlockProblem(), largeBlockPivotPlan()},
     };
     for (std::size_t i = 0; i < plans.size(); ++i) {
         const PlanCheckReport exact = checkPlan(*plans[i].first, plans[i].second);
@@ -643,7 +681,8 @@ TEST(PlanCheckerRevised, FlippedNormalsAndDeletedFingersAreRejected) {
         for (PlanContact& contact : step.envContacts) contact.normal = -contact.normal;
     });
     EXPECT_TRUE(reportedWith(flipped, 0, "forces",
-                             {"env_contacts[0] at (1, 0) carries 3.654 N but no object-environment pair within 10 mm"}));
+                             {"env_contacts[0] at (1, 0) carries 3.654 N",
+                              "but no object-environment pair within 10 mm"}));
     const PlanCheckReport deleted = checkForgedPush([](PlanStep& step) { step.fingers[0] = std::nullopt; });
     EXPECT_TRUE(reportedWith(deleted, 0, "forces", {"finger 0 does not touch the object but carries 3 N"}));
     EXPECT_TRUE(reportedWith(deleted, 1, "quasistatic", {"0 finger(s)", "2 sliding"}));
@@ -656,7 +695,8 @@ TEST(PlanCheckerRevised, ForceAcrossAGapIsRejected) {
     Problem problem = blockProblem();
     problem.start = plan.steps[0].pose;
     const PlanCheckReport report = checkPlan(problem, plan);
-    EXPECT_TRUE(reportedWith(report, 0, "forces", {"env_contacts[0] carries 3.654 N across a gap of 1.5 mm (limit 1 mm)"}));
+    EXPECT_TRUE(
+        reportedWith(report, 0, "forces", {"env_contacts[0] carries 3.654 N across a gap of 1.5 mm (limit 1 mm)"}));
 }
 
 TEST(PlanChecker, FormatsViolationsAndSummaries) {

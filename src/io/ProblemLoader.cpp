@@ -524,15 +524,6 @@ void checkStart(const YamlReader& reader, const Problem& problem, const ProblemL
     }
 }
 
-// plan-format.md rule 5: the object is at rest at the start with the initial fingers (none: the
-// environment alone), so that a plan never starts with an object that is already falling or sliding.
-void checkStartAtRest(const YamlReader& reader, const Problem& problem) {
-    const std::vector<std::optional<Vector2>> fingers(problem.initialFingers.begin(), problem.initialFingers.end());
-    if (const std::optional<std::string> reason = restViolation(problem, problem.start, fingers)) {
-        reader.fail("start", "the object is not at rest at the start pose: " + *reason);
-    }
-}
-
 Problem readProblem(const YamlReader& reader, const YAML::Node& root, const ProblemLoadOptions& options) {
     const Map document(reader, Field{root, ""},
                        {"format", "name", "description", "world", "object", "environment", "friction", "fingers",
@@ -576,7 +567,13 @@ Problem readProblem(const YamlReader& reader, const YAML::Node& root, const Prob
     if (const auto plannerField = document.optional("planner")) readPlanner(reader, *plannerField, problem);
 
     checkStart(reader, problem, options);
-    checkStartAtRest(reader, problem);
+    // plan-format.md rule 5: at rest at the start with the initial fingers (none: the environment
+    // alone), so that no plan starts with an object that is already falling or sliding.
+    const std::vector<std::optional<Vector2>> initialFingers(problem.initialFingers.begin(),
+                                                             problem.initialFingers.end());
+    if (const std::optional<std::string> reason = restViolation(problem, problem.start, initialFingers)) {
+        reader.fail("start", "the object is not at rest at the start pose: " + *reason);
+    }
     return problem;
 }
 

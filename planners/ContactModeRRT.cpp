@@ -264,20 +264,15 @@ IntegrationResult ContactModeRRT::integrate(const Pose2& start, const ContactMod
                                             const Pose2& target, const ompl::base::PlannerTerminationCondition& ptc) {
     ScopedTimer timer(integrationSeconds_);
     ++integrations_;
-    IntegrationResult result = space_->model().leaseIntegrator()->integrate(start, mode, fingers_O, target, 0,
-                                                                            [&ptc] { return ptc.eval(); });
-    space_->keepFingersInWorkspaces(fingers, result);
     // An edge that passes through the goal region ends there (the authors' waypoint nodes get the
-    // goal test along every edge too). Steps are a pure function of (pose, fingers, command), so
-    // the first k steps of the edge are exactly what a replay of duration k reproduces.
+    // goal test along every edge too); one that would take a finger out of its workspace ends before.
+    EdgeStops stops;
+    stops.admissible = space_->fingersInWorkspaces(fingers);
     if (const auto* goal = dynamic_cast<const ManipulationGoal*>(pdef_->getGoal().get())) {
-        for (std::size_t k = 1; k + 1 < result.path.size(); ++k) {
-            if (goal->region().contains(result.path[k].pose)) {
-                result.path.resize(k + 1);
-                break;
-            }
-        }
+        stops.goal = [goal](const Pose2& X_WO) { return goal->region().contains(X_WO); };
     }
+    IntegrationResult result = space_->model().leaseIntegrator()->integrate(
+        start, mode, fingers_O, target, 0, [&ptc] { return ptc.eval(); }, stops);
     integrationSteps_ += result.steps();
     return result;
 }

@@ -96,8 +96,9 @@ const std::vector<std::string>& ManipulationSetup::physicsParameterNames() {
     return names;
 }
 
-PhysicsParameters ManipulationSetup::physicsFrom(const std::vector<ParameterSetting>& settings) {
-    PhysicsParameters parameters;
+PhysicsParameters ManipulationSetup::physicsFrom(const Problem& problem,
+                                                 const std::vector<ParameterSetting>& settings) {
+    PhysicsParameters parameters = PhysicsParameters::forProblem(problem);
     for (const ParameterSetting& setting : settings) {
         for (const PhysicsField& field : physicsFields()) {
             if (setting.key != field.name) continue;
@@ -122,7 +123,7 @@ std::vector<ParameterSetting> ManipulationSetup::problemSettings(const Problem& 
 ManipulationSetup::ManipulationSetup(Problem problem, const std::vector<ParameterSetting>& settings,
                                      const std::string& plannerName)
     : ompl::control::SimpleSetup(std::make_shared<ContactModeControlSpace>(std::make_shared<ManipulationStateSpace>(
-          std::make_shared<const ManipulationModel>(problem, physicsFrom(settings)), kStateRotationWeight,
+          std::make_shared<const ManipulationModel>(problem, physicsFrom(problem, settings)), kStateRotationWeight,
           kFingerWeight))),
       plannerName_(plannerName) {
     auto controlSpace = std::static_pointer_cast<ContactModeControlSpace>(getControlSpace());

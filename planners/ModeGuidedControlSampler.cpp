@@ -59,10 +59,12 @@ unsigned int ModeGuidedControlSampler::bestMove(ompl::control::Control* control,
     unsigned int bestSteps = 0;
     double bestDistance = std::numeric_limits<double>::infinity();
     ManipulationModel::IntegratorLease integrator = model.leaseIntegrator();
+    EdgeStops stops;
+    stops.admissible = space_->fingersInWorkspaces(source);
     for (const EnumeratedMode& mode : modes) {
         const MoveCommand command = integrator->moveCommand(start, mode.mode, target);
-        IntegrationResult result = integrator->integrate(start, fingers_O, command, siC_->getMaxControlDuration());
-        space_->keepFingersInWorkspaces(source, result);
+        IntegrationResult result =
+            integrator->integrate(start, fingers_O, command, siC_->getMaxControlDuration(), {}, stops);
         if (result.steps() == 0) continue;
         siC_->copyState(reached, source);
         ManipulationStateSpace::setPose(reached, result.path.back().pose);

@@ -41,19 +41,14 @@ std::vector<Contact> fingerContactsOf(const ManipulationModel& model, const std:
     return contacts;
 }
 
-// The static-equilibrium motion (none) at a pose held by `fingers`, or contacts alone when no
-// equilibrium exists.
+// The object at rest at a pose held by `fingers` (plan rules 4 and 5), or its contacts with zero
+// forces when nothing holds it there.
 Outgoing staticOutgoing(const ManipulationModel& model, const Pose2& pose, const std::vector<double>& fingers) {
-    Outgoing outgoing;
-    outgoing.contacts_W = model.contacts(pose);
-    outgoing.mode = ContactMode(std::vector<ContactState>(outgoing.contacts_W.size(), ContactState::kFixed));
-    const ModeQpResult equilibrium = model.leaseIntegrator()->modeQp().staticEquilibrium(
-        pose, toObjectFrame(outgoing.contacts_W, pose), fingerContactsOf(model, fingers));
-    if (equilibrium.feasible()) {
-        outgoing.fingerForces = equilibrium.fingerForces;
-        outgoing.environmentForces = equilibrium.environmentForces;
-    }
-    return outgoing;
+    const std::vector<Contact> fingers_O = fingerContactsOf(model, fingers);
+    ManipulationModel::IntegratorLease integrator = model.leaseIntegrator();
+    const IntegrationState rest =
+        integrator->restState(pose, fingers_O).value_or(integrator->unsupportedState(pose, fingers_O.size()));
+    return Outgoing{rest.contacts_W, rest.mode, rest.fingerForces, rest.environmentForces};
 }
 
 PlanStep toPlanStep(const ManipulationModel& model, const Draft& draft, const Pose2& outputPose) {

@@ -3,6 +3,7 @@
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/spaces/RealVectorBounds.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -94,25 +95,20 @@ std::vector<Contact> ManipulationStateSpace::fingerContacts(const ompl::base::St
     return contacts;
 }
 
-void ManipulationStateSpace::keepFingersInWorkspaces(const ompl::base::State* fingers,
-                                                     IntegrationResult& result) const {
+std::function<bool(const Pose2& X_WO)> ManipulationStateSpace::fingersInWorkspaces(
+    const ompl::base::State* fingers) const {
     const std::vector<Box2>& workspaces = model_->problem().fingerWorkspaces;
-    if (workspaces.empty()) return;
-    std::vector<std::pair<unsigned int, Vector2>> held;  // finger index, contact point p_OC [m]
+    if (workspaces.empty()) return {};
+    std::vector<std::pair<Box2, Vector2>> held;  // workspace, contact point p_OC [m]
     for (unsigned int i = 0; i < fingerCount(); ++i) {
         const double s = finger(fingers, i);
-        if (PerimeterStateSpace::isOnObject(s)) held.emplace_back(i, model_->fingerContact(s).point);
+        if (PerimeterStateSpace::isOnObject(s)) held.emplace_back(workspaces[i], model_->fingerContact(s).point);
     }
-    if (held.size() == fingerCount()) return;
-    for (std::size_t k = 1; k < result.path.size(); ++k) {
-        const Pose2& X_WO = result.path[k].pose;
-        for (const auto& [i, p_O] : held) {
-            if (!workspaces[i].contains(X_WO.transformPoint(p_O))) {
-                result.path.resize(k);
-                return;
-            }
-        }
-    }
+    return [held = std::move(held)](const Pose2& X_WO) {
+        return std::all_of(held.begin(), held.end(), [&](const std::pair<Box2, Vector2>& finger) {
+            return finger.first.contains(X_WO.transformPoint(finger.second));
+        });
+    };
 }
 
 ompl::base::StateSamplerPtr ManipulationStateSpace::allocDefaultStateSampler() const {

@@ -27,7 +27,7 @@ PoseQuery parsePoseQuery(const std::vector<std::string>& arguments) {
     if (!poseText) throw UsageError("--pose: required (X,Y,THETA)");
     const Pose2 pose = parsePose(*poseText, "--pose");
     Problem problem = loadProblem(parser.positional()[0]);
-    const PhysicsParameters physics = ManipulationSetup::physicsFrom(ManipulationSetup::problemSettings(problem));
+    const PhysicsParameters physics = ManipulationSetup::physicsFrom(problem, ManipulationSetup::problemSettings(problem));
     return {std::make_shared<ManipulationModel>(std::move(problem), physics), pose};
 }
 

@@ -246,7 +246,8 @@ struct SegmentDistance {
 
 // Signed distance of p to the segment a-b with unit outward normal `outward`: the perpendicular
 // distance (negative behind the edge) while p projects onto the segment; past an end, the distance
-// to that end, positive (p has left the edge).
+// to that end, positive (p has left the edge). It is continuous along the edge's line, where a
+// vertex sliding off the end of an edge moves.
 SegmentDistance toSegment(const Vector2& p, const Vector2& a, const Vector2& b, const Vector2& outward) {
     const Vector2 d = b - a;
     const double lengthSquared = d.squaredNorm();
@@ -356,7 +357,10 @@ struct ContactDetector::Impl {
                 Contact contact;
                 contact.point = v;
                 contact.normal = edgeIsEnvironment ? normal : Vector2(-normal);
-                contact.distance = d;
+                // The gap is measured to the edge segment (plan rule 3), as toSegment() does: past an
+                // end, the vertex has left this edge and is as far from it as from that end.
+                const Vector2 end = u < 0.0 ? a : a + lengths[j] * direction;
+                contact.distance = u < 0.0 || u > lengths[j] ? (v - end).norm() : d;
                 contact.feature.environmentRing = ring;
                 if (edgeIsEnvironment) {
                     contact.feature.kind = ContactFeature::Kind::kObjectVertex;

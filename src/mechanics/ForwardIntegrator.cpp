@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "cmgp/common/Exception.h"
+#include "cmgp/common/PlanTolerances.h"
 
 namespace cmgp {
 
@@ -13,15 +14,19 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// The plan checker's limit on |dx| + |dy| + |dtheta| per step (spec/plan-format.md).
-constexpr double kPlanStepLimit = 0.25;
+// The share of the plan rules' eps_slip a sticking contact may slip in one step (and a sliding one
+// backwards): the rest is the margin that keeps its label honest when a plan is rounded.
+constexpr double kSlipShare = 0.5;
 // A step whose maintained contacts drift out of tolerance (or vanish) is halved up to this many
-// times; the curvature drift shrinks with the square of the step, 2^-16 after 8 halvings.
-constexpr int kMaxHalvings = 8;
+// times (2^-30 of a step: a contact event closer than that ends the edge) ...
+constexpr int kMaxHalvings = 30;
+// ... and a step halved at least kEventHalvings times has run into an event (the curvature drift
+// shrinks with the square of the step, so it rarely needs more than one halving): the step is then
+// lengthened toward the event by this many bisections, landing within 1/16 of it.
+constexpr int kEventHalvings = 2;
+constexpr int kEventBisections = 4;
 // Bisection iterations of the back-off onto a new contact (the window needs about 10-15).
 constexpr int kMaxBackoffIterations = 40;
-// Within one step a maintained contact's gap may grow to this fraction of the contact band.
-constexpr double kMaintainedGapFraction = 0.5;
 // Round-off allowed on the drift bounds [m].
 constexpr double kDriftSlack = 1e-12;
 // Rescaling passes that bring a step's |dx| + |dy| + |dtheta| under the bound.
@@ -43,33 +48,53 @@ double stateAngle(double theta) {
     return wrapped >= kPi ? wrapped - 2.0 * kPi : wrapped;
 }
 
-// Whether the force of a contact computed for the state `commanded` fits the state `realised` by
-// the motion (the plan checker's rules): no force fits every state; a separating contact carries
-// none; a sticking one anything in its cone, a sliding edge included; a sliding one only the edge
-// opposing its own slip.
-bool forceFits(ContactState commanded, ContactState realised) {
-    if (commanded == ContactState::kSeparate || realised == ContactState::kFixed) return true;
-    return commanded == realised;
+// How far an exact slip [m] of a contact goes beyond what its state allows: a sticking contact may
+// slip `limit` either way, a sliding one `limit` against its direction (+t for right-slide).
+double slipExcess(ContactState state, double slip, double limit) {
+    switch (state) {
+        case ContactState::kFixed:
+            return std::abs(slip) - limit;
+        case ContactState::kRightSlide:
+            return -slip - limit;
+        case ContactState::kLeftSlide:
+            return slip - limit;
+        case ContactState::kSeparate:
+            break;
+    }
+    return -kInfinity;
 }
 
-// matchToCommand() marks a contact without a command entry, and the second description of a
-// corner whose entry is already held.
+// CommandMatch::entryOf marks a contact without a command entry, and the second description of a
+// corner whose entry another contact holds.
 constexpr int kUnmatched = -1;
 constexpr int kSecondDescription = -2;
 // Two descriptions of one corner lie within this many contact bands of each other.
 constexpr double kCornerTwinBands = 2.0;
+// Of two descriptions of one corner, the one whose gap is smaller by more than this [m] holds the
+// entry (round-off in the distances must not make them trade places back and forth).
+constexpr double kTwinGapTieBreak = 1e-9;
+
+// The command entries matched to the contacts at a pose.
+struct CommandMatch {
+    std::vector<int> entryOf;  // per contact: its entry, kUnmatched or kSecondDescription
+    std::vector<int> holder;   // per entry: the contact that holds it, -1 when none does
+    std::vector<char> present; // per entry: held, or its contact is here as the other description
+};
 
 // The command entry of every detected contact: the one with the same features, or else the other
-// description of the same corner (a contact sliding past a vertex hands over from "object vertex
-// on environment edge" to "environment vertex on object edge", or back, and keeps its state). Both
-// descriptions coexist for a moment: a contact describing the corner of an entry that is already
-// held by a contact near it is that same contact seen twice. ContactDetector::sameCorner is
-// topological, so for a face lying on an edge both of its ends qualify; only a free entry is
-// handed over.
-std::vector<int> matchToCommand(const std::vector<Contact>& contacts_W, const MoveCommand& command,
-                                const ContactDetector& detector) {
-    std::vector<int> entryOf(contacts_W.size(), kUnmatched);
-    std::vector<int> holder(command.mode.size(), -1);
+// description of the same corner. A contact sliding past a vertex hands over from "object vertex
+// on environment edge" to "environment vertex on object edge", or back, and keeps its state: the
+// description with the smaller gap holds the entry (the other has run off the end of its edge, so
+// it no longer touches) and the other is that same contact seen twice. ContactDetector::sameCorner
+// is topological, so for a face lying on an edge both of its ends qualify.
+CommandMatch matchToCommand(const std::vector<Contact>& contacts_W, const MoveCommand& command,
+                            const ContactDetector& detector) {
+    CommandMatch match;
+    match.entryOf.assign(contacts_W.size(), kUnmatched);
+    match.holder.assign(command.mode.size(), -1);
+    match.present.assign(command.mode.size(), 0);
+    std::vector<int>& entryOf = match.entryOf;
+    std::vector<int>& holder = match.holder;
     for (std::size_t i = 0; i < contacts_W.size(); ++i) {
         for (std::size_t j = 0; j < command.mode.size(); ++j) {
             if (holder[j] < 0 && command.mode[j].feature == contacts_W[i].feature) {
@@ -80,6 +105,30 @@ std::vector<int> matchToCommand(const std::vector<Contact>& contacts_W, const Mo
         }
     }
     const double twinDistance = kCornerTwinBands * detector.parameters().contactBand;
+    const auto twins = [&](std::size_t a, std::size_t b) {
+        return detector.sameCorner(contacts_W[a].feature, contacts_W[b].feature) &&
+               (contacts_W[a].point - contacts_W[b].point).norm() <= twinDistance;
+    };
+    // An entry held by the description with the larger gap passes to the closer one.
+    for (std::size_t i = 0; i < contacts_W.size(); ++i) {
+        if (entryOf[i] < 0) continue;
+        for (std::size_t k = 0; k < contacts_W.size(); ++k) {
+            if (k == i || entryOf[k] == kSecondDescription || !twins(i, k) ||
+                contacts_W[k].distance >= contacts_W[i].distance - kTwinGapTieBreak) {
+                continue;
+            }
+            const auto j = static_cast<std::size_t>(entryOf[i]);
+            if (entryOf[k] == kUnmatched) {
+                entryOf[k] = static_cast<int>(j);
+                holder[j] = static_cast<int>(k);
+            } else {
+                match.present[j] = 1;  // both descriptions have entries: the closer one's holds
+                holder[j] = -1;
+            }
+            entryOf[i] = kSecondDescription;
+            break;
+        }
+    }
     for (std::size_t i = 0; i < contacts_W.size(); ++i) {
         if (entryOf[i] != kUnmatched) continue;
         int free = -1;
@@ -87,9 +136,8 @@ std::vector<int> matchToCommand(const std::vector<Contact>& contacts_W, const Mo
         for (std::size_t j = 0; j < command.mode.size(); ++j) {
             if (!detector.sameCorner(command.mode[j].feature, contacts_W[i].feature)) continue;
             if (holder[j] >= 0) {
-                const Contact& held = contacts_W[static_cast<std::size_t>(holder[j])];
-                twin = twin || (held.point - contacts_W[i].point).norm() <= twinDistance;
-            } else if (free < 0) {
+                twin = twin || twins(static_cast<std::size_t>(holder[j]), i);
+            } else if (free < 0 && !match.present[j]) {
                 free = static_cast<int>(j);
             }
         }
@@ -100,16 +148,18 @@ std::vector<int> matchToCommand(const std::vector<Contact>& contacts_W, const Mo
             holder[static_cast<std::size_t>(free)] = static_cast<int>(i);
         }
     }
-    return entryOf;
+    for (std::size_t j = 0; j < command.mode.size(); ++j) match.present[j] = match.present[j] || holder[j] >= 0;
+    return match;
 }
 
 }  // namespace
 
 /// The contacts at a pose, matched to a command by feature.
 struct ForwardIntegrator::PoseContacts {
+    Pose2 pose;                       ///< X_WO
     std::vector<Contact> contacts_W;  ///< detector order
     std::vector<Contact> contacts_O;
-    std::vector<int> contactOf;       ///< per command entry: its contact here, -1 if absent
+    std::vector<int> contactOf;       ///< per command entry: the contact that holds it here, -1 if none
     std::vector<Contact> tracked_O;   ///< contacts with a command state (the mode QP's contacts)
     ContactMode trackedMode;
     std::vector<std::size_t> trackedIndex;  ///< their indices in contacts_W
@@ -144,8 +194,10 @@ const char* integrationStopName(IntegrationStop stop) {
             return "contact-lost";
         case IntegrationStop::kFingerCollision:
             return "finger-collision";
-        case IntegrationStop::kNoConsistentForces:
-            return "no-consistent-forces";
+        case IntegrationStop::kEnteredGoal:
+            return "entered-goal";
+        case IntegrationStop::kLeftWorkspace:
+            return "left-workspace";
         case IntegrationStop::kStepLimit:
             return "step-limit";
         case IntegrationStop::kTerminated:
@@ -162,9 +214,9 @@ ForwardIntegrator::ForwardIntegrator(const Problem& problem, const ContactDetect
       modeQp_(MechanicsModel::fromProblem(problem), modeQpParameters) {
     const ForwardIntegratorParameters& p = parameters_;
     CMGP_THROW_UNLESS(p.stepLength > 0.0 && std::isfinite(p.stepLength), "ForwardIntegrator: stepLength must be positive");
-    CMGP_THROW_UNLESS(p.maxStepL1 > 0.0 && p.maxStepL1 <= kPlanStepLimit,
-                      "ForwardIntegrator: maxStepL1 must be in (0, " << kPlanStepLimit << "] (got " << p.maxStepL1
-                                                                      << ")");
+    CMGP_THROW_UNLESS(p.maxStepL1 > 0.0 && p.maxStepL1 <= kPlanMaxStepLength,
+                      "ForwardIntegrator: maxStepL1 must be in (0, " << kPlanMaxStepLength << "] (got " << p.maxStepL1
+                                                                          << ")");
     CMGP_THROW_UNLESS(p.reachedTolerance >= 0.0 && std::isfinite(p.reachedTolerance),
                       "ForwardIntegrator: reachedTolerance must be non-negative");
     CMGP_THROW_UNLESS(p.fixedPointRatio >= 0.0 && p.fixedPointRatio < 1.0,
@@ -176,11 +228,10 @@ ForwardIntegrator::ForwardIntegrator(const Problem& problem, const ContactDetect
     CMGP_THROW_UNLESS(p.backoffWindow > 0.0 && p.backoffWindow < detector_.parameters().maxPenetration,
                       "ForwardIntegrator: backoffWindow must be positive and below the detector's maxPenetration ("
                           << detector_.parameters().maxPenetration << ")");
-    CMGP_THROW_UNLESS(p.realisedModeTolerance >= 0.0 && std::isfinite(p.realisedModeTolerance) &&
-                          p.realisedModeFloor >= 0.0 && std::isfinite(p.realisedModeFloor),
-                      "ForwardIntegrator: realisedModeTolerance and realisedModeFloor must be non-negative");
     l_ = modeQp_.model().characteristicLength;
     h_ = p.stepLength * l_;
+    forceGap_ = modeQp_.model().forceGap;
+    slipLimit_ = kSlipShare * ObjectTolerances::forArea(problem.objectOutline.area()).slip;
 }
 
 double ForwardIntegrator::weightedDot(const Twist2& a, const Twist2& b) const {
@@ -226,13 +277,14 @@ MoveCommand ForwardIntegrator::moveCommand(const Pose2& start, const ContactMode
 
 ForwardIntegrator::PoseContacts ForwardIntegrator::analyse(const Pose2& X_WO, const MoveCommand& command) const {
     PoseContacts here;
+    here.pose = X_WO;
     here.contacts_W = detector_.contacts(X_WO);
     here.contacts_O = toObjectFrame(here.contacts_W, X_WO);
     here.contactOf.assign(command.mode.size(), -1);
     std::vector<ContactState> states;
-    const std::vector<int> entryOf = matchToCommand(here.contacts_W, command, detector_);
+    const CommandMatch match = matchToCommand(here.contacts_W, command, detector_);
     for (std::size_t i = 0; i < here.contacts_W.size(); ++i) {
-        const int j = entryOf[i];
+        const int j = match.entryOf[i];
         if (j == kSecondDescription) continue;
         if (j == kUnmatched) {
             here.minUnmatchedDistance = std::min(here.minUnmatchedDistance, here.contacts_W[i].distance);
@@ -244,7 +296,7 @@ ForwardIntegrator::PoseContacts ForwardIntegrator::analyse(const Pose2& X_WO, co
         states.push_back(command.mode[static_cast<std::size_t>(j)].state);
     }
     for (std::size_t j = 0; j < command.mode.size(); ++j) {
-        if (here.contactOf[j] < 0 && isContacting(command.mode[j].state)) here.lostContacting = true;
+        if (!match.present[j] && isContacting(command.mode[j].state)) here.lostContacting = true;
     }
     here.trackedMode = ContactMode(std::move(states));
     return here;
@@ -253,23 +305,20 @@ ForwardIntegrator::PoseContacts ForwardIntegrator::analyse(const Pose2& X_WO, co
 ForwardIntegrator::Candidate ForwardIntegrator::evaluate(const Pose2& X_WO, const PoseContacts& from,
                                                          const MoveCommand& command) const {
     const double window = parameters_.backoffWindow;
-    const double gapLimit = kMaintainedGapFraction * detector_.parameters().contactBand;
     const double matchDistance = parameters_.contactMatchDistance * l_;
     Candidate candidate;
     candidate.pose = X_WO;
     const std::vector<Contact> contacts_W = detector_.contacts(X_WO);
-    std::vector<char> present(command.mode.size(), 0);
-    const std::vector<int> entryOf = matchToCommand(contacts_W, command, detector_);
+    const CommandMatch match = matchToCommand(contacts_W, command, detector_);
     for (std::size_t i = 0; i < contacts_W.size(); ++i) {
         const Contact& contact_W = contacts_W[i];
-        const int j = entryOf[i];
+        const int j = match.entryOf[i];
         if (j == kSecondDescription) continue;
         if (j == kUnmatched) {
             candidate.minUnmatchedDistance = std::min(candidate.minUnmatchedDistance, contact_W.distance);
             continue;
         }
         const auto entry = static_cast<std::size_t>(j);
-        present[entry] = 1;
         const ContactState state = command.mode[entry].state;
         const int previous = from.contactOf[entry];
         double lower = -window;
@@ -290,13 +339,21 @@ ForwardIntegrator::Candidate ForwardIntegrator::evaluate(const Pose2& X_WO, cons
                 continue;
             }
             lower = std::min(lower, from.contacts_W[k].distance);
-            if (isContacting(state)) upper = std::max(gapLimit, from.contacts_W[k].distance);
+            if (isContacting(state)) {
+                // A contact that carries force stays touching and slides only as its state says,
+                // along the exact motion: the same pair followed from the step's first pose.
+                upper = forceGap_;
+                const ContactFeature& pair = from.contacts_W[k].feature;
+                candidate.driftExcess =
+                    std::max({candidate.driftExcess, detector_.followPair(pair, X_WO).distance - forceGap_,
+                              slipExcess(state, detector_.pairSlip(pair, from.pose, X_WO), slipLimit_)});
+            }
         }
         candidate.driftExcess =
             std::max({candidate.driftExcess, lower - contact_W.distance, contact_W.distance - upper});
     }
     for (std::size_t j = 0; j < command.mode.size(); ++j) {
-        if (!present[j] && isContacting(command.mode[j].state)) candidate.vanished = true;
+        if (!match.present[j] && isContacting(command.mode[j].state)) candidate.vanished = true;
     }
     candidate.penetrating = candidate.minUnmatchedDistance < -window ||
                             detector_.penetrationDepth(X_WO) > detector_.parameters().maxPenetration;
@@ -306,8 +363,8 @@ ForwardIntegrator::Candidate ForwardIntegrator::evaluate(const Pose2& X_WO, cons
 bool ForwardIntegrator::fingersValid(const Pose2& X_WO, const std::vector<Contact>& fingers_O) const {
     // fingers_O lists the on-object fingers in finger order, some possibly lifted: finger k may
     // only be finger i >= k, so workspaces are assigned by the earliest order-preserving match: a
-    // necessary condition. Callers that know which finger is which apply the exact rule afterwards
-    // (the planners: ManipulationStateSpace::keepFingersInWorkspaces).
+    // necessary condition. Callers that know which finger is which pass the exact rule as
+    // EdgeStops::admissible (the planners: ManipulationStateSpace::fingersInWorkspaces).
     const std::vector<Box2>& workspaces = problem_.fingerWorkspaces;
     std::size_t nextWorkspace = 0;
     for (const Contact& finger : fingers_O) {
@@ -325,64 +382,66 @@ bool ForwardIntegrator::fingersValid(const Pose2& X_WO, const std::vector<Contac
     return true;
 }
 
-std::optional<IntegrationState> ForwardIntegrator::moveState(const Pose2& X_WO, const PoseContacts& here,
-                                                             const ModeQpResult& qp, const Twist2& V_taken,
-                                                             const std::vector<Contact>& fingers_O) {
-    // The mode QP's forces belong to the commanded states of the tracked contacts (none elsewhere);
-    // the motion is labelled with the mode it realises, and where a force does not fit that mode the
-    // forces are solved again for it (a contact commanded to separate stays force-free).
+IntegrationState ForwardIntegrator::moveState(const PoseContacts& here, const ModeQpResult& qp) const {
+    // A tracked contact is labelled with its commanded state, which evaluate() has held it to along
+    // the exact motion, unless it is not touching: then it carries nothing and separates. Contacts
+    // the command does not track carry nothing either.
     IntegrationState state;
-    state.pose = X_WO;
+    state.pose = here.pose;
     state.contacts_W = here.contacts_W;
-    state.mode =
-        realisedMode(here.contacts_O, V_taken, l_, parameters_.realisedModeTolerance, parameters_.realisedModeFloor);
-    std::vector<ContactState> forceStates(here.contacts_W.size(), ContactState::kSeparate);
-    bool fits = true;
+    std::vector<ContactState> labels(here.contacts_W.size(), ContactState::kSeparate);
+    state.environmentForces.assign(here.contacts_W.size(), Vector2::Zero());
     for (std::size_t t = 0; t < here.trackedIndex.size(); ++t) {
         const std::size_t i = here.trackedIndex[t];
-        const ContactState commanded = here.trackedMode[t];
-        fits = fits && forceFits(commanded, state.mode[i]);
-        if (commanded != ContactState::kSeparate) forceStates[i] = state.mode[i];
+        if (here.contacts_W[i].distance <= forceGap_) labels[i] = here.trackedMode[t];
+        state.environmentForces[i] = qp.environmentForces[t];
     }
-    if (fits) {
-        state.environmentForces.assign(here.contacts_W.size(), Vector2::Zero());
-        for (std::size_t t = 0; t < here.trackedIndex.size(); ++t) {
-            state.environmentForces[here.trackedIndex[t]] = qp.environmentForces[t];
-        }
-        state.fingerForces = qp.fingerForces;
-        return state;
-    }
-    ModeQpResult balanced =
-        modeQp_.balancingForces(X_WO, here.contacts_O, ContactMode(std::move(forceStates)), fingers_O, V_taken);
-    if (!balanced.feasible()) return std::nullopt;
-    state.environmentForces = std::move(balanced.environmentForces);
-    state.fingerForces = std::move(balanced.fingerForces);
+    state.mode = ContactMode(std::move(labels));
+    state.fingerForces = qp.fingerForces;
     return state;
 }
 
-IntegrationState ForwardIntegrator::holdState(const Pose2& X_WO, const PoseContacts& here,
-                                              const std::vector<Contact>& fingers_O) {
-    // At rest: the command's states (contacts outside the mode separate) with the forces of the
-    // zero motion; if the mode cannot hold the object, static equilibrium with every contact fixed;
-    // if nothing can, the mode's labels with zero forces.
+std::optional<IntegrationState> ForwardIntegrator::restState(const Pose2& X_WO, const std::vector<Contact>& fingers_O) {
     IntegrationState state;
     state.pose = X_WO;
-    state.contacts_W = here.contacts_W;
-    std::vector<ContactState> states(here.contacts_W.size(), ContactState::kSeparate);
-    for (std::size_t t = 0; t < here.trackedIndex.size(); ++t) states[here.trackedIndex[t]] = here.trackedMode[t];
-    const ContactMode mode(std::move(states));
-    std::vector<Contact> atRest = here.contacts_O;
-    for (Contact& contact : atRest) contact.distance = 0.0;
-    ModeQpResult forces = modeQp_.closestFeasibleVelocity(X_WO, atRest, mode, fingers_O, Twist2::Zero());
-    if (forces.feasible()) {
-        state.mode = mode;
-    } else {
-        forces = modeQp_.staticEquilibrium(X_WO, atRest, fingers_O);
-        state.mode = forces.feasible() ? forces.achievedMode : mode;
-    }
+    state.contacts_W = detector_.contacts(X_WO);
+    ModeQpResult forces = modeQp_.staticEquilibrium(X_WO, toObjectFrame(state.contacts_W, X_WO), fingers_O);
+    if (!forces.feasible()) return std::nullopt;
+    state.mode = std::move(forces.achievedMode);
     state.fingerForces = std::move(forces.fingerForces);
     state.environmentForces = std::move(forces.environmentForces);
     return state;
+}
+
+IntegrationState ForwardIntegrator::unsupportedState(const Pose2& X_WO, std::size_t fingerCount) const {
+    // Nothing holds the object here (only possible at a start that is not at rest): the labels of
+    // rest, and no forces.
+    IntegrationState state;
+    state.pose = X_WO;
+    state.contacts_W = detector_.contacts(X_WO);
+    std::vector<ContactState> labels;
+    labels.reserve(state.contacts_W.size());
+    for (const Contact& contact : state.contacts_W) {
+        labels.push_back(contact.distance <= forceGap_ ? ContactState::kFixed : ContactState::kSeparate);
+    }
+    state.mode = ContactMode(std::move(labels));
+    state.fingerForces.assign(fingerCount, Vector2::Zero());
+    state.environmentForces.assign(state.contacts_W.size(), Vector2::Zero());
+    return state;
+}
+
+void ForwardIntegrator::endAtRest(IntegrationResult& result, Pose2 X_WO, const std::vector<Contact>& fingers_O) {
+    // An edge ends where the object rests: a node of the tree is where fingers may be relocated and
+    // where a plan may end (plan rules 4 and 5). Walk back along the path to the last such pose.
+    for (;;) {
+        std::optional<IntegrationState> rest = restState(X_WO, fingers_O);
+        if (rest || result.path.empty()) {
+            result.path.push_back(rest ? std::move(*rest) : unsupportedState(X_WO, fingers_O.size()));
+            return;
+        }
+        X_WO = result.path.back().pose;
+        result.path.pop_back();
+    }
 }
 
 StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>& fingers_O,
@@ -390,10 +449,10 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
     StepResult out;
     out.next = pose;
     const PoseContacts here = analyse(pose, command);
+    out.from.pose = pose;
     const auto hold = [&](IntegrationStop stop) {
         out.moved = false;
         out.stop = stop;
-        out.from = holdState(pose, here, fingers_O);
         return out;
     };
     const double window = parameters_.backoffWindow;
@@ -435,16 +494,32 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
     const Twist2 xi = limitL1(pose, qp.V_O);
     Candidate candidate = evaluate(advance(pose, xi), here, command);
 
-    // Shorten while a maintained contact vanishes or drifts out of tolerance: along a curved motion
-    // a contact sliding about a centre of rotation below the surface dips into it by ~s^2 h^2 / 2R.
-    // (Folding that residual into the depth terms would end the step on the surface but give the
-    // contact a first-order separating velocity: the motion would no longer be the mode's.)
+    // Shorten to the longest step along which the maintained contacts keep their mode: the step
+    // ends at the event (a vertex running off the end of its edge, a sticking contact about to
+    // slip), or before the curvature drift of a long step grows too large (a contact sliding about
+    // a centre of rotation below the surface dips into it by ~s^2 h^2 / 2R). Folding that residual
+    // into the depth terms would end the step on the surface but give the contact a first-order
+    // separating velocity: the motion would no longer be the mode's.
     double s = 1.0;
-    for (int halving = 0; candidate.maintainedViolated() && halving < kMaxHalvings; ++halving) {
+    int halvings = 0;
+    for (; candidate.maintainedViolated() && halvings < kMaxHalvings; ++halvings) {
         s *= 0.5;
         candidate = evaluate(advance(pose, s * xi), here, command);
     }
     if (candidate.maintainedViolated()) return hold(IntegrationStop::kContactLost);
+    if (halvings >= kEventHalvings) {
+        double hi = 2.0 * s;
+        for (int iteration = 0; iteration < kEventBisections; ++iteration) {
+            const double mid = 0.5 * (s + hi);
+            Candidate trial = evaluate(advance(pose, mid * xi), here, command);
+            if (trial.maintainedViolated()) {
+                hi = mid;
+            } else {
+                s = mid;
+                candidate = std::move(trial);
+            }
+        }
+    }
 
     // Back off onto the boundary of a new contact: bisection on s until its distance is in [-window, 0].
     if (candidate.penetrating) {
@@ -475,20 +550,17 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
     }
     if (!fingersValid(candidate.pose, fingers_O)) return hold(IntegrationStop::kFingerCollision);
 
-    const Twist2 V_taken = s * xi;
-    std::optional<IntegrationState> from = moveState(pose, here, qp, V_taken, fingers_O);
-    if (!from) return hold(IntegrationStop::kNoConsistentForces);
     out.moved = true;
     out.landedOnContact = candidate.minUnmatchedDistance <= window;
     out.next = candidate.pose;
-    out.V_O = V_taken;
-    out.from = std::move(*from);
+    out.V_O = s * xi;
+    out.from = moveState(here, qp);
     return out;
 }
 
 IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const std::vector<Contact>& fingers_O,
                                                const MoveCommand& command, std::size_t maxSteps,
-                                               const std::function<bool()>& terminate) {
+                                               const std::function<bool()>& terminate, const EdgeStops& stops) {
     IntegrationResult result;
     result.command = command;
     const double distance = weightedNorm(desired(start, command));
@@ -500,12 +572,10 @@ IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const std::ve
     for (;;) {
         if (terminate && terminate()) {
             result.stop = IntegrationStop::kTerminated;
-            result.path.push_back(holdState(X, analyse(X, command), fingers_O));
             break;
         }
         if (result.path.size() >= budget) {
             result.stop = IntegrationStop::kStepLimit;
-            result.path.push_back(holdState(X, analyse(X, command), fingers_O));
             break;
         }
         StepResult next = step(X, fingers_O, command);
@@ -513,37 +583,45 @@ IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const std::ve
             result.stop = next.stop;
             if (next.stop == IntegrationStop::kNoFeasibleMotion && !result.path.empty()) {
                 // Equilibrium is lost here: end at the last pose that could still be held instead.
-                const Pose2 held = result.path.back().pose;
-                result.path.back() = holdState(held, analyse(held, command), fingers_O);
-            } else {
-                result.path.push_back(std::move(next.from));
+                X = result.path.back().pose;
+                result.path.pop_back();
             }
+            break;
+        }
+        if (stops.admissible && !stops.admissible(next.next)) {
+            result.stop = IntegrationStop::kLeftWorkspace;
             break;
         }
         // Successive steps that oppose each other straddle the optimum: stop before this one.
         if (havePrevious && weightedDot(next.V_O, previous) < 0.0) {
             result.stop = IntegrationStop::kChattering;
-            result.path.push_back(holdState(X, analyse(X, command), fingers_O));
             break;
         }
         result.path.push_back(std::move(next.from));
         X = next.next;
         previous = next.V_O;
         havePrevious = true;
+        if (stops.goal && stops.goal(X)) {
+            result.stop = IntegrationStop::kEnteredGoal;
+            break;
+        }
     }
+    endAtRest(result, X, fingers_O);
     return result;
 }
 
 IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const ContactMode& mode,
                                                const std::vector<Contact>& fingers_O, const Pose2& target,
-                                               std::size_t maxSteps, const std::function<bool()>& terminate) {
-    IntegrationResult result = integrate(start, fingers_O, moveCommand(start, mode, target), maxSteps, terminate);
+                                               std::size_t maxSteps, const std::function<bool()>& terminate,
+                                               const EdgeStops& stops) {
+    IntegrationResult result =
+        integrate(start, fingers_O, moveCommand(start, mode, target), maxSteps, terminate, stops);
     const bool stuck = result.steps() == 0 &&
                        (result.stop == IntegrationStop::kFixedPoint || result.stop == IntegrationStop::kNoFeasibleMotion);
     // Blocked the short way round: try turning the other way (skipped for a negligible turn).
     if (stuck && std::abs(wrapAngle(target.theta - start.theta)) > parameters_.reachedTolerance) {
         IntegrationResult other =
-            integrate(start, fingers_O, moveCommand(start, mode, target, true), maxSteps, terminate);
+            integrate(start, fingers_O, moveCommand(start, mode, target, true), maxSteps, terminate, stops);
         if (other.steps() > 0) return other;
     }
     return result;

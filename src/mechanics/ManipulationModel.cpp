@@ -4,18 +4,11 @@
 #include <cmath>
 
 #include "cmgp/common/Exception.h"
+#include "cmgp/common/PlanTolerances.h"
 
 namespace cmgp {
 
 namespace {
-
-// The plan checker pairs contacts within this distance [m] (spec/plan-format.md rule 3), so the
-// planner must not consider contacts farther away than this.
-constexpr double kCheckerPairingBand = 1e-2;
-// ... and it rejects penetrations beyond this [m] (rule 2); the planner must stay below it.
-constexpr double kCheckerPenetration = 2e-3;
-// A forbidden segment must lie on the outline within this distance [m] (as the loader checks).
-constexpr double kOnOutlineTolerance = 1e-6;
 
 std::vector<Polygon> obstaclePolygons(const Problem& problem) {
     std::vector<Polygon> polygons;
@@ -30,7 +23,7 @@ std::vector<std::pair<double, double>> allowedArcsOf(const Problem& problem) {
     const double L = outline.perimeter();
     std::vector<std::pair<double, double>> forbidden;
     for (const Segment& segment : problem.forbiddenSegments) {
-        const auto arc = outline.arcInterval(segment, kOnOutlineTolerance);
+        const auto arc = outline.arcInterval(segment, kPlanOnOutlineTolerance);
         CMGP_THROW_UNLESS(arc.has_value(), problem.sourcePath << ": fingers.forbidden_segments: a segment is not on "
                                                                   "the object outline");
         if (arc->second > L) {
@@ -53,16 +46,32 @@ std::vector<std::pair<double, double>> allowedArcsOf(const Problem& problem) {
     return allowed;
 }
 
+// The defaults' shares of eps_pen: the detector tolerates half of it, and a back-off onto a new
+// contact ends within a twentieth of it.
+constexpr double kPenetrationShare = 0.5;
+constexpr double kBackoffShare = 0.05;
+
 }  // namespace
+
+PhysicsParameters PhysicsParameters::forProblem(const Problem& problem) {
+    const double penetration = ObjectTolerances::forArea(problem.objectOutline.area()).penetration;
+    PhysicsParameters parameters;
+    parameters.contacts.maxPenetration = std::min(parameters.contacts.maxPenetration, kPenetrationShare * penetration);
+    parameters.integrator.backoffWindow = std::min(parameters.integrator.backoffWindow, kBackoffShare * penetration);
+    return parameters;
+}
+
+ManipulationModel::ManipulationModel(Problem problem) : ManipulationModel(problem, PhysicsParameters::forProblem(problem)) {}
 
 ManipulationModel::ManipulationModel(Problem problem, PhysicsParameters parameters)
     : problem_(std::move(problem)), parameters_(parameters), mechanics_(MechanicsModel::fromProblem(problem_)) {
-    CMGP_THROW_UNLESS(parameters_.contacts.contactBand > 0.0 && parameters_.contacts.contactBand <= kCheckerPairingBand,
-                      "contact_band: must be in (0, " << kCheckerPairingBand << "] m (the plan checker pairs contacts "
-                                                      << "within " << kCheckerPairingBand << " m)");
-    CMGP_THROW_UNLESS(parameters_.contacts.maxPenetration > 0.0 &&
-                          parameters_.contacts.maxPenetration < kCheckerPenetration,
-                      "max_penetration: must be in (0, " << kCheckerPenetration << ") m");
+    // The planner must see every pair the plan checker pairs, and stay below its penetration limit.
+    const double maxPenetration = ObjectTolerances::forArea(problem_.objectOutline.area()).penetration;
+    CMGP_THROW_UNLESS(parameters_.contacts.contactBand > 0.0 && parameters_.contacts.contactBand <= kPlanPairingBand,
+                      "contact_band: must be in (0, " << kPlanPairingBand << "] m (the plan checker pairs contacts "
+                                                      << "within " << kPlanPairingBand << " m)");
+    CMGP_THROW_UNLESS(parameters_.contacts.maxPenetration > 0.0 && parameters_.contacts.maxPenetration < maxPenetration,
+                      "max_penetration: must be in (0, " << maxPenetration << ") m (the plan checker's eps_pen)");
     parameters_.enumeration.characteristicLength = problem_.characteristicLength();
     detector_ = std::make_unique<ContactDetector>(problem_.objectPieces, obstaclePolygons(problem_),
                                                   parameters_.contacts);
@@ -82,7 +91,18 @@ Contact ManipulationModel::fingerContact(double s) const {
 
 std::vector<EnumeratedMode> ManipulationModel::modes(const std::vector<Contact>& contacts_W,
                                                      const Pose2& X_WO) const {
-    return enumerateContactModes(toObjectFrame(contacts_W, X_WO), parameters_.enumeration);
+    // A contact that is not touching can only separate: a mode that makes it stick or slide would
+    // claim a contact that carries no force.
+    std::vector<EnumeratedMode> modes = enumerateContactModes(toObjectFrame(contacts_W, X_WO), parameters_.enumeration);
+    const double forceGap = mechanics_.forceGap;
+    const auto claimsGap = [&](const EnumeratedMode& candidate) {
+        for (std::size_t i = 0; i < contacts_W.size(); ++i) {
+            if (contacts_W[i].distance > forceGap && isContacting(candidate.mode[i])) return true;
+        }
+        return false;
+    };
+    modes.erase(std::remove_if(modes.begin(), modes.end(), claimsGap), modes.end());
+    return modes;
 }
 
 bool ManipulationModel::fingerPlacementValid(unsigned int finger, double s, const Pose2& X_WO) const {

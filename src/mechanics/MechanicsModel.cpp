@@ -1,6 +1,16 @@
 #include "cmgp/mechanics/MechanicsModel.h"
 
+#include "cmgp/common/PlanTolerances.h"
+
 namespace cmgp {
+
+namespace {
+
+// The share of eps_gap within which the planner lets a contact carry force: the rest is the margin
+// that keeps a force-carrying contact within eps_gap when a plan is rounded (plan rule 7).
+constexpr double kForceGapShare = 0.5;
+
+}  // namespace
 
 MechanicsModel MechanicsModel::fromProblem(const Problem& problem) {
     MechanicsModel model;
@@ -20,6 +30,7 @@ MechanicsModel MechanicsModel::fromProblem(const Problem& problem) {
     model.forceScale = problem.worldType == WorldType::kPlanar && problem.supportMaxForce > 0.0
                            ? problem.supportMaxForce
                            : problem.weight();
+    model.forceGap = kForceGapShare * ObjectTolerances::forArea(problem.objectOutline.area()).gap;
     return model;
 }
 

@@ -164,7 +164,10 @@ void ModeQp::buildForceBlocks(const std::vector<Contact>& environment_O, const C
         m += 2;
     }
     for (std::size_t i = 0; i < environment_O.size(); ++i) {
-        const ContactState state = mode != nullptr ? (*mode)[i] : ContactState::kFixed;
+        // A contact farther than the force gap is not touching: whatever its mode, no force acts there.
+        const bool touching = environment_O[i].distance <= model_.forceGap;
+        const ContactState state =
+            !touching ? ContactState::kSeparate : mode != nullptr ? (*mode)[i] : ContactState::kFixed;
         ForceBlock block;
         block.first = m;
         switch (state) {
@@ -449,9 +452,14 @@ ModeQpResult ModeQp::closestFeasibleVelocity(const Pose2& X_WO, const std::vecto
 
 ModeQpResult ModeQp::staticEquilibrium(const Pose2& X_WO, const std::vector<Contact>& environment_O,
                                        const std::vector<Contact>& fingers_O) {
-    // At rest on a table the support wrench is zero: zero forces are an equilibrium.
-    const ContactMode allFixed(std::vector<ContactState>(environment_O.size(), ContactState::kFixed));
-    return balancingForces(X_WO, environment_O, allFixed, fingers_O, Twist2::Zero());
+    // At rest on a table the support wrench is zero: zero forces are an equilibrium. Touching
+    // contacts stick; the others are apart.
+    std::vector<ContactState> states;
+    states.reserve(environment_O.size());
+    for (const Contact& contact : environment_O) {
+        states.push_back(contact.distance <= model_.forceGap ? ContactState::kFixed : ContactState::kSeparate);
+    }
+    return balancingForces(X_WO, environment_O, ContactMode(std::move(states)), fingers_O, Twist2::Zero());
 }
 
 ModeQpResult ModeQp::balancingForces(const Pose2& X_WO, const std::vector<Contact>& environment_O,

@@ -268,7 +268,10 @@ TEST(ContactDetector, RigidTransformOfTheSceneTransformsTheContacts) {
         {kUnitSquare, {kTable}, Pose2(1.8, 0.5, 0)},
         {kUnitSquare, {kTable}, Pose2(2.5, 0.5, 0)},
         {kTallT, {box(0.5, 0, 1.2, 2)}, Pose2()},
-        {kUnitSquare, {kTable, box(0.5, -1, 1.5, 2)}, Pose2(0, 0.5 - 3e-5, 0)},
+        // Sunk 3e-5 into the table beside a wall, 1e-7 short of the corner: a vertex exactly at the
+        // end of an edge it penetrates would be measured behind the edge or past its end as
+        // round-off decides (gaps are measured to the segment).
+        {kUnitSquare, {kTable, box(0.5, -1, 1.5, 2)}, Pose2(-1e-7, 0.5 - 3e-5, 0)},
     };
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> offset(-20.0, 20.0);
@@ -300,17 +303,18 @@ TEST(ContactDetector, BandBoundaryIsInclusive) {
 
 TEST(ContactDetector, ProjectionWindowExtendsTheBandBeyondEdgeEnds) {
     // The square just beyond the table's right end at x = 2, resting at table height, delta
-    // beside it: its corner (2 + delta, 0) projects onto the top edge (d = 0) and, at distance
-    // delta, onto the table's side; the table corner (2, 0) projects onto the square's bottom edge
-    // (d = 0) and lies delta from its left edge. All four exactly when delta <= eps.
+    // beside it: its corner (2 + delta, 0) is delta past the end of the top edge and delta from the
+    // table's side; the table corner (2, 0) is delta past the end of the square's bottom edge and
+    // delta from its left edge (gaps are measured to the segments). All four exactly when
+    // delta <= eps.
     const ContactDetector detector(kUnitSquare, {kTable}, kTableParameters);
     const double inside = kBand * (1 - 1e-6);
     const double outside = kBand * (1 + 1e-6);
     const Vector2 right(1, 0);
     EXPECT_TRUE(contactsAre(detector.contacts(Pose2(2.5 + inside, 0.5, 0)),
                             {{{2 + inside, 0}, right, inside},
-                             {{2 + inside, 0}, kUp, 0.0},
-                             {{2, 0}, kUp, 0.0},
+                             {{2 + inside, 0}, kUp, inside},
+                             {{2, 0}, kUp, inside},
                              {{2, 0}, right, inside}},
                             1e-12));
     EXPECT_TRUE(detector.contacts(Pose2(2.5 + outside, 0.5, 0)).empty());

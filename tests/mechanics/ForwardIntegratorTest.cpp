@@ -16,8 +16,10 @@
 #include <string>
 #include <vector>
 
+#include "cmgp/common/PlanTolerances.h"
 #include "cmgp/io/PlanChecker.h"
 #include "cmgp/io/ProblemLoader.h"
+#include "cmgp/mechanics/ManipulationModel.h"
 #include "cmgp/modes/ModeEnumeration.h"
 #include "support/TestUtilities.h"
 
@@ -128,13 +130,31 @@ ContactMode modeAt(const ContactDetector& detector, const Pose2& X, Pick pick) {
 
 void expectCheckerAccepts(Problem problem, const IntegrationResult& result, const std::vector<Contact>& fingers_O);
 
+// The labels of the motion from `state` to pose `next`, against that exact motion (plan rule 7): a
+// touching label only on a pair within eps_gap at both poses, a fixed one slipping at most
+// eps_slip, a sliding one never backwards by more.
+void expectHonestLabels(const Problem& problem, const ContactDetector& detector, const IntegrationState& state,
+                        const Pose2& next) {
+    const ObjectTolerances tolerances = ObjectTolerances::forArea(problem.objectOutline.area());
+    for (std::size_t i = 0; i < state.contacts_W.size(); ++i) {
+        const ContactState label = state.mode[i];
+        if (!isContacting(label)) continue;
+        const ContactFeature& pair = state.contacts_W[i].feature;
+        EXPECT_LE(state.contacts_W[i].distance, tolerances.gap) << "contact " << i;
+        EXPECT_LE(detector.followPair(pair, next).distance, tolerances.gap) << "contact " << i;
+        const double slip = detector.pairSlip(pair, state.pose, next);
+        if (label == ContactState::kFixed) EXPECT_LE(std::abs(slip), tolerances.slip) << "contact " << i;
+        if (label == ContactState::kRightSlide) EXPECT_GE(slip, -tolerances.slip) << "contact " << i;
+        if (label == ContactState::kLeftSlide) EXPECT_LE(slip, tolerances.slip) << "contact " << i;
+    }
+}
+
 // Every state: penetration at most the back-off window, every step within the plan limit, every
-// contact pairing within the band, the recorded mode the one the step realises, forces balanced in
+// contact pairing within the band, the recorded mode true of the exact motion, forces balanced in
 // the cones of that mode.
 void expectValidPath(const Problem& problem, const ContactDetector& detector, const IntegrationResult& result,
                      const std::vector<Contact>& fingers_O) {
     const MechanicsModel model = MechanicsModel::fromProblem(problem);
-    const ForwardIntegratorParameters parameters;
     ASSERT_FALSE(result.path.empty());
     for (std::size_t k = 0; k < result.path.size(); ++k) {
         const IntegrationState& state = result.path[k];
@@ -150,9 +170,7 @@ void expectValidPath(const Problem& problem, const ContactDetector& detector, co
                       0.2 + 1e-9)
                 << "step " << k;
             V = logarithm(a, b);
-            EXPECT_EQ(state.mode, realisedMode(toObjectFrame(state.contacts_W, a), V, problem.characteristicLength(),
-                                               parameters.realisedModeTolerance, parameters.realisedModeFloor))
-                << "step " << k;
+            expectHonestLabels(problem, detector, state, b);
         }
         if (!unbalanceable) {
             EXPECT_TRUE(stateIsBalanced(model, state, fingers_O, V)) << "state " << k << " of " << result.path.size();
@@ -164,7 +182,13 @@ void expectValidPath(const Problem& problem, const ContactDetector& detector, co
 // The path as a plan (start, then moves), checked by the independent plan checker, which
 // re-detects contacts, derives every twist and re-solves the quasi-static feasibility itself.
 void expectCheckerAccepts(Problem problem, const IntegrationResult& result, const std::vector<Contact>& fingers_O) {
+    // The path's start with its fingers is the problem's start (plan rule 5).
     problem.start = result.path.front().pose;
+    if (!fingers_O.empty()) {
+        problem.fingerCount = static_cast<int>(fingers_O.size());
+        problem.initialFingers.clear();
+        for (const Contact& finger : fingers_O) problem.initialFingers.push_back(finger.point);
+    }
     Plan plan;
     plan.problemName = problem.name;
     for (std::size_t k = 0; k < result.path.size(); ++k) {
@@ -428,30 +452,32 @@ TEST(ForwardIntegrator, RejectsAModeOfTheWrongSize) {
     ForwardIntegratorParameters bad;
     bad.maxStepL1 = 0.3;
     CMGP_EXPECT_THROW_WITH(ForwardIntegrator(problem, detector, bad), "maxStepL1");
-    ForwardIntegratorParameters negative;
-    negative.realisedModeTolerance = -1e-4;
-    CMGP_EXPECT_THROW_WITH(ForwardIntegrator(problem, detector, negative), "realisedModeTolerance");
 }
 
-// Problem 05, the state the planner reached with seed 9 right after relocating a finger: the block
-// rests on the ledge with its left face on the wall, commanded to slide both up ("ssll") toward the
-// goal. The second step is a micro-step of ~1e-7 that closes a 1.6e-9 m penetration; the mode QP,
-// solved on the scale of the lengthened v_d, leaves a slip of ~1e-9 at the wall, far below its own
-// relabelling tolerance but, relative to the tiny motion, above the plan checker's: the motion
-// realises "fr" where "ll" was commanded. Its forces used to be the commanded mode's (the wall's
-// on the +mu edge), which the checker rejects; they must be the realised mode's.
-TEST(ForwardIntegrator, MicroSlipGetsTheForcesOfItsRealisedMode) {
+// Problem 05, the state the planner reached with seed 9 right after relocating a finger (before
+// contacts had to touch to carry force): the block rests on the ledge, 6 mm from the wall on its
+// right. The mode "ssll" made the wall's corner slide along the block's right face, closing the
+// gap in one step while carrying force across it; now that contact carries nothing, the fingers
+// alone cannot move the block that way, and the motion is infeasible. The planner's modes at this
+// pose never let that contact touch.
+TEST(ForwardIntegrator, ContactAcrossAGapCarriesNoForce) {
     const Problem problem = loadProblem(test::problemPath("05_obstacle_course"));
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
     const Pose2 start(-1.0059253106235342, 1.4999660734669547, -6.7850764279672043e-05);
+    const std::vector<Contact> contacts = detector.contacts(start);
+    ASSERT_EQ(contacts.size(), 4u);
+    EXPECT_GT(contacts[3].distance, 5e-3);
     const std::vector<Contact> fingers{finger(0.5, 0.36239080286435255, -1.0, 0.0),
                                        finger(-0.5, 0.20135359281359566, 1.0, 0.0)};
-    const IntegrationResult result =
-        integrator.integrate(start, ContactMode::fromString("ssll"), fingers, Pose2(2.5, 1.5, start.theta));
-    ASSERT_GE(result.steps(), 1u) << integrationStopName(result.stop);
-    expectValidPath(problem, detector, result, fingers);
-    expectExactReplay(integrator, result, fingers);
+    const Pose2 target(2.5, 1.5, start.theta);
+    const IntegrationResult across = integrator.integrate(start, ContactMode::fromString("ssll"), fingers, target);
+    EXPECT_EQ(across.steps(), 0u);
+    EXPECT_EQ(across.stop, IntegrationStop::kNoFeasibleMotion);
+    const ManipulationModel model(problem);
+    const std::vector<EnumeratedMode> modes = model.modes(contacts, start);
+    ASSERT_FALSE(modes.empty());
+    for (const EnumeratedMode& mode : modes) EXPECT_EQ(mode.mode[3], ContactState::kSeparate) << mode.mode.toString();
 }
 
 // Planar, the 1 x 2 block of problem 07 in free space, grasped at the middles of its long faces and

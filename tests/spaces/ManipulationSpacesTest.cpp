@@ -88,14 +88,13 @@ TEST(ManipulationStateSpace, SamplingRespectsWorkspacesAndForbiddenSegments) {
     }
 }
 
-// A synthetic edge of problem 01 (block at x = 2) that pushes finger 1, held on the block's left
-// face, from x = 1 (its workspace, x <= 2.4) to x = 3 (inside finger 0's workspace only) while
-// finger 0 is lifted. Matched in finger order, as the integrator must without the fingers'
-// identities, the lone finger fits workspace 0 at every pose; finger 1 itself leaves its workspace
-// at the last pose, so the edge keeps its first two poses.
+// Problem 01 with workspaces: finger 1, held on the block's left face, must stay at x <= 2.4 and
+// finger 0 at x >= 2.3. The edge stop is the validity checker's exact rule, finger i in workspace
+// i, whichever fingers are lifted (matched in finger order, as the integrator alone must do, the
+// lone finger would fit workspace 0 once it leaves workspace 1).
 TEST(ManipulationStateSpace, EdgesEndWhereAFingerLeavesItsOwnWorkspace) {
     Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
-    problem.fingerWorkspaces = {Box2{{2.6, -10.0}, {10.0, 10.0}}, Box2{{-10.0, -10.0}, {2.4, 10.0}}};
+    problem.fingerWorkspaces = {Box2{{2.3, -10.0}, {10.0, 10.0}}, Box2{{-10.0, -10.0}, {2.4, 10.0}}};
     ManipulationSetup setup(problem);
     setup.setup();
     const auto& space = setup.manipulationSpace();
@@ -105,31 +104,35 @@ TEST(ManipulationStateSpace, EdgesEndWhereAFingerLeavesItsOwnWorkspace) {
     ManipulationStateSpace::setPose(fingers.get(), problem.start);
     ManipulationStateSpace::setFinger(fingers.get(), 0, PerimeterStateSpace::kOffObject);
     ManipulationStateSpace::setFinger(fingers.get(), 1, leftFace);
-    const auto edge = [] {
-        IntegrationResult result;
-        for (const double x : {2.0, 2.5, 4.0}) result.path.push_back(IntegrationState{Pose2(x, 1.0, 0.0), {}, {}, {}, {}});
-        return result;
-    };
 
-    IntegrationResult lifted = edge();
-    space->keepFingersInWorkspaces(fingers.get(), lifted);
-    EXPECT_EQ(lifted.steps(), 1u);
-    EXPECT_EQ(lifted.path.back().pose.translation.x(), 2.5);
+    const auto lifted = space->fingersInWorkspaces(fingers.get());
+    ASSERT_TRUE(lifted);
+    EXPECT_TRUE(lifted(Pose2(2.0, 1.0, 0.0)));
+    EXPECT_TRUE(lifted(Pose2(3.4, 1.0, 0.0)));  // finger 1 at x = 2.4, on the boundary
+    EXPECT_FALSE(lifted(Pose2(4.0, 1.0, 0.0)));
 
-    // Both fingers held (finger 0 on the right face, in its workspace at every pose): the
-    // integrator's check is exact then, and nothing is cut here.
+    // Finger 0 on the right face too: it leaves its workspace when the block goes left.
     ManipulationStateSpace::setFinger(fingers.get(), 0, 0.375 * problem.objectOutline.perimeter());
-    IntegrationResult held = edge();
-    space->keepFingersInWorkspaces(fingers.get(), held);
-    EXPECT_EQ(held.steps(), 2u);
+    const auto held = space->fingersInWorkspaces(fingers.get());
+    EXPECT_TRUE(held(Pose2(2.0, 1.0, 0.0)));
+    EXPECT_FALSE(held(Pose2(1.2, 1.0, 0.0)));
+    EXPECT_FALSE(held(Pose2(4.0, 1.0, 0.0)));
 
-    // Without workspaces nothing is cut either.
+    // An integration with the stop ends at the last pose before finger 1 leaves: pushing the block
+    // right along the table from x = 2 toward x = 4 under sliding "rr".
+    EdgeStops stops;
+    stops.admissible = lifted;
+    const IntegrationResult edge = setup.model().leaseIntegrator()->integrate(
+        problem.start, ContactMode::fromString("rr"), {setup.model().fingerContact(leftFace)},
+        Pose2(4.0, 1.0, 0.0), 0, {}, stops);
+    ASSERT_GE(edge.steps(), 1u);
+    EXPECT_EQ(edge.stop, IntegrationStop::kLeftWorkspace);
+    for (const IntegrationState& state : edge.path) EXPECT_TRUE(lifted(state.pose)) << state.pose.x();
+
+    // Without workspaces there is no stop.
     ManipulationSetup unconfined(loadProblem(test::problemPath("01_move_and_pivot_block")));
     unconfined.setup();
-    ManipulationStateSpace::setFinger(fingers.get(), 0, PerimeterStateSpace::kOffObject);
-    IntegrationResult anywhere = edge();
-    unconfined.manipulationSpace()->keepFingersInWorkspaces(fingers.get(), anywhere);
-    EXPECT_EQ(anywhere.steps(), 2u);
+    EXPECT_FALSE(unconfined.manipulationSpace()->fingersInWorkspaces(fingers.get()));
 }
 
 TEST(ContactModeControlSpace, SerializationRoundTripsEveryKind) {

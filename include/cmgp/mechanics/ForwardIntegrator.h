@@ -36,13 +36,6 @@ struct ForwardIntegratorParameters {
     /// [m]: a back-off bisection ends with the new contact in [-this, 0]; a contact outside the mode
     /// within [-this, this] counts as made; maintained contacts may not penetrate deeper than this.
     double backoffWindow{1e-4};
-    /// The contact mode a step realises is read off the displacement it takes, by the plan checker's
-    /// rule (realisedMode()) with this tolerance relative to |V|_W and realisedModeFloor * l absolute.
-    /// Both stay below the checker's own (PlanCheckerTolerances::velocityTolerance and
-    /// absoluteVelocityTolerance), so a contact the checker sees slide or separate is one whose
-    /// recorded force already does.
-    double realisedModeTolerance{1e-4};
-    double realisedModeFloor{1e-10};  ///< see realisedModeTolerance
 };
 
 /// \brief Why an integration stopped.
@@ -54,7 +47,8 @@ enum class IntegrationStop {
     kNewContact,          ///< a new environment contact appeared (backed off onto its boundary)
     kContactLost,         ///< a contact the mode keeps contacting vanished
     kFingerCollision,     ///< the next step would collide a finger or leave its workspace
-    kNoConsistentForces,  ///< the motion realises contact modes under which no forces balance the object
+    kEnteredGoal,         ///< the last step entered the goal region (EdgeStops::goal)
+    kLeftWorkspace,       ///< the next step would take a finger out of its workspace (EdgeStops::admissible)
     kStepLimit,           ///< the step budget was used up
     kTerminated,          ///< the caller asked to stop
 };
@@ -63,7 +57,7 @@ enum class IntegrationStop {
  * \brief The name of a stop reason, for logs and statistics.
  * @param[in] stop a stop reason
  * @return "reached-target", "fixed-point", "no-feasible-motion", "chattering", "new-contact",
- * "contact-lost", "finger-collision", "no-consistent-forces", "step-limit" or "terminated" (a
+ * "contact-lost", "finger-collision", "entered-goal", "left-workspace", "step-limit" or "terminated" (a
  * static string)
  */
 const char* integrationStopName(IntegrationStop stop);
@@ -72,8 +66,10 @@ const char* integrationStopName(IntegrationStop stop);
 struct IntegrationState {
     Pose2 pose;                        ///< X_WO
     std::vector<Contact> contacts_W;   ///< environment contacts at this pose, world frame
-    /// Mode of the motion from this state to the next, per contact of contacts_W: the one that
-    /// motion realises (realisedMode()); for the last state, the mode it is held at rest under.
+    /// Mode of the motion from this state to the next, per contact of contacts_W, true of the exact
+    /// motion: a contact not touching (gap > MechanicsModel::forceGap) separates and carries nothing,
+    /// a fixed one slips at most half of eps_slip, a sliding one never backwards by more; for the
+    /// last state, the mode it rests under (touching contacts fixed).
     ContactMode mode;
     /// [normal, tangential] [N] per finger: forces that balance that motion under `mode`
     std::vector<Vector2> fingerForces;
@@ -106,19 +102,30 @@ struct MoveCommand {
 /// \brief Outcome of one integration step.
 struct StepResult {
     /// True when the object moved; false when the step holds the pose (then `stop` says why:
-    /// kFixedPoint, kNoFeasibleMotion, kNewContact, kContactLost, kFingerCollision,
-    /// kNoConsistentForces, kReachedTarget).
+    /// kFixedPoint, kNoFeasibleMotion, kNewContact, kContactLost, kFingerCollision, kReachedTarget).
     bool moved{false};
     IntegrationStop stop{IntegrationStop::kNoFeasibleMotion};  ///< why the step held (read when !moved)
     bool landedOnContact{false};  ///< the step ends on the boundary of a new contact (|d| <= backoffWindow)
-    /// The current state with its contacts and the realised mode and balancing forces of the step;
-    /// when the step holds, the mode and forces of holding the object at rest (see integrate()).
+    /// The current state with its contacts, the mode and the balancing forces of the step; when the
+    /// step holds, only its pose (integrate() ends an edge at rest).
     IntegrationState from;
     /// The pose after the step (== from.pose when !moved), theta in [-pi, pi) (the range of OMPL's
     /// SO(2), so a state stores it unchanged)
     Pose2 next;
     Twist2 V_O{Twist2::Zero()};   ///< the body displacement taken
     Twist2 V_desired{Twist2::Zero()};  ///< the desired displacement of this step
+};
+
+/**
+ * \brief Where an edge must end besides the integrator's own stops, as tests on the pose a step
+ * reaches (either may be empty). Steps are a pure function of (pose, fingers, command), so a replay
+ * of the steps taken with these stops gives the same path without them.
+ */
+struct EdgeStops {
+    /// The edge ends at the first pose where this holds, that pose included (kEnteredGoal).
+    std::function<bool(const Pose2& X_WO)> goal;
+    /// A step to a pose where this fails is not taken (kLeftWorkspace): the finger workspaces.
+    std::function<bool(const Pose2& X_WO)> admissible;
 };
 
 /// \brief The dense path of one integration; path.front() is the start state.
@@ -181,8 +188,13 @@ public:
      *
      * Details: contacts outside the mode farther than backoffWindow are carried along with zero
      * force (labelled separate) until the motion reaches them; a step whose maintained contacts
-     * vanish or drift (the curvature of the exact motion: penetration beyond backoffWindow, or a
-     * gap beyond half the contact band) is halved up to 8 times before holding with kContactLost;
+     * vanish or drift is halved up to 8 times before holding with kContactLost. Drift is judged on
+     * the exact motion, each contact of the mode followed as the same pair of features
+     * (ContactDetector::followPair): a gap beyond MechanicsModel::forceGap (where it would carry
+     * force across a gap), a penetration beyond backoffWindow, or a slip beyond half of eps_slip
+     * that its state forbids (a fixed contact either way, a sliding one backwards; pairSlip()).
+     * These are the plan rules' tests with margins, so a step always ends before a lift-off, a
+     * sticking contact breaking loose or a vertex running off the end of its edge;
      * a projection shorter than h / 2 is asked again with v_d lengthened (at most to the full
      * displacement to the target), which keeps the convergence to a fixed point fast;
      * a step whose motion makes no progress toward the target (|V|_W <=
@@ -190,12 +202,8 @@ public:
      * kFixedPoint. fingers_O lists the on-object fingers in finger order; with fewer fingers than
      * workspaces, finger k is checked against the earliest workspace that keeps the order.
      *
-     * The recorded mode is the one the displacement actually taken realises (realisedMode(); after
-     * scaling, halving or back-off it can differ from the mode QP's, e.g. by a corrective slip of a
-     * fixed contact far below the QP's tolerance on v_d); where a force of the mode QP does not fit
-     * the realised state of its contact, the forces are re-solved for the realised mode
-     * (ModeQp::balancingForces()), and a step with no such forces holds with kNoConsistentForces.
-     * Every pose the step evaluates and returns has theta in [-pi, pi), so the step is the same
+     * The recorded mode is the command's, which those tests make true of the motion taken, with
+     * every contact that is not touching (or not tracked) separate and force-free. Every pose the step evaluates and returns has theta in [-pi, pi), so the step is the same
      * function of a pose whether it comes from integrate() or from an OMPL state.
      * @param[in] pose current object pose X_WO
      * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
@@ -211,12 +219,11 @@ public:
      * collision, step budget, terminate). Replaying the same command from the same start for the
      * number of steps taken reproduces the path exactly.
      *
-     * Every state but the last carries the realised mode and the forces of the motion from it. The
-     * last state holds the object at rest: the command's states (contacts outside the mode
-     * separate) with the forces of the zero motion under the mode, else static equilibrium with
-     * every contact fixed (and that mode), else zero forces when no equilibrium exists (only for a
-     * start where the mode QP is already infeasible). When the QP becomes infeasible after some
-     * steps, the path ends at the last pose where the object could still be held (kNoFeasibleMotion).
+     * Every state but the last carries the mode and the forces of the motion from it. The last
+     * state is at rest: static equilibrium with the fingers and the touching contacts fixed. The
+     * path ends at the last pose where the object can rest (walking back from where the stop
+     * occurred), so every edge ends where fingers may be relocated or a plan may end; only a start
+     * that nothing holds ends an empty path unbalanced (zero forces).
      * @param[in] start object pose X_WO
      * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
      * @param[in] command the mode and target, from moveCommand()
@@ -224,11 +231,13 @@ public:
      *            the target [m] and h = stepLength l
      * @param[in] terminate polled before every step; integration stops with kTerminated when it
      *            returns true
+     * @param[in] stops the caller's own ends of the edge: goal entry and workspace exit
      * @return the stop reason, the command and the dense path
      * @throws cmgp::Exception as step()
      */
     IntegrationResult integrate(const Pose2& start, const std::vector<Contact>& fingers_O, const MoveCommand& command,
-                                std::size_t maxSteps = 0, const std::function<bool()>& terminate = {});
+                                std::size_t maxSteps = 0, const std::function<bool()>& terminate = {},
+                                const EdgeStops& stops = {});
 
     /**
      * \brief Integrates from `start` toward `target` under `mode` with the fingers held fixed
@@ -241,13 +250,33 @@ public:
      * @param[in] target target pose X_WO
      * @param[in] maxSteps step budget; 0 = ceil(10 dist / h) + 10
      * @param[in] terminate polled every step; integration stops with kTerminated when it returns true
+     * @param[in] stops the caller's own ends of the edge: goal entry and workspace exit
      * @return the stop reason, the command actually used and the dense path
      * @throws cmgp::Exception if mode.size() differs from the number of contacts at `start`, or as
      * step()
      */
     IntegrationResult integrate(const Pose2& start, const ContactMode& mode, const std::vector<Contact>& fingers_O,
                                 const Pose2& target, std::size_t maxSteps = 0,
-                                const std::function<bool()>& terminate = {});
+                                const std::function<bool()>& terminate = {}, const EdgeStops& stops = {});
+
+    /**
+     * \brief The object at rest at a pose: static equilibrium with the fingers and the touching
+     * environment contacts sticking (ModeQp::staticEquilibrium()), as plan rules 4 and 5 require.
+     * @param[in] X_WO object pose in the world
+     * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
+     * @return the state with its contacts, the rest mode (touching contacts fixed, the others
+     * separate) and the forces; empty when nothing holds the object there
+     */
+    std::optional<IntegrationState> restState(const Pose2& X_WO, const std::vector<Contact>& fingers_O);
+
+    /**
+     * \brief A state where nothing holds the object: the rest labels (touching contacts fixed, the
+     * others separate) and zero forces, which a plan check reports as unbalanced.
+     * @param[in] X_WO object pose in the world
+     * @param[in] fingerCount the number of on-object fingers
+     * @return the state with its contacts, those labels and zero forces
+     */
+    IntegrationState unsupportedState(const Pose2& X_WO, std::size_t fingerCount) const;
 
 private:
     struct PoseContacts;  // the contacts at a pose matched to a command (defined in the .cpp)
@@ -255,9 +284,8 @@ private:
 
     PoseContacts analyse(const Pose2& X_WO, const MoveCommand& command) const;
     Candidate evaluate(const Pose2& X_WO, const PoseContacts& from, const MoveCommand& command) const;
-    IntegrationState holdState(const Pose2& X_WO, const PoseContacts& here, const std::vector<Contact>& fingers_O);
-    std::optional<IntegrationState> moveState(const Pose2& X_WO, const PoseContacts& here, const ModeQpResult& qp,
-                                              const Twist2& V_taken, const std::vector<Contact>& fingers_O);
+    IntegrationState moveState(const PoseContacts& here, const ModeQpResult& qp) const;
+    void endAtRest(IntegrationResult& result, Pose2 X_WO, const std::vector<Contact>& fingers_O);
     Pose2 advance(const Pose2& X_WO, const Twist2& V) const;
     bool fingersValid(const Pose2& X_WO, const std::vector<Contact>& fingers_O) const;
     Twist2 limitL1(const Pose2& X_WO, Twist2 V) const;
@@ -271,6 +299,8 @@ private:
     ModeQp modeQp_;
     double l_{1.0};  ///< characteristic length [m]
     double h_{0.1};  ///< step bound [m] on |(v_xy, l omega)|
+    double forceGap_{0.0};   ///< [m] a contact carries force only within this gap (MechanicsModel::forceGap)
+    double slipLimit_{0.0};  ///< [m] the slip per step a contact's state allows it the wrong way
 };
 
 }  // namespace cmgp

@@ -28,6 +28,15 @@ struct PhysicsParameters {
     ModeQpParameters modeQp;                 ///< regularisation, margins and depth gain of the mode QP
     /// Sign tolerance of mode enumeration; its characteristicLength is replaced by the problem's.
     ModeEnumerationParameters enumeration;
+
+    /**
+     * \brief The defaults for a problem: the tolerated penetration and the back-off window scale
+     * with the object where its eps_pen (plan rule 2) is below the fixed defaults.
+     * @param[in] problem a validated problem
+     * @return maxPenetration = min(1e-3, eps_pen / 2), backoffWindow = min(1e-4, eps_pen / 20) [m],
+     * everything else at its default
+     */
+    static PhysicsParameters forProblem(const Problem& problem);
 };
 
 /**
@@ -42,10 +51,15 @@ public:
      * @param[in] parameters physics tunables; the integrator and mode-QP ones are validated when the
      * first integrator is leased
      * @throws cmgp::Exception if contactBand is outside (0, 1e-2] m or maxPenetration outside
-     * (0, 2e-3) m (the plan checker's limits), the ContactDetector rejects the geometry, a forbidden
-     * segment is not on the object outline, or the forbidden segments cover the whole outline
+     * (0, eps_pen) (the plan checker's limits), the ContactDetector rejects the geometry, a
+     * forbidden segment is not on the object outline, or the forbidden segments cover the whole
+     * outline
      */
-    explicit ManipulationModel(Problem problem, PhysicsParameters parameters = {});
+    ManipulationModel(Problem problem, PhysicsParameters parameters);
+    /// \brief A problem prepared with PhysicsParameters::forProblem().
+    /// @param[in] problem a validated problem (taken over)
+    /// @throws cmgp::Exception as the constructor with parameters
+    explicit ManipulationModel(Problem problem);
     /// \brief Destroys the detector and the pooled integrators; no lease may outlive the model.
     ~ManipulationModel();
 

@@ -7,6 +7,8 @@
 
 #include <optional>
 
+#include <limits>
+
 #include "cmgp/common/Types.h"
 #include "cmgp/io/Problem.h"
 
@@ -24,6 +26,9 @@ struct MechanicsModel {
     double supportMaxTorque{0.0};  ///< m_max [N m] about the centre of mass (planar)
     double characteristicLength{1.0};  ///< l [m]: scales moments and rotations
     double forceScale{1.0};  ///< [N]: scales forces; the weight (vertical) or f_max (planar, else m * 9.81)
+    /// [m]: an environment contact carries force only while its gap is at most this. Half the plan
+    /// rules' eps_gap, so that a plan's contacts stay honest when its numbers are rounded.
+    double forceGap{std::numeric_limits<double>::infinity()};
 
     /**
      * \brief The model of a loaded problem.

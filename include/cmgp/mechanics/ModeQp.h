@@ -100,10 +100,11 @@ public:
                                          const Twist2& V_desired);
 
     /**
-     * \brief Static equilibrium with the given fingers and every environment contact sticking
+     * \brief Static equilibrium with the given fingers and every touching environment contact sticking
      * (the acceptance test of CHANGE-MANIP-CONTACT): forces if some exist. Fixed contacts use the
      * friction margin. In the planar world an object at rest needs no force: always feasible, with
-     * zero forces. V_O = 0 and achievedMode is all fixed.
+     * zero forces. V_O = 0; achievedMode is fixed for the contacts within MechanicsModel::forceGap
+     * and separate for the rest, which carry no force (in every mode QP).
      * @param[in] X_WO object pose in the world (sets the gravity direction in O)
      * @param[in] environment_O environment contacts: points p_OC [m], normals n_O into the object
      * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O

@@ -88,14 +88,15 @@ public:
 
     /**
      * \brief The physics parameters among `settings`; other keys are ignored.
+     * @param[in] problem the problem whose defaults (PhysicsParameters::forProblem()) they override
      * @param[in] settings parameter settings, applied in order
-     * @return the defaults with the physics settings applied
+     * @return the problem's defaults with the physics settings applied
      * @throws cmgp::Exception "<origin>: ..." for a value that is not a finite number or is outside
      *         its range: contact_band [1e-6, 1e-2] m, max_penetration [1e-7, 1.9e-3] m, step_size
      *         [1e-3, 1], friction_margin [0, 0.5], velocity_margin [0, 0.1], force_regularization
      *         [1e-9, 0.1]
      */
-    static PhysicsParameters physicsFrom(const std::vector<ParameterSetting>& settings);
+    static PhysicsParameters physicsFrom(const Problem& problem, const std::vector<ParameterSetting>& settings);
 
     /// \brief The settings of a problem file's `planner:` block.
     /// @param[in] problem a loaded problem

@@ -8,6 +8,7 @@
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -110,19 +111,12 @@ public:
     std::vector<Contact> fingerContacts(const ompl::base::State* state) const;
 
     /**
-     * \brief Ends an integrated edge before its first pose at which a finger is outside its own
-     * workspace.
-     *
-     * ForwardIntegrator is given the on-object fingers but not which fingers they are, so with a
-     * finger lifted it can only check that they fit the workspaces in finger order. This applies
-     * the validity checker's exact rule, finger i inside workspace i, to every pose of the edge.
-     * Nothing is cut when the problem has no workspaces or every finger is on the object (the
-     * integrator's check is then already exact).
-     * @param[in] fingers a state whose fingers were held along the edge (its pose is not used)
-     * @param[in,out] result an integration with those fingers; its path keeps the poses before the
-     * first violation (only the start when the first step violates, i.e. no step)
+     * \brief The workspace rule of the validity checker for an edge with these fingers held: every
+     * finger i on the object stays inside workspace i (EdgeStops::admissible of the integration).
+     * @param[in] fingers a state whose fingers are held along the edge (its pose is not used)
+     * @return a test of an object pose X_WO; empty when the problem has no workspaces
      */
-    void keepFingersInWorkspaces(const ompl::base::State* fingers, IntegrationResult& result) const;
+    std::function<bool(const Pose2& X_WO)> fingersInWorkspaces(const ompl::base::State* fingers) const;
 
     /// \brief The default sampler.
     /// @return a ManipulationStateSampler of this space

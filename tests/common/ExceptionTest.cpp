@@ -24,6 +24,36 @@ TEST(SingleLine, IsIdempotent) {
     EXPECT_EQ(singleLine(once), once);
 }
 
+TEST(SingleLine, CapsQuotedTextAt200BytesAndSaysHowMuchIsLeftOut) {
+    // A 10 MB name in quotes keeps its first 200 bytes and "… (9999800 more bytes)"; the text
+    // around the quotes is kept whole.
+    const std::string name(10'000'000, 'n');
+    EXPECT_EQ(singleLine("p.yaml: name: \"" + name + "\" is too long"),
+              "p.yaml: name: \"" + std::string(200, 'n') + "\u2026 (9999800 more bytes)\" is too long");
+    const std::string digits(400, '9');
+    EXPECT_EQ(singleLine("--seed: \"" + digits + "\" is not an integer"),
+              "--seed: \"" + std::string(200, '9') + "\u2026 (200 more bytes)\" is not an integer");
+    const std::string short200(200, 's');
+    EXPECT_EQ(singleLine("\"" + short200 + "\""), "\"" + short200 + "\"");
+}
+
+TEST(SingleLine, CutsNeverSplitAUtf8Character) {
+    // 199 ASCII bytes then a two-byte e-acute: the cut at 200 would split it, so it falls at 199.
+    const std::string quoted = std::string(199, 'a') + "\xc3\xa9" + std::string(10, 'b');
+    EXPECT_EQ(singleLine("\"" + quoted + "\""), "\"" + std::string(199, 'a') + "\u2026 (12 more bytes)\"");
+}
+
+TEST(SingleLine, CapsTheWholeLineAt2000Bytes) {
+    const std::string line = singleLine(std::string(5000, 'x'));
+    EXPECT_EQ(line, std::string(2000, 'x') + "\u2026 (3000 more bytes)");
+    EXPECT_EQ(singleLine(line), line);
+}
+
+TEST(SingleLine, CappingTwiceChangesNothing) {
+    const std::string once = singleLine("a: \"" + std::string(1000, 'q') + "\": b");
+    EXPECT_EQ(singleLine(once), once);
+}
+
 TEST(Exception, MessageIsOneLine) {
     const Exception error("p.yaml: \"a\nb\": unknown key");
     EXPECT_STREQ(error.what(), "p.yaml: \"a\\nb\": unknown key");

@@ -331,13 +331,18 @@ Plan parsePlan(const std::string& json, const std::string& sourceName) {
         reader.fail(dynamic_cast<const Json::parse_error*>(&error) != nullptr ? "" : detector.path(), message);
     }
 
-    reader.object(root, "", {"format", "problem", "solved", "planner", "steps"});
+    reader.object(root, "", {"format", "problem", "solved", "valid", "violations", "planner", "steps"});
     const std::string format = reader.string(reader.required(root, "", "format"), "format");
     if (format != kFormat) reader.fail("format", std::string("expected \"") + kFormat + "\", got \"" + format + "\"");
 
     Plan plan;
     plan.problemName = reader.string(reader.required(root, "", "problem"), "problem");
     plan.solved = reader.boolean(reader.required(root, "", "solved"), "solved");
+    // The writer's verdict is type-checked and never trusted: Plan::verdict stays empty.
+    if (const auto valid = root.find("valid"); valid != root.end()) reader.boolean(*valid, "valid");
+    if (const auto violations = root.find("violations"); violations != root.end()) {
+        reader.array(*violations, "violations");
+    }
     const auto planner = root.find("planner");
     if (planner != root.end()) plan.planner = readPlanner(reader, *planner, "planner");
 

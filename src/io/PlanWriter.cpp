@@ -82,6 +82,21 @@ Json stepJson(const PlanStep& step, const std::string& path) {
     return json;
 }
 
+// `"valid": ..., "violations": [...]`, one violation per line.
+std::string verdictJson(const PlanVerdict& verdict) {
+    std::string out = " \"valid\": " + compact(Json(verdict.valid())) + ",\n \"violations\": [";
+    for (std::size_t i = 0; i < verdict.violations.size(); ++i) {
+        const PlanVerdictViolation& violation = verdict.violations[i];
+        Json entry = Json::object();
+        entry["step"] = violation.step;
+        entry["rule"] = violation.rule;
+        entry["what"] = violation.what;
+        out += (i == 0 ? "\n  " : ",\n  ") + compact(entry);
+    }
+    out += verdict.violations.empty() ? "],\n" : "\n ],\n";
+    return out;
+}
+
 }  // namespace
 
 std::string planToJson(const Plan& plan) {
@@ -101,6 +116,7 @@ std::string planToJson(const Plan& plan) {
     out += " \"format\": " + compact(Json(kFormat)) + ",\n";
     out += " \"problem\": " + compact(Json(plan.problemName)) + ",\n";
     out += " \"solved\": " + compact(Json(plan.solved)) + ",\n";
+    if (plan.verdict) out += verdictJson(*plan.verdict);
     out += " \"planner\": " + compact(planner) + ",\n";
     out += " \"steps\": [\n";
     for (std::size_t i = 0; i < plan.steps.size(); ++i) {

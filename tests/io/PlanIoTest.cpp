@@ -165,6 +165,33 @@ TEST(PlanIo, ReadPlanFileAndWritePlanFile) {
     CMGP_EXPECT_THROW_WITH(readPlan(bad), bad + ": format: expected a string, got 1");
 }
 
+TEST(PlanIo, VerdictIsWrittenAfterSolvedOneViolationPerLine) {
+    // The layout of cli.md: "valid" and "violations" follow "solved"; a valid plan has an empty list.
+    Plan plan = samplePlan();
+    plan.verdict = PlanVerdict{};
+    const std::string valid = planToJson(plan);
+    const std::string header = " \"solved\": true,\n \"valid\": true,\n \"violations\": [],\n \"planner\": ";
+    EXPECT_NE(valid.find(header), std::string::npos) << valid;
+    plan.verdict->violations = {{3, "penetration", "object penetrates by 0.5 m"}, {4, "dense", "\"quoted\""}};
+    const std::string invalid = planToJson(plan);
+    EXPECT_NE(invalid.find(" \"valid\": false,\n \"violations\": [\n"
+                           "  {\"step\":3,\"rule\":\"penetration\",\"what\":\"object penetrates by 0.5 m\"},\n"
+                           "  {\"step\":4,\"rule\":\"dense\",\"what\":\"\\\"quoted\\\"\"}\n ],\n"),
+              std::string::npos)
+        << invalid;
+}
+
+TEST(PlanIo, ReaderAcceptsAVerdictAndNeverTrustsIt) {
+    // Plans with and without the verdict read the same; the verdict read is always empty, so only a
+    // check made by this program can fill it.
+    Plan plan = samplePlan();
+    plan.verdict = PlanVerdict{{{0, "start", "made up"}}};
+    const Plan read = parsePlan(planToJson(plan), "plan.json");
+    EXPECT_FALSE(read.verdict.has_value());
+    expectPlansEqual(read, samplePlan());
+    EXPECT_EQ(planToJson(read), planToJson(samplePlan()));
+}
+
 TEST(PlanIo, PlannerBlockIsOptional) {
     const Plan plan = parsePlan(
         R"({"format": "cmgp-plan/1", "problem": "p", "solved": false,

@@ -5,6 +5,7 @@
  * \brief A plan (`cmgp-plan/1`): the dense trajectory with the full contact state of every step.
  */
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <utility>
@@ -57,12 +58,30 @@ struct PlanPlannerInfo {
     std::vector<std::pair<std::string, std::string>> parameters;  ///< sorted by name
 };
 
+/// \brief One broken validity rule, as a plan file records it (`{"step": k, "rule": ..., "what": ...}`).
+struct PlanVerdictViolation {
+    std::size_t step{0};  ///< index into Plan::steps
+    std::string rule;     ///< the checker's stable rule id, e.g. "quasistatic"
+    std::string what;     ///< what is wrong, with the numbers
+};
+
+/// \brief The writer's own verdict on a plan (the plan's `valid` and `violations` fields).
+struct PlanVerdict {
+    std::vector<PlanVerdictViolation> violations;  ///< every broken rule, ordered by step
+    /// \brief Whether the plan passed its check.
+    /// @return true when there are no violations
+    bool valid() const { return violations.empty(); }
+};
+
 /// \brief A whole plan.
 struct Plan {
     std::string problemName;      ///< the problem's `name`
     bool solved{false};           ///< the planner's claim that the last step is in the goal region
     PlanPlannerInfo planner;      ///< who made the plan
     std::vector<PlanStep> steps;  ///< the dense trajectory; steps.front() is the start
+    /// The verdict of checkPlan() when the plan was checked (see planVerdict()); never read from a
+    /// file: a reader leaves it empty, so only a check made by this program fills it.
+    std::optional<PlanVerdict> verdict;
 };
 
 }  // namespace cmgp

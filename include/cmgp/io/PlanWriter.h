@@ -14,7 +14,8 @@ namespace cmgp {
 /**
  * \brief The plan as a `cmgp-plan/1` JSON document: keys in the order of the plan format, one
  * step per line, numbers in their shortest exact form (they read back bit for bit). The same plan
- * always gives the same bytes. `finger_forces` is written only for steps that have forces;
+ * always gives the same bytes. `valid` and `violations` follow `solved` when the plan carries a
+ * verdict (Plan::verdict), one violation per line. `finger_forces` is written only for steps that have forces;
  * `force` only for contacts that have one; a finger off the object is `null`.
  * @param[in] plan the plan, e.g. from buildPlan() or readPlan()
  * @return the JSON text

@@ -28,7 +28,8 @@ json viewerData(const Problem& problem, const Plan* plan, const internal::SvgSce
     json colors = {{"finger", internal::kFingerColor},      {"new_finger", internal::kNewFingerColor},
                    {"env_force", internal::kEnvForceColor}, {"finger_force", internal::kFingerForceColor},
                    {"normal", internal::kNormalColor},      {"pose", internal::kPoseColor},
-                   {"pose_fill", internal::kPoseFill},      {"path", internal::kPathColor}};
+                   {"pose_fill", internal::kPoseFill},      {"path", internal::kPathColor},
+                   {"violation", internal::kViolationColor}};
     for (const ContactState mode : internal::legendModes()) colors[contactStateName(mode)] = internal::modeColor(mode);
 
     json data = {{"format", "cmgp-viewer/1"},
@@ -126,6 +127,10 @@ th { color: #666; font-weight: normal; }
 #legend ul { list-style: none; padding: 0; margin: 0; font-size: 13px; columns: 2; }
 #legend li { margin: 2px 0; }
 .note { color: #777; font-size: 12px; }
+#step-violations { margin: 6px 0 2px; padding: 4px 6px; border-left: 3px solid #ff0000; background: #fff0f0;
+                   font-size: 12px; word-break: break-word; }
+#step-violations:empty { display: none; }
+#step-violations .rule { font-weight: bold; color: #b00000; }
 )CSS";
 
 constexpr const char* kScript = R"JS(
@@ -140,6 +145,11 @@ constexpr const char* kScript = R"JS(
     var colors = style.colors;
     var digits = Math.max(style.decimals, 3);
     var keySet = {};
+    // The verdict's violations by step (a plan checked by cmgp plan or cmgp render).
+    var violationsAt = {};
+    ((data.plan && data.plan.violations) || []).forEach(function (v) {
+        (violationsAt[v.step] = violationsAt[v.step] || []).push(v);
+    });
     var state = {step: 0, position: 0, playing: false, speed: 1, last: 0, timer: null};
 
     function $(id) { return document.getElementById(id); }
@@ -231,6 +241,7 @@ constexpr const char* kScript = R"JS(
                 }
             }
         });
+        $('object').setAttribute('stroke', violationsAt[k] ? colors.violation : colors.pose);
         $('centre-marker').setAttribute('cx', step.pose[0]);
         $('centre-marker').setAttribute('cy', step.pose[1]);
     }
@@ -242,6 +253,19 @@ constexpr const char* kScript = R"JS(
         $('pose').textContent = fixed(step.pose[0], 3) + ', ' + fixed(step.pose[1], 3) + ', ' +
                                 fixed(step.pose[2], 3) + ' rad';
         $('node-flag').textContent = keySet[k] ? 'node' : '';
+        var broken = $('step-violations');
+        clear(broken);
+        (violationsAt[k] || []).forEach(function (v) {
+            var line = document.createElement('div');
+            line.className = 'violation';
+            var rule = document.createElement('span');
+            rule.className = 'rule';
+            rule.textContent = v.rule;
+            line.appendChild(rule);
+            line.appendChild(document.createTextNode(': ' + v.what));
+            broken.appendChild(line);
+        });
+        document.body.setAttribute('data-violations', String((violationsAt[k] || []).length));
         var contacts = $('env-contacts').tBodies[0];
         clear(contacts);
         if (step.env_contacts.length === 0) {
@@ -405,7 +429,8 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
     out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
         << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
         << "<title>cmgp: " << name << "</title>\n<style>" << kStyleSheet << "</style>\n</head>\n"
-        << "<body data-step=\"0\" data-playing=\"false\" data-speed=\"" << speedLabel(kDefaultSpeed) << "\">\n";
+        << "<body data-step=\"0\" data-violations=\"0\" data-playing=\"false\" data-speed=\""
+        << speedLabel(kDefaultSpeed) << "\">\n";
 
     // The scene, drawn once; the current step is drawn into #dynamic by the script.
     out << "<div id=\"view\">\n<svg id=\"scene-svg\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\""
@@ -427,6 +452,7 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
         scene.writeOutline(out, plan->steps[k].pose, "key-pose", " data-step=\"" + std::to_string(k) + "\"");
     }
     out << "</g>\n";
+    scene.writeViolations(out);
     scene.writeStartAndGoal(out);
     out << "<g id=\"dynamic\">\n<polygon id=\"object\" points=\"\" fill=\"" << internal::kPoseFill
         << "\" fill-opacity=\"0.55\" stroke=\"" << internal::kPoseColor << "\" stroke-width=\""
@@ -441,6 +467,11 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
     if (hasPlan) {
         out << stepCount << " steps, " << (plan->solved ? "solved" : "not solved");
         if (!plan->planner.name.empty()) out << " (" << internal::xmlEscape(plan->planner.name) << ")";
+        if (plan->verdict) {
+            const std::size_t count = plan->verdict->violations.size();
+            out << (count == 0 ? "; valid" : "; invalid: " + std::to_string(count) + " violations at " +
+                                                 std::to_string(scene.violatingSteps().size()) + " steps");
+        }
     } else {
         out << "scene only: no plan";
     }
@@ -464,6 +495,7 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
     out << "<section id=\"panel\">\n"
         << "<div class=\"row\"><span class=\"label\">Step</span><span id=\"step-index\">0</span> of "
         << "<span id=\"step-count\">" << stepCount << "</span><span id=\"node-flag\"></span></div>\n"
+        << "<div id=\"step-violations\"></div>\n"
         << "<div class=\"row\"><span class=\"label\">Event</span><span id=\"event\">" << (hasPlan ? "" : "none")
         << "</span></div>\n<div class=\"row\"><span class=\"label\">Pose</span><span id=\"pose\"></span></div>\n"
         << "<h2>Environment contacts</h2>\n<table id=\"env-contacts\"><thead><tr><th>#</th><th>point [m]</th>"
@@ -488,6 +520,7 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
     item(" box", internal::kEnvironmentFill, "environment");
     item(" bar", internal::kPathColor, "centre path");
     if (hasTree) item(" bar", internal::kTreeColor, "planning tree");
+    if (!scene.violatingSteps().empty()) item(" box", internal::kViolationColor, "violates a rule");
     out << "</ul>\n<p class=\"note\">Forces: the weight (" << scene.number(problem.weight()) << " N) is drawn "
         << scene.number(problem.characteristicLength())
         << " m long. Contact modes are those of the motion to the next step.</p>\n</section>\n</aside>\n";

@@ -62,6 +62,7 @@ std::string renderSvg(const Problem& problem, const Plan* plan, const PlanningTr
     scene.writeIntermediatePoses(out);
     scene.writeStartAndGoal(out);
     scene.writeKeySteps(out);
+    scene.writeViolations(out);
     out << "</g>\n";
     scene.writeLegend(out);
     out << "</svg>\n";

@@ -10,6 +10,8 @@
 // 7 (last); intermediate steps 1, 2, 6.
 
 #include "cmgp/io/Plan.h"
+#include "cmgp/io/PlanVerdict.h"
+#include "cmgp/io/Problem.h"
 
 namespace cmgp::test {
 
@@ -62,6 +64,21 @@ inline Plan handMadePlan() {
         step.envContacts = {handContact(pivot, ContactState::kFixed, Vector2(10.0, -1.0))};
         plan.steps.push_back(step);
     }
+    return plan;
+}
+
+// The hand-made plan with step 2 sunk 0.5 m into the table (a penetration no checker tolerates) and
+// the verdict of checkPlan() attached: invalid at step 2 at least.
+inline Plan penetratingPlan(const Problem& problem) {
+    Plan plan = handMadePlan();
+    plan.steps[2].pose.translation.y() -= 0.5;
+    return checkedPlan(problem, plan);
+}
+
+// The hand-made plan with a verdict that has no violations (what a valid plan carries).
+inline Plan planWithCleanVerdict() {
+    Plan plan = handMadePlan();
+    plan.verdict = PlanVerdict{};
     return plan;
 }
 

@@ -110,5 +110,34 @@ TEST_F(HtmlRendererTest, OutputIsDeterministic) {
     EXPECT_EQ(renderHtml(problem_, &plan_), renderHtml(problem_, &plan_));
 }
 
+TEST_F(HtmlRendererTest, ViolatingStepsCarryTheirRulesAndAreOutlinedRed) {
+    // Step 2 of the penetrating plan is 0.5 m inside the table (HandMadePlan.h): the embedded plan
+    // lists its violations for the panel, and the scene outlines each violating step red.
+    const Plan plan = test::penetratingPlan(problem_);
+    const std::string html = renderHtml(problem_, &plan);
+    const nlohmann::json data = embeddedData(html);
+    EXPECT_EQ(data["plan"]["valid"], false);
+    bool penetrationAtStep2 = false;
+    for (const nlohmann::json& violation : data["plan"]["violations"]) {
+        penetrationAtStep2 |= violation["step"] == 2 && violation["rule"] == "penetration";
+        EXPECT_FALSE(violation["what"].get<std::string>().empty());
+    }
+    EXPECT_TRUE(penetrationAtStep2) << data["plan"]["violations"].dump();
+    EXPECT_TRUE(hasId(html, "step-violations"));
+    EXPECT_NE(html.find("<polygon class=\"violation\" data-step=\"2\""), std::string::npos);
+    EXPECT_NE(html.find("violates a rule"), std::string::npos);
+    EXPECT_EQ(data["style"]["colors"]["violation"], "#ff0000");
+}
+
+TEST_F(HtmlRendererTest, ValidPlanHasNoViolationMarks) {
+    const Plan plan = test::planWithCleanVerdict();
+    const std::string html = renderHtml(problem_, &plan);
+    const nlohmann::json data = embeddedData(html);
+    EXPECT_EQ(data["plan"]["valid"], true);
+    EXPECT_TRUE(data["plan"]["violations"].empty());
+    EXPECT_EQ(html.find("class=\"violation\""), std::string::npos);
+    EXPECT_EQ(html.find("violates a rule"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace cmgp

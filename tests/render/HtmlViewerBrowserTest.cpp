@@ -52,6 +52,8 @@ protected:
             const Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
             const Plan plan = test::handMadePlan();
             writeFileAtomically(path + "/viewer.html", renderHtml(problem, &plan));
+            const Plan invalid = test::penetratingPlan(problem);
+            writeFileAtomically(path + "/invalid.html", renderHtml(problem, &invalid));
             return path;
         }();
         return instance;
@@ -65,10 +67,15 @@ protected:
         static const BrowserRun instance = runChromium("step=4", true);
         return instance;
     }
+    static const BrowserRun& invalidStepTwo() {
+        static const BrowserRun instance = runChromium("step=2", false, "invalid.html");
+        return instance;
+    }
 
     // Runs headless Chromium on the page with the URL fragment, dumping the DOM after the virtual-time
     // budget (and taking a screenshot when asked).
-    static BrowserRun runChromium(const std::string& fragment, bool screenshot) {
+    static BrowserRun runChromium(const std::string& fragment, bool screenshot,
+                                  const std::string& page = "viewer.html") {
         static int counter = 0;
         const std::string name = dir() + "/run" + std::to_string(counter++);
         BrowserRun run;
@@ -80,7 +87,7 @@ protected:
                       test::makeTempDir() + "' --virtual-time-budget=" + std::to_string(kVirtualTimeBudgetMs) +
                       " --window-size=" + std::to_string(kWindowWidth) + "," + std::to_string(kWindowHeight) +
                       " --dump-dom" + (screenshot ? " --screenshot='" + run.screenshot + "'" : "") + " 'file://" +
-                      dir() + "/viewer.html#" + fragment + "' >'" + name + ".out' 2>'" + name + ".err'";
+                      dir() + "/" + page + "#" + fragment + "' >'" + name + ".out' 2>'" + name + ".err'";
         run.status = std::system(run.command.c_str());
         run.dom = test::readFile(name + ".out");
         run.errors = test::readFile(name + ".err");
@@ -153,6 +160,18 @@ TEST_F(HtmlViewerBrowserTest, StepFragmentShowsTheRelocation) {
     expectShowsStep(stepFour(), 4);
     EXPECT_EQ(bodyAttribute(stepFour().dom, "data-playing"), "false");
     EXPECT_EQ(occurrences(stepFour().dom, "<circle class=\"finger new\""), 1);
+}
+
+TEST_F(HtmlViewerBrowserTest, ViolatingStepShowsItsRuleAndMessage) {
+    // Step 2 of the penetrating plan is 0.5 m inside the table: the panel names the rule and says
+    // what is wrong; the page of the unchecked plan shows no violation at any step.
+    const BrowserRun& run = invalidStepTwo();
+    ASSERT_EQ(run.status, 0) << run.command << "\n" << run.errors;
+    EXPECT_EQ(bodyAttribute(run.dom, "data-step"), "2");
+    EXPECT_NE(bodyAttribute(run.dom, "data-violations"), "0");
+    const std::string text = panel(run.dom);
+    EXPECT_NE(text.find("<span class=\"rule\">penetration</span>: "), std::string::npos) << text;
+    EXPECT_EQ(bodyAttribute(stepFour().dom, "data-violations"), "0");
 }
 
 TEST_F(HtmlViewerBrowserTest, ScreenshotIsNotBlank) {

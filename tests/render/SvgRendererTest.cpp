@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <limits>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "cmgp/io/ProblemLoader.h"
@@ -254,6 +255,67 @@ TEST(XmlChecker, RejectsMalformedDocuments) {
     EXPECT_THROW(test::parseXml("<a/><b/>"), std::runtime_error);
     EXPECT_THROW(test::parseXml("<a>"), std::runtime_error);
     EXPECT_THROW(test::parseXml("<a><!-- x -- y --></a>"), std::runtime_error);
+}
+
+std::vector<const XmlElement*> elementsWithId(const XmlElement& root, const std::string& id) {
+    return test::findElements(root, [&](const XmlElement& e, const auto&) { return e.attribute("id") == id; });
+}
+
+std::vector<const XmlElement*> elementsNamed(const XmlElement& root, const std::string& name) {
+    return test::findElements(root, [&](const XmlElement& e, const auto&) { return e.name == name; });
+}
+
+// The text of every <text> element of the legend, in order.
+std::vector<std::string> legendTexts(const XmlElement& svg) {
+    std::vector<std::string> texts;
+    for (const XmlElement* legend : elementsWithId(svg, "legend")) {
+        for (const XmlElement* text : elementsNamed(*legend, "text")) texts.push_back(text->text);
+    }
+    return texts;
+}
+
+bool contains(const std::vector<std::string>& texts, const std::string& wanted) {
+    return std::find(texts.begin(), texts.end(), wanted) != texts.end();
+}
+
+TEST_F(SvgRendererTest, StepsThatBreakARuleAreOutlinedRedWithALegendEntry) {
+    // Step 2 of the penetrating plan is 0.5 m inside the table: its verdict names step 2 with the
+    // rule "penetration"; every violating step gets one red outline, titled with its rules.
+    const Plan plan = test::penetratingPlan(problem_);
+    ASSERT_TRUE(plan.verdict && !plan.verdict->valid());
+    std::set<std::size_t> steps;
+    for (const PlanVerdictViolation& violation : plan.verdict->violations) steps.insert(violation.step);
+    const XmlElement svg = test::parseXml(renderSvg(problem_, &plan));
+    const auto marks = elementsWithClass(svg, "polygon", "violation");
+    ASSERT_EQ(marks.size(), steps.size());
+    const auto atStep2 = std::find_if(marks.begin(), marks.end(), [](const XmlElement* mark) {
+        return mark->attribute("data-step").value_or("") == "2";
+    });
+    ASSERT_NE(atStep2, marks.end());
+    EXPECT_NE((*atStep2)->attribute("data-rules").value_or("").find("penetration"), std::string::npos);
+    const auto titles = elementsNamed(**atStep2, "title");
+    ASSERT_EQ(titles.size(), 1u);
+    EXPECT_NE(titles.front()->text.find("penetration: "), std::string::npos) << titles.front()->text;
+    for (const XmlElement* group : elementsWithId(svg, "violations")) {
+        EXPECT_EQ(group->attribute("stroke").value_or(""), "#ff0000");
+    }
+    const std::vector<std::string> legend = legendTexts(svg);
+    EXPECT_TRUE(contains(legend, "violates a rule"));
+    EXPECT_TRUE(contains(legend, "invalid: " + std::to_string(plan.verdict->violations.size()) + " violations at " +
+                                     std::to_string(steps.size()) + " steps"));
+}
+
+TEST_F(SvgRendererTest, ValidOrUncheckedPlansHaveNoViolationMarks) {
+    const Plan valid = test::planWithCleanVerdict();
+    const XmlElement checked = test::parseXml(renderSvg(problem_, &valid));
+    EXPECT_TRUE(elementsWithClass(checked, "polygon", "violation").empty());
+    EXPECT_TRUE(elementsWithId(checked, "violations").empty());
+    EXPECT_FALSE(contains(legendTexts(checked), "violates a rule"));
+    EXPECT_TRUE(contains(legendTexts(checked), "valid"));
+
+    const XmlElement unchecked = test::parseXml(renderSvg(problem_, &plan_));
+    EXPECT_TRUE(elementsWithClass(unchecked, "polygon", "violation").empty());
+    EXPECT_FALSE(contains(legendTexts(unchecked), "valid"));
 }
 
 }  // namespace

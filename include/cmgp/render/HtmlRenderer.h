@@ -13,9 +13,12 @@
  * `#step-forward`, `#slider` (scrub), `#speed` (playback speed), `#show-path`, `#show-poses`,
  * `#show-tree` (only when a tree is given); the side panel `#panel` shows `#step-index`,
  * `#step-count`, `#event`, `#pose`, one row per environment contact with its mode name and force
- * (`#env-contacts`) and one row per finger with its point and force (`#fingers`). The body's
+ * (`#env-contacts`) and one row per finger with its point and force (`#fingers`); at a step that
+ * breaks a rule (the plan's verdict, Plan::verdict) `#step-violations` lists each rule and what is
+ * wrong, the object is outlined red, and the scene outlines every violating step red. The body's
  * `data-step` attribute holds the index of the step shown, `data-playing` is "true" while playing and
- * `data-speed` is the playback speed; they are updated on every frame. A URL hash or query with the token `autoplay`
+ * `data-speed` is the playback speed, `data-violations` the number of violations at the step shown;
+ * they are updated on every frame. A URL hash or query with the token `autoplay`
  * starts playing on load; `step=K` and `speed=S` (e.g. `page.html#autoplay&speed=2`) set the first step and the speed.
  * At speed 1 the page plays 10 steps per second and stops at the last step.
  */

@@ -15,9 +15,9 @@
  *
  * Elements carry classes a reader (or a test) can select on: `environment`, `environment-outline`,
  * `workspace`, `goal-region`, `start`, `goal`, `tree`, `center-path`, `intermediate-pose`,
- * `key-pose`, `finger` (plus `new` right after a relocation), `env-contact` (plus the mode name,
- * e.g. `env-contact left-slide`), `normal`, `force env-force` and `force finger-force`; the legend
- * is the group `#legend`.
+ * `key-pose`, `violation` (a step that breaks a rule), `finger` (plus `new` right after a relocation),
+ * `env-contact` (plus the mode name, e.g. `env-contact left-slide`), `normal`, `force env-force` and
+ * `force finger-force`; the legend is the group `#legend`.
  */
 
 #include <cstddef>
@@ -51,7 +51,10 @@ std::vector<std::size_t> planKeySteps(const Plan& plan);
  * every environment contact as a dot coloured by its mode, its normal, and the contact forces as
  * arrows (environment forces start at the contact, finger forces end at the finger; a force of the
  * object's weight is drawn as long as Problem::characteristicLength(); forces below 1e-3 of the
- * weight are not drawn). With a tree: its edges as faint segments between node centres.
+ * weight are not drawn). With a plan that carries a verdict (Plan::verdict, e.g. from checkedPlan()):
+ * a red outline at every step that breaks a rule, with the rules and messages as its `<title>`, a
+ * legend entry "violates a rule" and a legend line "valid" or "invalid: N violations at M steps".
+ * With a tree: its edges as faint segments between node centres.
  *
  * @param[in] problem the problem (world frame, metres)
  * @param[in] plan the plan to draw, or nullptr for the scene only

@@ -46,6 +46,8 @@ constexpr double kFaintOpacity = 0.3;
 constexpr double kTreeOpacity = 0.35;
 constexpr double kPathOpacity = 0.8;
 constexpr double kFingerOpacity = 0.85;
+// A violating step's outline is this many times as wide as a key step's.
+constexpr double kViolationStrokeFactor = 1.5;
 // Two finger points are the same finger placement within this distance [m].
 constexpr double kSameFingerTolerance = 1e-9;
 // Legend layout, in font sizes.
@@ -172,6 +174,13 @@ SvgScene::SvgScene(const Problem& problem, const Plan* plan, const PlanningTree*
         for (std::size_t j = 0; j < others.size(); ++j) {
             if (j % std::max<std::size_t>(stride, 1) == 0) intermediateSteps_.push_back(others[j]);
         }
+    }
+    if (plan_ != nullptr && plan_->verdict) {
+        for (const PlanVerdictViolation& violation : plan_->verdict->violations) {
+            if (violation.step < plan_->steps.size()) violatingSteps_.push_back(violation.step);
+        }
+        std::sort(violatingSteps_.begin(), violatingSteps_.end());
+        violatingSteps_.erase(std::unique(violatingSteps_.begin(), violatingSteps_.end()), violatingSteps_.end());
     }
     std::vector<Polygon> pieces;
     for (const Obstacle& obstacle : problem.environment) pieces.push_back(obstacle.polygon);
@@ -495,6 +504,25 @@ void SvgScene::writeKeySteps(std::ostream& out) const {
     out << "</g>\n";
 }
 
+void SvgScene::writeViolations(std::ostream& out) const {
+    if (violatingSteps_.empty()) return;
+    out << "<g id=\"violations\" fill=\"none\" stroke=\"" << kViolationColor << "\" stroke-width=\""
+        << number(kViolationStrokeFactor * sizes_.keyStroke) << "\" stroke-linejoin=\"round\">\n";
+    for (const std::size_t k : violatingSteps_) {
+        std::string rules;
+        std::string title = "step " + std::to_string(k);
+        for (const PlanVerdictViolation& violation : plan_->verdict->violations) {
+            if (violation.step != k) continue;
+            rules += (rules.empty() ? "" : " ") + violation.rule;
+            title += "\n" + violation.rule + ": " + violation.what;
+        }
+        out << "<polygon class=\"violation\" data-step=\"" << k << "\" data-rules=\"" << xmlEscape(rules)
+            << "\" points=\"" << points(transformPolygon(problem_->objectOutline.vertices(), plan_->steps[k].pose))
+            << "\"><title>" << xmlEscape(title) << "</title></polygon>\n";
+    }
+    out << "</g>\n";
+}
+
 std::vector<std::string> SvgScene::legendTitle() const {
     std::vector<std::string> lines{problem_->name};
     if (plan_ == nullptr) {
@@ -504,6 +532,12 @@ std::vector<std::string> SvgScene::legendTitle() const {
         line << plan_->steps.size() << " steps, " << (plan_->solved ? "solved" : "not solved");
         if (!plan_->planner.name.empty()) line << " (" << plan_->planner.name << ")";
         lines.push_back(line.str());
+        if (plan_->verdict) {
+            const std::size_t count = plan_->verdict->violations.size();
+            lines.push_back(count == 0 ? std::string("valid")
+                                       : "invalid: " + std::to_string(count) + " violations at " +
+                                             std::to_string(violatingSteps_.size()) + " steps");
+        }
     }
     return lines;
 }
@@ -570,6 +604,11 @@ std::vector<SvgScene::LegendEntry> SvgScene::legendEntries() const {
                                "\" y2=\"" + number(-0.4 * f) + "\" stroke=\"" + kNormalColor + "\" stroke-width=\"" +
                                stroke + "\"/>",
                            "contact normal"});
+        if (!violatingSteps_.empty()) {
+            entries.push_back({rect(std::string("fill=\"none\" stroke=\"") + kViolationColor + "\" stroke-width=\"" +
+                                    number(kViolationStrokeFactor * sizes_.thinStroke) + "\""),
+                               "violates a rule"});
+        }
         entries.push_back({arrowSymbol(kEnvForceColor), "environment force"});
         entries.push_back({arrowSymbol(kFingerForceColor), "finger force"});
         std::ostringstream scale;

@@ -34,6 +34,7 @@ constexpr const char* kNewFingerColor = "#d55e00";
 constexpr const char* kNormalColor = "#000000";
 constexpr const char* kEnvForceColor = "#8c510a";
 constexpr const char* kFingerForceColor = "#332288";
+constexpr const char* kViolationColor = "#ff0000";
 
 /// Colour of an environment contact drawn in `state` (Okabe-Ito palette).
 const char* modeColor(ContactState state);
@@ -120,6 +121,12 @@ public:
                       const std::string& attributes) const;
     /// One `<g class="key-step">` per key step: outline, fingers, contacts, normals, force arrows.
     void writeKeySteps(std::ostream& out) const;
+    /// The steps of the plan's verdict that break a rule, ascending, without repeats (empty without a
+    /// verdict).
+    const std::vector<std::size_t>& violatingSteps() const { return violatingSteps_; }
+    /// `<g id="violations">`: a red outline (`class="violation"`, `data-step`, `data-rules`, and a
+    /// `<title>` with the rules and messages) at every violating step; nothing when there is none.
+    void writeViolations(std::ostream& out) const;
 
     /// Size of the legend column [m] (unflipped SVG coordinates).
     double legendWidth() const;
@@ -144,6 +151,7 @@ private:
     const PlanningTree* tree_{nullptr};
     std::vector<std::size_t> keySteps_;
     std::vector<std::size_t> intermediateSteps_;
+    std::vector<std::size_t> violatingSteps_;
     std::vector<Polygon> environmentOutlines_;
     SceneBox box_;
     DrawingSizes sizes_;

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "Command.h"
+#include "PlannerSettings.h"
 #include "cmgp/common/Exception.h"
 #include "cmgp/io/AtomicFile.h"
 #include "cmgp/io/PlanChecker.h"
@@ -49,10 +50,13 @@ constexpr double kDefaultTimeLimit = 30.0;         // [s] per run
 // (whole process, ompl#1091): generous, so only a runaway planner is cut off.
 constexpr double kMemoryLimitMegabytes = 16384.0;  // [MB]
 constexpr double kProgressPeriod = 0.1;            // [s] between samples of the progress properties
-// ompl::RNG seeds a 32-bit Mersenne twister: seeds are 1 .. 2^32 - 1.
-constexpr std::uint64_t kSeedModulus = std::uint64_t{1} << 32;
-// Shard K of N runs with seed S + (K - 1) * kShardSeedStride (mod 2^32), so shards draw different numbers.
+// Shard K of N runs with seed S + (K - 1) * kShardSeedStride (mod 2^64, 0 read as 1), so shards draw
+// different numbers.
 constexpr std::uint64_t kShardSeedStride = 7919;
+// At most this many runs per planner and problem: the run matrix is held in memory.
+constexpr std::uint64_t kMaxRuns = 1000000;
+// At most this many shards.
+constexpr std::uint64_t kMaxShards = 1000000;
 const char* const kDefaultPlanners = "ContactModeRRT,RRT,KPIECE1,SST";
 const char* const kDefaultProblemDirectory = "examples/problems";
 const char* const kDefaultLog = "cmgp-bench.log";
@@ -67,11 +71,11 @@ Shard parseShard(const std::string& text) {
     const auto slash = text.find('/');
     const std::string usage = "--shard: expected K/N with 1 <= K <= N, got \"" + text + "\"";
     if (slash == std::string::npos) throw UsageError(usage);
-    unsigned long k = 0;
-    unsigned long n = 0;
+    std::uint64_t k = 0;
+    std::uint64_t n = 0;
     try {
-        k = parseCount(text.substr(0, slash), "--shard");
-        n = parseCount(text.substr(slash + 1), "--shard");
+        k = parseInteger(text.substr(0, slash), "--shard", 1, kMaxShards);
+        n = parseInteger(text.substr(slash + 1), "--shard", 1, kMaxShards);
     } catch (const UsageError&) {
         throw UsageError(usage);
     }
@@ -153,23 +157,11 @@ std::string logPathFor(const std::string& base, const std::string& problemName, 
     return stem + suffix;
 }
 
-void checkLogPath(const std::string& path, const std::vector<std::string>& inputs) {
-    namespace fs = std::filesystem;
-    std::error_code error;
-    for (const std::string& input : inputs) {
-        if (fs::exists(path, error) && fs::equivalent(path, input, error)) {
-            throw UsageError("--log: " + path + " is an input file; refusing to overwrite it");
-        }
-    }
-    const fs::path parent = fs::absolute(path).parent_path();
-    if (!fs::is_directory(parent, error)) {
-        throw UsageError("--log: " + path + ": directory " + parent.string() + " does not exist");
-    }
-}
-
 /// Applies the problem's `planner:` settings that `planner` declares (stock planners lack cmgp's keys).
 void applyProblemSettings(const Problem& problem, ompl::base::Planner& planner) {
-    for (const ParameterSetting& setting : ManipulationSetup::problemSettings(problem)) {
+    const std::vector<ParameterSetting> settings = ManipulationSetup::problemSettings(problem);
+    checkSettingValues(planner.params(), settings);
+    for (const ParameterSetting& setting : settings) {
         if (!planner.params().hasParam(setting.key)) continue;
         CMGP_THROW_UNLESS(planner.params().setParam(setting.key, setting.value),
                           setting.origin << ": \"" << setting.value << "\" is not a valid value");
@@ -429,28 +421,24 @@ int runBench(const std::vector<std::string>& arguments) {
     ArgumentParser parser({"--runs", "--time-limit", "--planners", "--log", "--shard", "--seed"}, {"--quiet"});
     parser.parse(arguments, 0, std::numeric_limits<std::size_t>::max());
 
-    const unsigned long runs = parser.value("--runs") ? parseCount(*parser.value("--runs"), "--runs") : kDefaultRuns;
-    if (runs < 1) throw UsageError("--runs: must be >= 1");
-    const double timeLimit = parser.value("--time-limit") ? parseNumber(*parser.value("--time-limit"), "--time-limit")
-                                                          : kDefaultTimeLimit;
-    if (timeLimit <= 0.0) throw UsageError("--time-limit: must be > 0 seconds");
+    const std::uint64_t runs =
+        parser.value("--runs") ? parseInteger(*parser.value("--runs"), "--runs", 1, kMaxRuns) : kDefaultRuns;
+    const auto timeText = parser.value("--time-limit");
+    const double timeLimit = timeText ? parseTimeLimit(*timeText, "--time-limit") : kDefaultTimeLimit;
     const std::vector<std::string> planners = parsePlanners(parser.value("--planners").value_or(kDefaultPlanners));
     const Shard shard = parser.value("--shard") ? parseShard(*parser.value("--shard")) : Shard{};
     std::optional<std::uint64_t> seed;
-    if (const auto text = parser.value("--seed")) {
-        const unsigned long value = parseCount(*text, "--seed");
-        if (value < 1 || value >= kSeedModulus) throw UsageError("--seed: must be in [1, 4294967295]");
-        seed = value;
-    }
+    if (const auto text = parser.value("--seed")) seed = parseSeed(*text, "--seed");
     const bool quiet = parser.flag("--quiet");
     const std::string logBase = parser.value("--log").value_or(kDefaultLog);
+    if (logBase.empty()) throw UsageError("--log: empty file name");
     const std::vector<std::string> files = problemFiles(parser.positional());
 
     // Seed OMPL before any random number generator exists; each shard gets its own seed.
     if (seed) {
-        std::uint64_t shardSeed = (*seed + shard.index * kShardSeedStride) % kSeedModulus;
-        if (shardSeed == 0) shardSeed = 1;
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(shardSeed));
+        std::uint64_t shardSeed = *seed + shard.index * kShardSeedStride;
+        if (shardSeed == 0) shardSeed = kMinSeed;
+        ompl::RNG::setSeed(shardSeed);
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
@@ -468,11 +456,15 @@ int runBench(const std::vector<std::string>& arguments) {
         setups.push_back(std::make_unique<ManipulationSetup>(std::move(problem), settings));
     }
     const bool severalProblems = setups.size() > 1;
+    std::vector<OutputFile> logs;
     for (const auto& setup : setups) {
         for (const bool geometric : {false, true}) {
-            checkLogPath(logPathFor(logBase, setup->model().problem().name, severalProblems, geometric), files);
+            logs.push_back({"--log", logPathFor(logBase, setup->model().problem().name, severalProblems, geometric)});
         }
     }
+    std::vector<InputFile> inputs;
+    for (const std::string& file : files) inputs.push_back({"an input file", file});
+    checkOutputFiles(logs, inputs);
 
     ompl::tools::Benchmark::Request request(timeLimit, kMemoryLimitMegabytes, 1, kProgressPeriod,
                                             /*displayProgress=*/false, /*saveConsoleOutput=*/false,
@@ -512,7 +504,7 @@ const CommandRegistration registration({
     "into an SQLite database with `ompl_benchmark_statistics FILE.log ... -d bench.db`.\n"
     "  PROBLEM.yaml...     problem files (default: every *.yaml in examples/problems/ of the current\n"
     "                      directory); one experiment per problem, named after the problem\n"
-    "  --runs N            runs per planner and problem (default 10)\n"
+    "  --runs N            runs per planner and problem, in [1, 1000000] (default 10)\n"
     "  --time-limit S      wall-clock limit of one run in seconds (default 30)\n"
     "  --planners A,B,...  planners to compare (default ContactModeRRT,RRT,KPIECE1,SST); known: ContactModeRRT,\n"
     "                      ContactModeTree, OMPL's control RRT, KPIECE1, SST, EST, PDST (random contact\n"
@@ -524,8 +516,8 @@ const CommandRegistration registration({
     "  --shard K/N         run only the K-th of N disjoint slices of the (problem, planner, run) matrix:\n"
     "                      cell ((problem * planners + planner) * runs + run) belongs to shard\n"
     "                      (cell mod N) + 1; merge the shards' logs with ompl_benchmark_statistics\n"
-    "  --seed N            seed of OMPL's random number generator, in [1, 2^32 - 1]; shard K uses\n"
-    "                      N + (K - 1) * 7919 (mod 2^32) so shards differ (default: random, logged)\n"
+    "  --seed N            seed of OMPL's random number generator, in [1, 2^64 - 1]; shard K uses\n"
+    "                      N + (K - 1) * 7919 (mod 2^64) so shards differ (default: random, logged)\n"
     "  --quiet             no per-planner summary lines on standard error\n"
     "Each run records OMPL's columns plus: run index, tree nodes, path nodes, path contact modes,\n"
     "plan valid (the plan passes `cmgp check`), plan violations, plan broken rules (the check's rule ids),\n"

@@ -39,8 +39,9 @@ int runCheck(const std::vector<std::string>& arguments) {
                                                                  << plan.problemName << "\", but " << problemPath
                                                                  << " is \"" << problem.name << "\"");
     const PlanCheckReport report = checkPlan(problem, plan);
-    for (const PlanViolation& violation : report.violations) std::cout << formatViolation(violation) << "\n";
-    std::cout << formatSummary(report) << "\n";
+    std::string text;
+    for (const PlanViolation& violation : report.violations) text += formatViolation(violation) + "\n";
+    printToStandardOutput(text + formatSummary(report) + "\n");
     return report.valid() ? kSuccess : kNegativeAnswer;
 }
 

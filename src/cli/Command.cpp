@@ -2,8 +2,16 @@
 
 #include <cerrno>
 #include <cmath>
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
 #include <sstream>
+
+#include "cmgp/common/Exception.h"
+#include "cmgp/io/AtomicFile.h"
 
 namespace cmgp::cli {
 
@@ -71,20 +79,88 @@ double parseNumber(const std::string& text, const std::string& option) {
     errno = 0;
     char* end = nullptr;
     const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value)) {
+    if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) || end != text.c_str() + text.size() ||
+        errno == ERANGE || !std::isfinite(value)) {
         throw UsageError(option + ": \"" + text + "\" is not a finite number");
     }
     return value;
 }
 
-unsigned long parseCount(const std::string& text, const std::string& option) {
+std::uint64_t parseInteger(const std::string& text, const std::string& option, std::uint64_t min, std::uint64_t max) {
+    const auto fail = [&] {
+        throw UsageError(option + ": \"" + text + "\" is not an integer in [" + std::to_string(min) + ", " +
+                         std::to_string(max) + "]");
+    };
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) fail();
     errno = 0;
-    char* end = nullptr;
-    const unsigned long value = std::strtoul(text.c_str(), &end, 10);
-    if (text.empty() || text[0] == '-' || end != text.c_str() + text.size() || errno == ERANGE) {
-        throw UsageError(option + ": \"" + text + "\" is not a non-negative integer");
-    }
+    const unsigned long long value = std::strtoull(text.c_str(), nullptr, 10);
+    if (errno == ERANGE || value < min || value > max) fail();
     return value;
+}
+
+std::uint64_t parseSeed(const std::string& text, const std::string& option) {
+    return parseInteger(text, option, kMinSeed, kMaxSeed);
+}
+
+double parseTimeLimit(const std::string& text, const std::string& option) {
+    const double seconds = parseNumber(text, option);
+    if (!(seconds > 0.0)) throw UsageError(option + ": must be > 0 seconds, got " + text);
+    return std::min(seconds, kUnlimitedTimeSeconds);
+}
+
+void printToStandardOutput(const std::string& text) {
+    errno = 0;
+    std::cout << text << std::flush;
+    if (!std::cout) {
+        const int error = errno;
+        throw Exception(std::string("standard output: cannot write: ") +
+                        (error != 0 ? std::strerror(error) : "the stream failed"));
+    }
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// True when both paths name the same file: an existing one (hard links included), or the same path
+// once symbolic links (dangling ones too, as the writer follows them) and relative parts are resolved.
+bool sameFile(const std::string& a, const std::string& b) {
+    std::error_code error;
+    if (fs::exists(a, error) && fs::exists(b, error)) return fs::equivalent(a, b, error);
+    const fs::path resolvedA = fs::weakly_canonical(fs::absolute(writeTarget(a), error), error);
+    if (error) return false;
+    const fs::path resolvedB = fs::weakly_canonical(fs::absolute(writeTarget(b), error), error);
+    return !error && resolvedA == resolvedB;
+}
+
+void checkDirectoryExists(const OutputFile& output) {
+    std::error_code error;
+    const fs::path parent = fs::absolute(output.path, error).parent_path();
+    if (error || !fs::is_directory(parent, error)) {
+        throw UsageError(output.option + ": " + output.path + ": directory " + parent.string() + " does not exist");
+    }
+}
+
+}  // namespace
+
+void checkOutputFiles(const std::vector<OutputFile>& outputs, const std::vector<InputFile>& inputs) {
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+        const OutputFile& output = outputs[i];
+        if (output.path.empty()) throw UsageError(output.option + ": empty file name");
+        for (const InputFile& input : inputs) {
+            if (sameFile(output.path, input.path)) {
+                throw UsageError(output.option + ": " + output.path + " is " + input.what +
+                                 "; refusing to overwrite an input");
+            }
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            if (sameFile(output.path, outputs[j].path)) {
+                throw UsageError(output.option + ": " + output.path + " is the " + outputs[j].option +
+                                 " output too; refusing to write both to one file");
+            }
+        }
+        checkDirectoryExists(output);
+    }
 }
 
 Pose2 parsePose(const std::string& text, const std::string& option) {

@@ -3,6 +3,8 @@
 // The cmgp executable's subcommands. Each subcommand lives in its own file and registers itself
 // with a static CommandRegistration; Main.cpp dispatches on the first argument.
 
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -65,8 +67,46 @@ private:
 
 /// Parses "X,Y,THETA" (three finite numbers) for `option`. @throws UsageError
 Pose2 parsePose(const std::string& text, const std::string& option);
-/// Parses a finite number / a non-negative integer for `option`. @throws UsageError
+/// Parses a finite number for `option` (no leading spaces). @throws UsageError
 double parseNumber(const std::string& text, const std::string& option);
-unsigned long parseCount(const std::string& text, const std::string& option);
+/// Parses a decimal integer in [min, max] for `option`: digits only, no sign, spaces or trailing
+/// text. @throws UsageError "<option>: "<text>" is not an integer in [min, max]"
+std::uint64_t parseInteger(const std::string& text, const std::string& option, std::uint64_t min, std::uint64_t max);
+
+/// The seeds `plan` and `bench` accept: 1 .. 2^64 - 1 (ompl::RNG::setSeed() takes a 64-bit seed).
+inline constexpr std::uint64_t kMinSeed = 1;
+inline constexpr std::uint64_t kMaxSeed = std::numeric_limits<std::uint64_t>::max();
+/// Parses a seed in [kMinSeed, kMaxSeed]. @throws UsageError
+std::uint64_t parseSeed(const std::string& text, const std::string& option);
+
+/// Time limits at or above this many seconds (about 30 years) plan until solved or another limit:
+/// the deadline is clamped here, so that now + limit cannot overflow the clock.
+inline constexpr double kUnlimitedTimeSeconds = 1e9;
+/// Parses a time limit in seconds (a number > 0) for `option`; limits above kUnlimitedTimeSeconds
+/// are clamped to it. @throws UsageError
+double parseTimeLimit(const std::string& text, const std::string& option);
+
+/// Writes `text` to standard output and flushes it. @throws cmgp::Exception "standard output: cannot
+/// write: <reason>" when the stream fails (a full disk, a closed descriptor, a reader that went away)
+void printToStandardOutput(const std::string& text);
+
+/// An output file of a subcommand: the option naming it and its path.
+struct OutputFile {
+    std::string option;  ///< e.g. "--svg"
+    std::string path;
+};
+
+/// An input file of a subcommand: what it is and its path.
+struct InputFile {
+    std::string what;  ///< e.g. "the problem file"
+    std::string path;
+};
+
+/**
+ * Refuses, before any work is done, an output with an empty name, an output that is one of the
+ * inputs or another output (the same file after resolving symbolic links and relative paths), and
+ * an output whose directory does not exist. @throws UsageError naming the option
+ */
+void checkOutputFiles(const std::vector<OutputFile>& outputs, const std::vector<InputFile>& inputs);
 
 }  // namespace cmgp::cli

@@ -44,7 +44,7 @@ nlohmann::json contactsJson(const std::vector<Contact>& contacts) {
 int runContacts(const std::vector<std::string>& arguments) {
     const PoseQuery query = parsePoseQuery(arguments);
     nlohmann::json output = {{"contacts", contactsJson(query.model->contacts(query.pose))}};
-    std::cout << output.dump(2) << "\n";
+    printToStandardOutput(output.dump(2) + "\n");
     return kSuccess;
 }
 
@@ -58,7 +58,7 @@ int runModes(const std::vector<std::string>& arguments) {
         modes.push_back(states);
     }
     nlohmann::json output = {{"contacts", contactsJson(contacts)}, {"modes", modes}};
-    std::cout << output.dump(2) << "\n";
+    printToStandardOutput(output.dump(2) + "\n");
     return kSuccess;
 }
 

@@ -1,12 +1,19 @@
 // The cmgp executable: `cmgp <subcommand> [arguments]`. Errors are one line on stderr,
 // "cmgp: error: <file>: <field>: <what>", with the exit codes of spec/cli.md.
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "Command.h"
 #include "cmgp/common/Exception.h"
+#include "cmgp/io/AtomicFile.h"
 
 namespace {
 
@@ -24,14 +31,62 @@ void printError(const char* kind, const std::string& message) {
     std::cerr << "cmgp: " << kind << ": " << cmgp::singleLine(message) << "\n";
 }
 
+// The signals that end a run early (SIGXFSZ: a write beyond the file-size limit); their handler
+// removes the temporary files being written.
+constexpr int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGXFSZ};
+
+// Removes pending temporary files, then dies of the signal with its default action (the
+// disposition was reset on entry, SA_RESETHAND, so the re-raised signal is delivered on return).
+extern "C" void removeTemporariesAndReraise(int signal) {
+    const int savedErrno = errno;
+    cmgp::unlinkPendingTemporaries();
+    errno = savedErrno;
+    std::raise(signal);
+}
+
+void installSignalCleanup() {
+    struct sigaction action {};
+    action.sa_handler = removeTemporariesAndReraise;
+    action.sa_flags = SA_RESETHAND;
+    sigemptyset(&action.sa_mask);
+    for (const int signal : kCleanupSignals) sigaction(signal, &action, nullptr);
+}
+
+// A closed standard stream is reopened read-only on /dev/null: no file the program opens can take
+// its descriptor, and a write to it fails (and is reported) instead of going to that file.
+void reserveStandardStreams() {
+    for (const int fd : {STDIN_FILENO, STDOUT_FILENO, STDERR_FILENO}) {
+        if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF) {
+            const int reopened = ::open("/dev/null", O_RDONLY);
+            if (reopened >= 0 && reopened != fd) {
+                ::dup2(reopened, fd);
+                ::close(reopened);
+            }
+        }
+    }
+}
+
+// Exit code after a subcommand: its own, unless standard output could not be written.
+int checkStandardOutput(int exitCode) {
+    errno = 0;
+    std::cout.flush();
+    if (std::cout) return exitCode;
+    const int error = errno;
+    printError("error", std::string("standard output: cannot write: ") +
+                            (error != 0 ? std::strerror(error) : "the stream failed"));
+    return cmgp::cli::kBadInput;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     using namespace cmgp::cli;
+    reserveStandardStreams();
+    installSignalCleanup();
     const std::vector<std::string> arguments(argv + 1, argv + argc);
     if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h" || arguments[0] == "help") {
         printUsage(arguments.empty() ? std::cerr : std::cout);
-        return arguments.empty() ? kBadInput : kSuccess;
+        return checkStandardOutput(arguments.empty() ? kBadInput : kSuccess);
     }
     const auto it = commands().find(arguments[0]);
     if (it == commands().end()) {
@@ -43,11 +98,11 @@ int main(int argc, char** argv) {
     for (const std::string& argument : rest) {
         if (argument == "--help" || argument == "-h") {
             std::cout << "usage: cmgp " << command.name << " " << command.synopsis << "\n\n" << command.help;
-            return kSuccess;
+            return checkStandardOutput(kSuccess);
         }
     }
     try {
-        return command.run(rest);
+        return checkStandardOutput(command.run(rest));
     } catch (const UsageError& error) {
         printError("error", error.what());
         return kBadInput;

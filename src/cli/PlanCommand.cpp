@@ -9,15 +9,22 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <filesystem>
+#include <cstdint>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <mutex>
+#include <optional>
+#include <sstream>
 #include <thread>
+#include <utility>
 
 #include "Command.h"
 #include "cmgp/io/AtomicFile.h"
+#include "PlannerSettings.h"
+#include "cmgp/common/Exception.h"
 #include "cmgp/io/PlanChecker.h"
+#include "cmgp/io/PlanVerdict.h"
 #include "cmgp/io/PlanWriter.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/ContactModeRRT.h"
@@ -32,19 +39,6 @@ namespace {
 
 constexpr double kDefaultTimeLimit = 30.0;        // [s]
 constexpr auto kProgressPeriod = std::chrono::seconds(1);
-
-// Fails early (before planning) when an output path is an input or cannot be written.
-void checkOutputPath(const std::string& option, const std::string& path, const std::string& problemPath) {
-    namespace fs = std::filesystem;
-    std::error_code error;
-    if (fs::exists(path, error) && fs::equivalent(path, problemPath, error)) {
-        throw UsageError(option + ": " + path + " is the problem file; refusing to overwrite an input");
-    }
-    const fs::path parent = fs::absolute(path).parent_path();
-    if (!fs::is_directory(parent, error)) {
-        throw UsageError(option + ": " + path + ": directory " + parent.string() + " does not exist");
-    }
-}
 
 // Prints "cmgp: planning ...: 3 s, 120 nodes" to stderr every second until stopped.
 class ProgressReporter {
@@ -85,15 +79,74 @@ private:
     std::thread thread_;
 };
 
-std::vector<ParameterSetting> commandLineSettings(const std::vector<std::string>& sets) {
-    std::vector<ParameterSetting> settings;
-    for (const std::string& set : sets) {
-        const auto eq = set.find('=');
-        if (eq == std::string::npos || eq == 0) throw UsageError("--set: expected KEY=VALUE, got \"" + set + "\"");
-        const std::string key = set.substr(0, eq);
-        settings.push_back({key, set.substr(eq + 1), "--set " + key});
+// The limits of one run, from the command line.
+struct PlanLimits {
+    double timeLimit{kDefaultTimeLimit};          // [s], clamped to kUnlimitedTimeSeconds
+    std::optional<std::uint64_t> maxNodes;
+    std::optional<std::uint64_t> maxIterations;
+};
+
+PlanLimits parseLimits(const ArgumentParser& parser) {
+    constexpr std::uint64_t kMaxCount = std::numeric_limits<std::uint64_t>::max();
+    PlanLimits limits;
+    if (const auto text = parser.value("--time-limit")) limits.timeLimit = parseTimeLimit(*text, "--time-limit");
+    if (const auto text = parser.value("--max-nodes")) {
+        limits.maxNodes = parseInteger(*text, "--max-nodes", 1, kMaxCount);
     }
-    return settings;
+    if (const auto text = parser.value("--max-iterations")) {
+        limits.maxIterations = parseInteger(*text, "--max-iterations", 1, kMaxCount);
+    }
+    return limits;
+}
+
+// Stops at the time limit, or when the tree or the iteration count reaches its limit.
+ompl::base::PlannerTerminationCondition terminationCondition(const PlanLimits& limits,
+                                                             const ContactModeRRT* modePlanner) {
+    if ((limits.maxNodes || limits.maxIterations) && modePlanner == nullptr) {
+        throw UsageError(std::string(limits.maxNodes ? "--max-nodes" : "--max-iterations") +
+                         ": only ContactModeRRT and ContactModeTree count nodes and iterations");
+    }
+    ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(limits.timeLimit);
+    if (const auto maxNodes = limits.maxNodes) {
+        ptc = ompl::base::plannerOrTerminationCondition(
+            ptc, ompl::base::PlannerTerminationCondition(
+                     [modePlanner, maxNodes] { return modePlanner->treeNodes() >= *maxNodes; }));
+    }
+    if (const auto maxIterations = limits.maxIterations) {
+        ptc = ompl::base::plannerOrTerminationCondition(
+            ptc, ompl::base::PlannerTerminationCondition(
+                     [modePlanner, maxIterations] { return modePlanner->iterations() >= *maxIterations; }));
+    }
+    return ptc;
+}
+
+PlanPlannerInfo plannerInfo(const ManipulationSetup& setup, const ompl::control::PlannerData& data) {
+    const auto* modePlanner = dynamic_cast<const ContactModeRRT*>(setup.getPlanner().get());
+    PlanPlannerInfo info;
+    info.name = setup.getPlanner()->getName();
+    info.seed = ompl::RNG::getSeed();
+    info.timeSeconds = setup.getLastPlanComputationTime();
+    info.treeNodes = modePlanner != nullptr ? modePlanner->treeNodes() : data.numVertices();
+    info.parameters = setup.parameterValues();
+    return info;
+}
+
+// "valid" or "invalid: 12 violations, the first at step 49: relocate-equilibrium: ...".
+std::string verdictSummary(const PlanVerdict& verdict) {
+    if (verdict.valid()) return "valid";
+    const PlanVerdictViolation& first = verdict.violations.front();
+    return "invalid: " + std::to_string(verdict.violations.size()) + " violation" +
+           (verdict.violations.size() == 1 ? "" : "s") + ", the first at " +
+           formatViolation({first.step, first.rule, first.what});
+}
+
+void printSummary(const Plan& plan, const std::string& problemName) {
+    std::ostringstream line;
+    line << "cmgp: " << (plan.solved ? "solved " : "not solved ") << problemName << " with " << plan.planner.name
+         << " in " << std::setprecision(3) << plan.planner.timeSeconds << " s (seed " << plan.planner.seed << ", "
+         << plan.planner.treeNodes << " tree nodes, " << plan.steps.size() << " steps); the plan is "
+         << verdictSummary(*plan.verdict);
+    std::cerr << singleLine(line.str()) << "\n";
 }
 
 int runPlan(const std::vector<std::string>& arguments) {
@@ -104,53 +157,26 @@ int runPlan(const std::vector<std::string>& arguments) {
     const std::string problemPath = parser.positional()[0];
 
     // Seed OMPL before any random number generator exists.
-    if (const auto seed = parser.value("--seed")) {
-        const unsigned long value = parseCount(*seed, "--seed");
-        if (value == 0) throw UsageError("--seed: must be >= 1");
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(value));
-    }
+    if (const auto seed = parser.value("--seed")) ompl::RNG::setSeed(parseSeed(*seed, "--seed"));
     const bool quiet = parser.flag("--quiet");
     ompl::msg::setLogLevel(quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN);
-
-    const double timeLimit = parser.value("--time-limit") ? parseNumber(*parser.value("--time-limit"), "--time-limit")
-                                                          : kDefaultTimeLimit;
-    if (timeLimit <= 0.0) throw UsageError("--time-limit: must be > 0 seconds");
-    const unsigned long maxNodes =
-        parser.value("--max-nodes") ? parseCount(*parser.value("--max-nodes"), "--max-nodes") : 0;
-    const unsigned long maxIterations =
-        parser.value("--max-iterations") ? parseCount(*parser.value("--max-iterations"), "--max-iterations") : 0;
+    const PlanLimits limits = parseLimits(parser);
+    std::vector<OutputFile> outputs;
     for (const char* option : {"--out", "--svg", "--html"}) {
-        if (const auto path = parser.value(option)) checkOutputPath(option, *path, problemPath);
+        if (const auto path = parser.value(option)) outputs.push_back({option, *path});
     }
+    checkOutputFiles(outputs, {{"the problem file", problemPath}});
 
     Problem problem = loadProblem(problemPath);
     std::vector<ParameterSetting> settings = ManipulationSetup::problemSettings(problem);
     for (ParameterSetting& setting : commandLineSettings(parser.values("--set"))) settings.push_back(setting);
     const std::string plannerName = parser.value("--planner").value_or("ContactModeRRT");
     ManipulationSetup setup(problem, settings, plannerName);
+    checkSettingValues(setup.getPlanner()->params(), settings);
     setup.setup();
 
     const auto* modePlanner = dynamic_cast<const ContactModeRRT*>(setup.getPlanner().get());
-    for (const char* option : {"--max-nodes", "--max-iterations"}) {
-        if (parser.value(option) && modePlanner == nullptr) {
-            throw UsageError(std::string(option) + ": only ContactModeRRT and ContactModeTree count nodes and "
-                                                   "iterations");
-        }
-    }
-    ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(timeLimit);
-    if (parser.value("--max-nodes")) {
-        ptc = ompl::base::plannerOrTerminationCondition(
-            ptc, ompl::base::PlannerTerminationCondition([modePlanner, maxNodes] {
-                return modePlanner->treeNodes() >= maxNodes;
-            }));
-    }
-    if (parser.value("--max-iterations")) {
-        ptc = ompl::base::plannerOrTerminationCondition(
-            ptc, ompl::base::PlannerTerminationCondition([modePlanner, maxIterations] {
-                return modePlanner->iterations() >= maxIterations;
-            }));
-    }
-
+    const ompl::base::PlannerTerminationCondition ptc = terminationCondition(limits, modePlanner);
     ompl::base::PlannerStatus status;
     {
         ProgressReporter progress(problem.name, modePlanner, !quiet);
@@ -165,40 +191,23 @@ int runPlan(const std::vector<std::string>& arguments) {
                                        "the environment or leaves its workspace)");
     }
 
-    PlanPlannerInfo info;
-    info.name = setup.getPlanner()->getName();
-    info.seed = ompl::RNG::getSeed();
-    info.timeSeconds = setup.getLastPlanComputationTime();
-    info.treeNodes = modePlanner != nullptr ? modePlanner->treeNodes() : 0;
-    info.parameters = setup.parameterValues();
     ompl::control::PlannerData data(setup.getSpaceInformation());
     setup.getPlannerData(data);
-    if (modePlanner == nullptr) info.treeNodes = data.numVertices();
-
     const bool havePath = setup.haveSolutionPath();
-    const Plan plan = buildPlan(*setup.manipulationSpace(), havePath ? &setup.getSolutionPath() : nullptr, info);
-    const PlanCheckReport report = checkPlan(problem, plan);
-    if (!report.valid()) {
-        std::cerr << "cmgp: internal error: the plan fails its own check (" << formatViolation(report.violations.front())
-                  << "); not writing it\n";
-        return kInternalError;
-    }
-    const std::string json = planToJson(plan);
-    if (const auto out = parser.value("--out")) {
-        writeFileAtomically(*out, json);
-    } else {
-        std::cout << json;
-    }
+    const Plan plan = checkedPlan(
+        problem, buildPlan(*setup.manipulationSpace(), havePath ? &setup.getSolutionPath() : nullptr,
+                           plannerInfo(setup, data)));
+    // Render everything before writing anything, so a failure leaves no partial set of outputs.
     const PlanningTree tree = planningTree(data);
-    if (const auto svg = parser.value("--svg")) writeFileAtomically(*svg, renderSvg(problem, &plan, &tree));
-    if (const auto html = parser.value("--html")) writeFileAtomically(*html, renderHtml(problem, &plan, &tree));
+    std::vector<std::pair<std::string, std::string>> files;
+    if (const auto out = parser.value("--out")) files.emplace_back(*out, planToJson(plan));
+    if (const auto svg = parser.value("--svg")) files.emplace_back(*svg, renderSvg(problem, &plan, &tree));
+    if (const auto html = parser.value("--html")) files.emplace_back(*html, renderHtml(problem, &plan, &tree));
+    for (const auto& [path, contents] : files) writeFileAtomically(path, contents);
+    if (!parser.value("--out")) printToStandardOutput(planToJson(plan));
 
-    if (!quiet) {
-        std::cerr << "cmgp: " << (plan.solved ? "solved " : "not solved ") << problem.name << " with " << info.name
-                  << " in " << std::setprecision(3) << info.timeSeconds << " s (seed " << info.seed << ", "
-                  << info.treeNodes << " tree nodes, " << plan.steps.size() << " steps)\n";
-    }
-    return plan.solved ? kSuccess : kNegativeAnswer;
+    if (!quiet) printSummary(plan, problem.name);
+    return plan.solved && plan.verdict->valid() ? kSuccess : kNegativeAnswer;
 }
 
 const CommandRegistration registration({
@@ -206,8 +215,10 @@ const CommandRegistration registration({
     "PROBLEM.yaml [--seed N] [--time-limit S] [--max-nodes N] [--max-iterations N] [--planner NAME]\n"
     "          [--set KEY=VALUE]... [--out PLAN.json] [--svg FILE.svg] [--html FILE.html] [--quiet]",
     "Plans the problem and writes the plan (cmgp-plan/1 JSON) to --out, or to standard output.\n"
-    "  --seed N            seed of OMPL's random number generator (>= 1; default: random, reported in the plan)\n"
-    "  --time-limit S      wall-clock limit in seconds (default 30)\n"
+    "  --seed N            seed of OMPL's random number generator, in [1, 2^64 - 1] (default: random,\n"
+    "                      reported in the plan)\n"
+    "  --time-limit S      wall-clock limit in seconds (default 30; 1e9 or more: until solved or\n"
+    "                      another limit)\n"
     "  --max-nodes N       stop when the tree has N nodes (ContactModeRRT, ContactModeTree)\n"
     "  --max-iterations N  stop after N iterations (deterministic with --seed)\n"
     "  --planner NAME      ContactModeRRT (default), ContactModeTree, or OMPL's control RRT, KPIECE1, SST,\n"
@@ -215,8 +226,10 @@ const CommandRegistration registration({
     "  --set KEY=VALUE     overrides a planner or physics parameter (after the problem's planner: block)\n"
     "  --svg, --html       also write the SVG figure / the animated HTML viewer of the plan\n"
     "  --quiet             no progress or summary lines on standard error\n"
-    "Exit status: 0 solved, 1 bad input, 2 not solved within the limits (the best partial plan is\n"
-    "still written, with \"solved\": false), 3 internal error.\n",
+    "Every plan is checked with the rules of `cmgp check` and written with its verdict: \"valid\" and\n"
+    "\"violations\" (one {\"step\", \"rule\", \"what\"} per broken rule); the summary line names the first.\n"
+    "Exit status: 0 solved and valid, 1 bad input, 2 not solved within the limits (the best partial\n"
+    "plan is still written, with \"solved\": false) or a plan that fails the check, 3 internal error.\n",
     runPlan,
 });
 

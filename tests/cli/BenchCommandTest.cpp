@@ -198,7 +198,10 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArguments{"--planners RRT,Dijkstra", "--planners"}, BadArguments{"--planners RRT,,SST", "--planners"},
                       BadArguments{"--planners RRT,RRT", "--planners"}, BadArguments{"--shard 3/2", "--shard"},
                       BadArguments{"--shard 0/2", "--shard"}, BadArguments{"--shard 1", "--shard"},
-                      BadArguments{"--seed 0", "--seed"}, BadArguments{"--seed 4294967296", "--seed"},
+                      BadArguments{"--seed 0", "--seed"}, BadArguments{"--seed 18446744073709551616", "--seed"},
+                      BadArguments{"--seed ' 7'", "--seed"}, BadArguments{"--seed +7", "--seed"},
+                      BadArguments{"--runs 4000000000", "--runs"}, BadArguments{"--runs ' -1'", "--runs"},
+                      BadArguments{"--log ''", "--log"},
                       BadArguments{"--frobnicate 1", "--frobnicate"}));
 
 TEST(BenchCommand, LogInAMissingDirectoryIsAUsageError) {

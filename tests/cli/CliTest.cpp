@@ -89,7 +89,7 @@ TEST(CmgpCli, BadUsageIsOneErrorLineAndExitOne) {
         {"plan " + p + " --set goal_bias", "cmgp: error: --set: expected KEY=VALUE"},
         {"plan " + p + " --planner Nope", "cmgp: error: --planner: unknown planner \"Nope\""},
         {"plan " + p + " --out " + p, "refusing to overwrite an input"},
-        {"plan " + p + " --seed 0", "cmgp: error: --seed: must be >= 1"},
+        {"plan " + p + " --seed 0", "cmgp: error: --seed: \"0\" is not an integer in [1, 18446744073709551615]"},
     };
     for (const Case& c : cases) {
         const auto r = runCmgp(c.arguments);

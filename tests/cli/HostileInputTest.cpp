@@ -21,6 +21,7 @@
 #include <cerrno>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -178,6 +179,11 @@ std::vector<MalformedPlan> malformedPlans() {
              "]}",
          "problem: "},
         {"deeply nested value", std::string(R"({"format": )") + deep + std::string(100000, ']') + "}", "format: "},
+        {"valid not a boolean", std::string("{") + kHeader + R"(, "valid": "yes", "steps": [)" + kStartStep + "]}",
+         "valid: "},
+        {"violations not a list",
+         std::string("{") + kHeader + R"(, "valid": false, "violations": {}, "steps": [)" + kStartStep + "]}",
+         "violations: "},
     };
 }
 
@@ -192,6 +198,26 @@ TEST(HostileInput, EveryMalformedPlanIsOneLineNamingFileAndField) {
         EXPECT_TRUE(result.out.empty()) << cases[i].name << ": " << result.out;
         EXPECT_TRUE(isOneLineError(result.err, plan, cases[i].field)) << cases[i].name;
     }
+}
+
+TEST(HostileInput, APlansOwnVerdictIsNeverTrusted) {
+    // The start step 0.5 m inside the table, in a plan that claims to be valid: check rejects it
+    // (exit 2, penetration at step 0) and render marks it.
+    const std::string dir = test::makeTempDir();
+    const std::string problem = test::problemPath("01_move_and_pivot_block");
+    const std::string sunk = std::regex_replace(std::string(kStartStep), std::regex("\\[2\\.0, 1\\.0, 0\\.0\\]"),
+                                                "[2.0, 0.5, 0.0]");
+    const std::string lying =
+        std::string("{") + kHeader + R"(, "valid": true, "violations": [], "steps": [)" + sunk + "]}";
+    const std::string plan = test::writeFile(dir, "lying.json", lying);
+    const test::CommandResult checked = runCmgpBounded("check " + quoted(problem) + " " + quoted(plan));
+    EXPECT_EQ(checked.exitCode, 2) << checked.out << checked.err;
+    EXPECT_NE(checked.out.find("step 0: penetration: "), std::string::npos) << checked.out;
+    const std::string svg = dir + "/lying.svg";
+    const test::CommandResult rendered =
+        runCmgpBounded("render " + quoted(problem) + " " + quoted(plan) + " --svg " + quoted(svg));
+    EXPECT_EQ(rendered.exitCode, 0) << rendered.err;
+    EXPECT_NE(test::readFile(svg).find("<polygon class=\"violation\" data-step=\"0\""), std::string::npos);
 }
 
 TEST(HostileInput, UnreadablePlanPathsAreOneLineErrors) {
@@ -518,6 +544,76 @@ TEST(HostileInput, FailedOrInterruptedRunsKeepTheExistingPlan) {
         EXPECT_EQ(test::readFile(out), "previous plan\n") << signal;
         EXPECT_EQ(entries(dir), (std::vector<std::string>{"bad.yaml", "plan.json", "walled.yaml"})) << signal;
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Numbers on the command line
+
+struct BadNumber {
+    std::string arguments;  ///< appended to a short `plan` run
+    std::string option;     ///< the message starts "cmgp: error: <option>: "
+};
+
+TEST(HostileInput, EveryNumberOnTheCommandLineIsRangeChecked) {
+    // Parsed strictly (digits only for integers: no spaces, signs or fractions) and within the type
+    // of what it sets: nothing wraps (-1 as 2^32 - 1) or is truncated (1.5 as 1).
+    const std::vector<BadNumber> cases = {
+        {"--seed ' -1'", "--seed"},
+        {"--seed -1", "--seed"},
+        {"--seed +1", "--seed"},
+        {"--seed '1 '", "--seed"},
+        {"--seed 18446744073709551616", "--seed"},
+        {"--seed 1e3", "--seed"},
+        {"--max-nodes ' -1'", "--max-nodes"},
+        {"--max-nodes 0", "--max-nodes"},
+        {"--max-iterations 1.5", "--max-iterations"},
+        {"--max-iterations 0x10", "--max-iterations"},
+        {"--time-limit ' 1'", "--time-limit"},
+        {"--time-limit nan", "--time-limit"},
+        {"--time-limit -inf", "--time-limit"},
+        {"--time-limit 1e400", "--time-limit"},
+        {"--set relocation_attempts=-1", "--set relocation_attempts"},
+        {"--set relocation_attempts=99999999999", "--set relocation_attempts"},
+        {"--set relocation_attempts=1.5", "--set relocation_attempts"},
+        {"--set relocation_attempts=", "--set relocation_attempts"},
+        {"--set goal_bias=1e999", "--set goal_bias"},
+    };
+    const std::string dir = test::makeTempDir();
+    const std::string out = dir + "/plan.json";
+    for (const BadNumber& c : cases) {
+        const test::CommandResult result =
+            runCmgpBounded("plan " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                           " --max-iterations 5 --quiet --out " + quoted(out) + " " + c.arguments);
+        EXPECT_EQ(result.exitCode, 1) << c.arguments << ": " << result.err;
+        EXPECT_EQ(result.err.rfind("cmgp: error: " + c.option + ": ", 0), 0u) << c.arguments << ": " << result.err;
+        EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+        EXPECT_FALSE(fs::exists(out)) << c.arguments;
+    }
+}
+
+TEST(HostileInput, TheLargestSeedIsAcceptedAndRecorded) {
+    const test::CommandResult result = runCmgpBounded("plan " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                                                      " --seed 18446744073709551615 --max-iterations 5 --quiet");
+    ASSERT_TRUE(result.exitCode == 0 || result.exitCode == 2) << result.err;
+    EXPECT_EQ(nlohmann::json::parse(result.out).at("planner").at("seed").get<std::uint64_t>(),
+              std::uint64_t{18446744073709551615u});
+}
+
+TEST(HostileInput, MessagesQuoteAtMost200BytesOfUserText) {
+    // A 400-digit seed and a 100 kB planner name come back cut to 200 bytes and "… (N more bytes)".
+    const std::string digits(400, '7');
+    const test::CommandResult seed = runCmgpBounded("plan " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                                                    " --seed " + digits);
+    EXPECT_EQ(seed.exitCode, 1);
+    EXPECT_NE(seed.err.find("\"" + std::string(200, '7') + "\u2026 (200 more bytes)\""), std::string::npos) << seed.err;
+    EXPECT_EQ(seed.err.find(std::string(201, '7')), std::string::npos);
+
+    const test::CommandResult name = runCmgpBounded("plan " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                                                    " --planner " + std::string(100000, 'N'));
+    EXPECT_EQ(name.exitCode, 1);
+    EXPECT_EQ(std::count(name.err.begin(), name.err.end(), '\n'), 1);
+    EXPECT_LT(name.err.size(), 2100u) << name.err.size();
+    EXPECT_NE(name.err.find("more bytes)"), std::string::npos) << name.err.substr(0, 300);
 }
 
 }  // namespace

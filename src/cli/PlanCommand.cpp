@@ -149,6 +149,25 @@ void printSummary(const Plan& plan, const std::string& problemName) {
     std::cerr << singleLine(line.str()) << "\n";
 }
 
+std::vector<OutputFile> outputFiles(const ArgumentParser& parser) {
+    std::vector<OutputFile> outputs;
+    for (const char* option : {"--out", "--svg", "--html"}) {
+        if (const auto path = parser.value(option)) outputs.push_back({option, *path});
+    }
+    return outputs;
+}
+
+// Writes the plan (to --out, or standard output), its figure and its viewer; everything is
+// rendered before anything is written, so a failure leaves no partial set of outputs.
+void writeOutputs(const ArgumentParser& parser, const Problem& problem, const Plan& plan, const PlanningTree& tree) {
+    std::vector<std::pair<std::string, std::string>> files;
+    if (const auto out = parser.value("--out")) files.emplace_back(*out, planToJson(plan));
+    if (const auto svg = parser.value("--svg")) files.emplace_back(*svg, renderSvg(problem, &plan, &tree));
+    if (const auto html = parser.value("--html")) files.emplace_back(*html, renderHtml(problem, &plan, &tree));
+    for (const auto& [path, contents] : files) writeFileAtomically(path, contents);
+    if (!parser.value("--out")) printToStandardOutput(planToJson(plan));
+}
+
 int runPlan(const std::vector<std::string>& arguments) {
     ArgumentParser parser({"--seed", "--time-limit", "--max-nodes", "--max-iterations", "--planner", "--out", "--svg",
                            "--html"},
@@ -161,11 +180,7 @@ int runPlan(const std::vector<std::string>& arguments) {
     const bool quiet = parser.flag("--quiet");
     ompl::msg::setLogLevel(quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN);
     const PlanLimits limits = parseLimits(parser);
-    std::vector<OutputFile> outputs;
-    for (const char* option : {"--out", "--svg", "--html"}) {
-        if (const auto path = parser.value(option)) outputs.push_back({option, *path});
-    }
-    checkOutputFiles(outputs, {{"the problem file", problemPath}});
+    checkOutputFiles(outputFiles(parser), {{"the problem file", problemPath}});
 
     Problem problem = loadProblem(problemPath);
     std::vector<ParameterSetting> settings = ManipulationSetup::problemSettings(problem);
@@ -197,14 +212,7 @@ int runPlan(const std::vector<std::string>& arguments) {
     const Plan plan = checkedPlan(
         problem, buildPlan(*setup.manipulationSpace(), havePath ? &setup.getSolutionPath() : nullptr,
                            plannerInfo(setup, data)));
-    // Render everything before writing anything, so a failure leaves no partial set of outputs.
-    const PlanningTree tree = planningTree(data);
-    std::vector<std::pair<std::string, std::string>> files;
-    if (const auto out = parser.value("--out")) files.emplace_back(*out, planToJson(plan));
-    if (const auto svg = parser.value("--svg")) files.emplace_back(*svg, renderSvg(problem, &plan, &tree));
-    if (const auto html = parser.value("--html")) files.emplace_back(*html, renderHtml(problem, &plan, &tree));
-    for (const auto& [path, contents] : files) writeFileAtomically(path, contents);
-    if (!parser.value("--out")) printToStandardOutput(planToJson(plan));
+    writeOutputs(parser, problem, plan, planningTree(data));
 
     if (!quiet) printSummary(plan, problem.name);
     return plan.solved && plan.verdict->valid() ? kSuccess : kNegativeAnswer;

@@ -381,6 +381,7 @@ constexpr const char* kScript = R"JS(
     toggleLayer('show-path', 'path-layer');
     toggleLayer('show-poses', 'poses-layer');
     toggleLayer('show-tree', 'tree-layer');
+    toggleLayer('show-violations', 'violations-layer');
     if (count === 0) {
         ['play', 'step-back', 'step-forward', 'slider', 'speed'].forEach(function (id) { $(id).disabled = true; });
         $('object').style.display = 'none';
@@ -451,8 +452,9 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
     for (const std::size_t k : scene.keySteps()) {
         scene.writeOutline(out, plan->steps[k].pose, "key-pose", " data-step=\"" + std::to_string(k) + "\"");
     }
-    out << "</g>\n";
+    out << "</g>\n<g id=\"violations-layer\">\n";
     scene.writeViolations(out);
+    out << "</g>\n";
     scene.writeStartAndGoal(out);
     out << "<g id=\"dynamic\">\n<polygon id=\"object\" points=\"\" fill=\"" << internal::kPoseFill
         << "\" fill-opacity=\"0.55\" stroke=\"" << internal::kPoseColor << "\" stroke-width=\""
@@ -490,6 +492,9 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
         << "<label><input id=\"show-path\" type=\"checkbox\" checked> centre path</label>\n"
         << "<label><input id=\"show-poses\" type=\"checkbox\" checked> node poses</label>\n";
     if (hasTree) out << "<label><input id=\"show-tree\" type=\"checkbox\"> planning tree</label>\n";
+    if (!scene.violatingSteps().empty()) {
+        out << "<label><input id=\"show-violations\" type=\"checkbox\" checked> rule violations</label>\n";
+    }
     out << "</div>\n</div>\n";
 
     out << "<section id=\"panel\">\n"

@@ -124,6 +124,7 @@ TEST_F(HtmlRendererTest, ViolatingStepsCarryTheirRulesAndAreOutlinedRed) {
     }
     EXPECT_TRUE(penetrationAtStep2) << data["plan"]["violations"].dump();
     EXPECT_TRUE(hasId(html, "step-violations"));
+    EXPECT_TRUE(hasId(html, "show-violations"));
     EXPECT_NE(html.find("<polygon class=\"violation\" data-step=\"2\""), std::string::npos);
     EXPECT_NE(html.find("violates a rule"), std::string::npos);
     EXPECT_EQ(data["style"]["colors"]["violation"], "#ff0000");
@@ -137,6 +138,7 @@ TEST_F(HtmlRendererTest, ValidPlanHasNoViolationMarks) {
     EXPECT_TRUE(data["plan"]["violations"].empty());
     EXPECT_EQ(html.find("class=\"violation\""), std::string::npos);
     EXPECT_EQ(html.find("violates a rule"), std::string::npos);
+    EXPECT_FALSE(hasId(html, "show-violations"));
 }
 
 }  // namespace

@@ -11,7 +11,8 @@
  *
  * Controls and state a test can read, by element id: `#play` (play / pause), `#step-back`,
  * `#step-forward`, `#slider` (scrub), `#speed` (playback speed), `#show-path`, `#show-poses`,
- * `#show-tree` (only when a tree is given); the side panel `#panel` shows `#step-index`,
+ * `#show-tree` (only when a tree is given), `#show-violations` (only when a step breaks a rule);
+ * the side panel `#panel` shows `#step-index`,
  * `#step-count`, `#event`, `#pose`, one row per environment contact with its mode name and force
  * (`#env-contacts`) and one row per finger with its point and force (`#fingers`); at a step that
  * breaks a rule (the plan's verdict, Plan::verdict) `#step-violations` lists each rule and what is

@@ -46,8 +46,9 @@ constexpr double kFaintOpacity = 0.3;
 constexpr double kTreeOpacity = 0.35;
 constexpr double kPathOpacity = 0.8;
 constexpr double kFingerOpacity = 0.85;
-// A violating step's outline is this many times as wide as a key step's.
-constexpr double kViolationStrokeFactor = 1.5;
+// A violating step's outline: as wide as a key step's, slightly transparent so that many
+// overlapping ones do not hide the plan.
+constexpr double kViolationOpacity = 0.7;
 // Two finger points are the same finger placement within this distance [m].
 constexpr double kSameFingerTolerance = 1e-9;
 // Legend layout, in font sizes.
@@ -506,8 +507,9 @@ void SvgScene::writeKeySteps(std::ostream& out) const {
 
 void SvgScene::writeViolations(std::ostream& out) const {
     if (violatingSteps_.empty()) return;
-    out << "<g id=\"violations\" fill=\"none\" stroke=\"" << kViolationColor << "\" stroke-width=\""
-        << number(kViolationStrokeFactor * sizes_.keyStroke) << "\" stroke-linejoin=\"round\">\n";
+    out << "<g id=\"violations\" fill=\"none\" stroke=\"" << kViolationColor << "\" stroke-opacity=\""
+        << number(kViolationOpacity) << "\" stroke-width=\"" << number(sizes_.keyStroke)
+        << "\" stroke-linejoin=\"round\">\n";
     for (const std::size_t k : violatingSteps_) {
         std::string rules;
         std::string title = "step " + std::to_string(k);
@@ -606,7 +608,7 @@ std::vector<SvgScene::LegendEntry> SvgScene::legendEntries() const {
                            "contact normal"});
         if (!violatingSteps_.empty()) {
             entries.push_back({rect(std::string("fill=\"none\" stroke=\"") + kViolationColor + "\" stroke-width=\"" +
-                                    number(kViolationStrokeFactor * sizes_.thinStroke) + "\""),
+                                    stroke + "\""),
                                "violates a rule"});
         }
         entries.push_back({arrowSymbol(kEnvForceColor), "environment force"});

@@ -167,7 +167,13 @@ Pose2 parsePose(const std::string& text, const std::string& option) {
     std::vector<double> numbers;
     std::stringstream stream(text);
     std::string item;
-    while (std::getline(stream, item, ',')) numbers.push_back(parseNumber(item, option));
+    // Spaces around the commas are allowed ("2, 1, 0"); each number itself is strict.
+    constexpr const char* kSpaces = " ";
+    while (std::getline(stream, item, ',')) {
+        const std::size_t first = item.find_first_not_of(kSpaces);
+        const std::size_t last = item.find_last_not_of(kSpaces);
+        numbers.push_back(parseNumber(first == std::string::npos ? "" : item.substr(first, last - first + 1), option));
+    }
     if (numbers.size() != 3 || text.back() == ',') {
         throw UsageError(option + ": expected X,Y,THETA (three comma-separated numbers), got \"" + text + "\"");
     }

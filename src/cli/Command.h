@@ -65,7 +65,8 @@ private:
     std::set<std::string> flags_;
 };
 
-/// Parses "X,Y,THETA" (three finite numbers) for `option`. @throws UsageError
+/// Parses "X,Y,THETA" (three finite numbers, spaces allowed around the commas) for `option`.
+/// @throws UsageError
 Pose2 parsePose(const std::string& text, const std::string& option);
 /// Parses a finite number for `option` (no leading spaces). @throws UsageError
 double parseNumber(const std::string& text, const std::string& option);

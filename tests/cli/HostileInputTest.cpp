@@ -591,6 +591,18 @@ TEST(HostileInput, EveryNumberOnTheCommandLineIsRangeChecked) {
     }
 }
 
+TEST(HostileInput, PosesAllowSpacesAroundCommasOnly) {
+    const std::string problem = quoted(test::problemPath("01_move_and_pivot_block"));
+    const test::CommandResult plain = runCmgpBounded("contacts " + problem + " --pose 2,1,0");
+    const test::CommandResult spaced = runCmgpBounded("contacts " + problem + " --pose '2, 1 , 0'");
+    ASSERT_EQ(plain.exitCode, 0) << plain.err;
+    EXPECT_EQ(spaced.exitCode, 0) << spaced.err;
+    EXPECT_EQ(spaced.out, plain.out);
+    const test::CommandResult inner = runCmgpBounded("contacts " + problem + " --pose '2,1 5,0'");
+    EXPECT_EQ(inner.exitCode, 1);
+    EXPECT_EQ(inner.err.rfind("cmgp: error: --pose: \"1 5\" is not a finite number", 0), 0u) << inner.err;
+}
+
 TEST(HostileInput, TheLargestSeedIsAcceptedAndRecorded) {
     const test::CommandResult result = runCmgpBounded("plan " + quoted(test::problemPath("01_move_and_pivot_block")) +
                                                       " --seed 18446744073709551615 --max-iterations 5 --quiet");

@@ -44,12 +44,18 @@ extern "C" void removeTemporariesAndReraise(int signal) {
     std::raise(signal);
 }
 
+// Installs the handler for every cleanup signal the process does not ignore (nohup ignores
+// SIGHUP, a shell's background job SIGINT: they stay ignored).
 void installSignalCleanup() {
     struct sigaction action {};
     action.sa_handler = removeTemporariesAndReraise;
     action.sa_flags = SA_RESETHAND;
     sigemptyset(&action.sa_mask);
-    for (const int signal : kCleanupSignals) sigaction(signal, &action, nullptr);
+    for (const int signal : kCleanupSignals) {
+        struct sigaction current {};
+        if (sigaction(signal, nullptr, &current) == 0 && current.sa_handler == SIG_IGN) continue;
+        sigaction(signal, &action, nullptr);
+    }
 }
 
 // A closed standard stream is reopened read-only on /dev/null: no file the program opens can take

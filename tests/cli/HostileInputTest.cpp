@@ -477,10 +477,10 @@ std::string walledOffProblem() {
 }
 
 // Runs `cmgp plan problem --out out` (no --quiet), reads its standard error until the first
-// progress line, which is printed while solve() runs, sends it `signal` and returns its wait
-// status. The run cannot end by itself first: the problem has no solution and the time limit is
+// progress line, which is printed while solve() runs, sends it `earlier` (unless 0; the run must
+// then print its next progress line) and then `signal`, and returns its wait status. The run cannot end by itself first: the problem has no solution and the time limit is
 // far away. Fails the test (and returns -1) when the run ends without reporting progress.
-int interruptWhilePlanning(const std::string& problem, const std::string& out, int signal) {
+int interruptWhilePlanning(const std::string& problem, const std::string& out, int signal, int earlier = 0) {
     int errPipe[2];
     if (pipe(errPipe) != 0) {
         ADD_FAILURE() << "pipe: " << std::strerror(errno);
@@ -510,21 +510,46 @@ int interruptWhilePlanning(const std::string& problem, const std::string& out, i
     }
     std::string err;
     std::array<char, 256> buffer{};
-    while (err.find("cmgp: planning") == std::string::npos) {
-        const ssize_t n = read(errPipe[0], buffer.data(), buffer.size());
-        if (n <= 0) break;
-        err.append(buffer.data(), static_cast<std::size_t>(n));
+    // Reads standard error until it holds `lines` progress lines (false when the run ended first).
+    const auto awaitProgress = [&](std::size_t lines) {
+        const std::regex progress("cmgp: planning[^\n]*\n");
+        const auto count = [&] {
+            return static_cast<std::size_t>(
+                std::distance(std::sregex_iterator(err.begin(), err.end(), progress), std::sregex_iterator()));
+        };
+        while (count() < lines) {
+            const ssize_t n = read(errPipe[0], buffer.data(), buffer.size());
+            if (n <= 0) return false;
+            err.append(buffer.data(), static_cast<std::size_t>(n));
+        }
+        return true;
+    };
+    bool planning = awaitProgress(1);
+    // After `earlier`, the run must still be planning: it prints the next progress line.
+    if (planning && earlier != 0) {
+        kill(pid, earlier);
+        planning = awaitProgress(2);
     }
-    const bool planning = err.find("cmgp: planning") != std::string::npos;
     kill(pid, planning ? signal : SIGKILL);
     close(errPipe[0]);
     int status = 0;
     waitpid(pid, &status, 0);
     if (!planning) {
-        ADD_FAILURE() << "the run ended without reporting progress: " << err;
+        ADD_FAILURE() << "the run ended without reporting progress (or died of the earlier signal): " << err;
         return -1;
     }
     return status;
+}
+
+TEST(HostileInput, SignalsIgnoredAtStartStayIgnored) {
+    // As under nohup: SIGHUP ignored when cmgp starts (the child inherits the disposition). A
+    // hang-up while planning changes nothing; the SIGTERM sent after it ends the run.
+    const std::string dir = test::makeTempDir();
+    const std::string walled = test::writeFile(dir, "walled.yaml", walledOffProblem());
+    const auto previous = std::signal(SIGHUP, SIG_IGN);
+    const int status = interruptWhilePlanning(walled, dir + "/plan.json", SIGTERM, SIGHUP);
+    std::signal(SIGHUP, previous);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "status " << status;
 }
 
 TEST(HostileInput, FailedOrInterruptedRunsKeepTheExistingPlan) {

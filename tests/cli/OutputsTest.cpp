@@ -75,10 +75,9 @@ TEST(Outputs, TwoOutputsNamingOneFileAreRefused) {
     const std::string dir = test::makeTempDir();
     fs::create_directory(dir + "/sub");
     fs::create_symlink(dir + "/x.svg", dir + "/link.svg");
-    for (const std::string& outputs :
-         {"--out " + quoted(dir + "/x") + " --svg " + quoted(dir + "/x"),
-          "--out " + quoted(dir + "/x") + " --html " + quoted(dir + "/sub/../x"),
-          "--svg " + quoted(dir + "/x.svg") + " --html " + quoted(dir + "/link.svg")}) {
+    for (const std::string& outputs : {"--out " + quoted(dir + "/x") + " --svg " + quoted(dir + "/x"),
+                                       "--out " + quoted(dir + "/x") + " --html " + quoted(dir + "/sub/../x"),
+                                       "--svg " + quoted(dir + "/x.svg") + " --html " + quoted(dir + "/link.svg")}) {
         const test::CommandResult result = test::runCmgp(shortPlan() + " " + outputs);
         EXPECT_TRUE(isOneErrorLine(result, "refusing to write both to one file")) << outputs;
     }
@@ -159,8 +158,8 @@ TEST(Outputs, HugeTimeLimitsAreHonoured) {
     // 1e10 s and 1e308 s once overflowed the deadline and stopped the planner before its first
     // iteration; now they mean "until another limit": 50 iterations grow the tree.
     for (const char* limit : {"1e10", "1e308"}) {
-        const test::CommandResult result = test::runCmgp("plan " + problem01() +
-                                                         " --seed 1 --max-iterations 50 --quiet --time-limit " + limit);
+        const test::CommandResult result =
+            test::runCmgp("plan " + problem01() + " --seed 1 --max-iterations 50 --quiet --time-limit " + limit);
         ASSERT_TRUE(result.exitCode == 0 || result.exitCode == 2) << limit << ": " << result.err;
         EXPECT_GT(nlohmann::json::parse(result.out).at("planner").at("tree_nodes").get<unsigned long>(), 1u) << limit;
     }
@@ -171,8 +170,8 @@ TEST(Outputs, AStockPlannersPlanIsWrittenWithItsVerdict) {
     // {"step", "rule", "what"} per violation, and the exit code says whether it is solved and valid.
     const std::string dir = test::makeTempDir();
     const std::string out = dir + "/rrt.json";
-    const test::CommandResult result = test::runCmgp("plan " + problem01() + " --planner RRT --seed 1 --time-limit 2 "
-                                                     "--out " + quoted(out));
+    const std::string arguments = " --planner RRT --seed 1 --time-limit 2 --out " + quoted(out);
+    const test::CommandResult result = test::runCmgp("plan " + problem01() + arguments);
     ASSERT_TRUE(result.exitCode == 0 || result.exitCode == 2) << result.err;
     const nlohmann::json plan = nlohmann::json::parse(test::readFile(out));
     const bool valid = plan.at("valid").get<bool>();

@@ -21,6 +21,7 @@
 #include <cerrno>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -178,6 +179,11 @@ std::vector<MalformedPlan> malformedPlans() {
              "]}",
          "problem: "},
         {"deeply nested value", std::string(R"({"format": )") + deep + std::string(100000, ']') + "}", "format: "},
+        {"valid not a boolean", std::string("{") + kHeader + R"(, "valid": "yes", "steps": [)" + kStartStep + "]}",
+         "valid: "},
+        {"violations not a list",
+         std::string("{") + kHeader + R"(, "valid": false, "violations": {}, "steps": [)" + kStartStep + "]}",
+         "violations: "},
     };
 }
 
@@ -192,6 +198,26 @@ TEST(HostileInput, EveryMalformedPlanIsOneLineNamingFileAndField) {
         EXPECT_TRUE(result.out.empty()) << cases[i].name << ": " << result.out;
         EXPECT_TRUE(isOneLineError(result.err, plan, cases[i].field)) << cases[i].name;
     }
+}
+
+TEST(HostileInput, APlansOwnVerdictIsNeverTrusted) {
+    // The start step 0.5 m inside the table, in a plan that claims to be valid: check rejects it
+    // (exit 2, penetration at step 0) and render marks it.
+    const std::string dir = test::makeTempDir();
+    const std::string problem = test::problemPath("01_move_and_pivot_block");
+    const std::string sunk = std::regex_replace(std::string(kStartStep), std::regex("\\[2\\.0, 1\\.0, 0\\.0\\]"),
+                                                "[2.0, 0.5, 0.0]");
+    const std::string lying =
+        std::string("{") + kHeader + R"(, "valid": true, "violations": [], "steps": [)" + sunk + "]}";
+    const std::string plan = test::writeFile(dir, "lying.json", lying);
+    const test::CommandResult checked = runCmgpBounded("check " + quoted(problem) + " " + quoted(plan));
+    EXPECT_EQ(checked.exitCode, 2) << checked.out << checked.err;
+    EXPECT_NE(checked.out.find("step 0: penetration: "), std::string::npos) << checked.out;
+    const std::string svg = dir + "/lying.svg";
+    const test::CommandResult rendered =
+        runCmgpBounded("render " + quoted(problem) + " " + quoted(plan) + " --svg " + quoted(svg));
+    EXPECT_EQ(rendered.exitCode, 0) << rendered.err;
+    EXPECT_NE(test::readFile(svg).find("<polygon class=\"violation\" data-step=\"0\""), std::string::npos);
 }
 
 TEST(HostileInput, UnreadablePlanPathsAreOneLineErrors) {
@@ -451,10 +477,10 @@ std::string walledOffProblem() {
 }
 
 // Runs `cmgp plan problem --out out` (no --quiet), reads its standard error until the first
-// progress line, which is printed while solve() runs, sends it `signal` and returns its wait
-// status. The run cannot end by itself first: the problem has no solution and the time limit is
+// progress line, which is printed while solve() runs, sends it `earlier` (unless 0; the run must
+// then print its next progress line) and then `signal`, and returns its wait status. The run cannot end by itself first: the problem has no solution and the time limit is
 // far away. Fails the test (and returns -1) when the run ends without reporting progress.
-int interruptWhilePlanning(const std::string& problem, const std::string& out, int signal) {
+int interruptWhilePlanning(const std::string& problem, const std::string& out, int signal, int earlier = 0) {
     int errPipe[2];
     if (pipe(errPipe) != 0) {
         ADD_FAILURE() << "pipe: " << std::strerror(errno);
@@ -484,21 +510,46 @@ int interruptWhilePlanning(const std::string& problem, const std::string& out, i
     }
     std::string err;
     std::array<char, 256> buffer{};
-    while (err.find("cmgp: planning") == std::string::npos) {
-        const ssize_t n = read(errPipe[0], buffer.data(), buffer.size());
-        if (n <= 0) break;
-        err.append(buffer.data(), static_cast<std::size_t>(n));
+    // Reads standard error until it holds `lines` progress lines (false when the run ended first).
+    const auto awaitProgress = [&](std::size_t lines) {
+        const std::regex progress("cmgp: planning[^\n]*\n");
+        const auto count = [&] {
+            return static_cast<std::size_t>(
+                std::distance(std::sregex_iterator(err.begin(), err.end(), progress), std::sregex_iterator()));
+        };
+        while (count() < lines) {
+            const ssize_t n = read(errPipe[0], buffer.data(), buffer.size());
+            if (n <= 0) return false;
+            err.append(buffer.data(), static_cast<std::size_t>(n));
+        }
+        return true;
+    };
+    bool planning = awaitProgress(1);
+    // After `earlier`, the run must still be planning: it prints the next progress line.
+    if (planning && earlier != 0) {
+        kill(pid, earlier);
+        planning = awaitProgress(2);
     }
-    const bool planning = err.find("cmgp: planning") != std::string::npos;
     kill(pid, planning ? signal : SIGKILL);
     close(errPipe[0]);
     int status = 0;
     waitpid(pid, &status, 0);
     if (!planning) {
-        ADD_FAILURE() << "the run ended without reporting progress: " << err;
+        ADD_FAILURE() << "the run ended without reporting progress (or died of the earlier signal): " << err;
         return -1;
     }
     return status;
+}
+
+TEST(HostileInput, SignalsIgnoredAtStartStayIgnored) {
+    // As under nohup: SIGHUP ignored when cmgp starts (the child inherits the disposition). A
+    // hang-up while planning changes nothing; the SIGTERM sent after it ends the run.
+    const std::string dir = test::makeTempDir();
+    const std::string walled = test::writeFile(dir, "walled.yaml", walledOffProblem());
+    const auto previous = std::signal(SIGHUP, SIG_IGN);
+    const int status = interruptWhilePlanning(walled, dir + "/plan.json", SIGTERM, SIGHUP);
+    std::signal(SIGHUP, previous);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "status " << status;
 }
 
 TEST(HostileInput, FailedOrInterruptedRunsKeepTheExistingPlan) {
@@ -518,6 +569,88 @@ TEST(HostileInput, FailedOrInterruptedRunsKeepTheExistingPlan) {
         EXPECT_EQ(test::readFile(out), "previous plan\n") << signal;
         EXPECT_EQ(entries(dir), (std::vector<std::string>{"bad.yaml", "plan.json", "walled.yaml"})) << signal;
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Numbers on the command line
+
+struct BadNumber {
+    std::string arguments;  ///< appended to a short `plan` run
+    std::string option;     ///< the message starts "cmgp: error: <option>: "
+};
+
+TEST(HostileInput, EveryNumberOnTheCommandLineIsRangeChecked) {
+    // Parsed strictly (digits only for integers: no spaces, signs or fractions) and within the type
+    // of what it sets: nothing wraps (-1 as 2^32 - 1) or is truncated (1.5 as 1).
+    const std::vector<BadNumber> cases = {
+        {"--seed ' -1'", "--seed"},
+        {"--seed -1", "--seed"},
+        {"--seed +1", "--seed"},
+        {"--seed '1 '", "--seed"},
+        {"--seed 18446744073709551616", "--seed"},
+        {"--seed 1e3", "--seed"},
+        {"--max-nodes ' -1'", "--max-nodes"},
+        {"--max-nodes 0", "--max-nodes"},
+        {"--max-iterations 1.5", "--max-iterations"},
+        {"--max-iterations 0x10", "--max-iterations"},
+        {"--time-limit ' 1'", "--time-limit"},
+        {"--time-limit nan", "--time-limit"},
+        {"--time-limit -inf", "--time-limit"},
+        {"--time-limit 1e400", "--time-limit"},
+        {"--set relocation_attempts=-1", "--set relocation_attempts"},
+        {"--set relocation_attempts=99999999999", "--set relocation_attempts"},
+        {"--set relocation_attempts=1.5", "--set relocation_attempts"},
+        {"--set relocation_attempts=", "--set relocation_attempts"},
+        {"--set goal_bias=1e999", "--set goal_bias"},
+    };
+    const std::string dir = test::makeTempDir();
+    const std::string out = dir + "/plan.json";
+    for (const BadNumber& c : cases) {
+        const test::CommandResult result =
+            runCmgpBounded("plan " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                           " --max-iterations 5 --quiet --out " + quoted(out) + " " + c.arguments);
+        EXPECT_EQ(result.exitCode, 1) << c.arguments << ": " << result.err;
+        EXPECT_EQ(result.err.rfind("cmgp: error: " + c.option + ": ", 0), 0u) << c.arguments << ": " << result.err;
+        EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+        EXPECT_FALSE(fs::exists(out)) << c.arguments;
+    }
+}
+
+TEST(HostileInput, PosesAllowSpacesAroundCommasOnly) {
+    const std::string problem = quoted(test::problemPath("01_move_and_pivot_block"));
+    const test::CommandResult plain = runCmgpBounded("contacts " + problem + " --pose 2,1,0");
+    const test::CommandResult spaced = runCmgpBounded("contacts " + problem + " --pose '2, 1 , 0'");
+    ASSERT_EQ(plain.exitCode, 0) << plain.err;
+    EXPECT_EQ(spaced.exitCode, 0) << spaced.err;
+    EXPECT_EQ(spaced.out, plain.out);
+    const test::CommandResult inner = runCmgpBounded("contacts " + problem + " --pose '2,1 5,0'");
+    EXPECT_EQ(inner.exitCode, 1);
+    EXPECT_EQ(inner.err.rfind("cmgp: error: --pose: \"1 5\" is not a finite number", 0), 0u) << inner.err;
+}
+
+TEST(HostileInput, TheLargestSeedIsAcceptedAndRecorded) {
+    const test::CommandResult result = runCmgpBounded("plan " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                                                      " --seed 18446744073709551615 --max-iterations 5 --quiet");
+    ASSERT_TRUE(result.exitCode == 0 || result.exitCode == 2) << result.err;
+    EXPECT_EQ(nlohmann::json::parse(result.out).at("planner").at("seed").get<std::uint64_t>(),
+              std::uint64_t{18446744073709551615u});
+}
+
+TEST(HostileInput, MessagesQuoteAtMost200BytesOfUserText) {
+    // A 400-digit seed and a 100 kB planner name come back cut to 200 bytes and "… (N more bytes)".
+    const std::string digits(400, '7');
+    const test::CommandResult seed = runCmgpBounded("plan " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                                                    " --seed " + digits);
+    EXPECT_EQ(seed.exitCode, 1);
+    EXPECT_NE(seed.err.find("\"" + std::string(200, '7') + "\u2026 (200 more bytes)\""), std::string::npos) << seed.err;
+    EXPECT_EQ(seed.err.find(std::string(201, '7')), std::string::npos);
+
+    const test::CommandResult name = runCmgpBounded("plan " + quoted(test::problemPath("01_move_and_pivot_block")) +
+                                                    " --planner " + std::string(100000, 'N'));
+    EXPECT_EQ(name.exitCode, 1);
+    EXPECT_EQ(std::count(name.err.begin(), name.err.end(), '\n'), 1);
+    EXPECT_LT(name.err.size(), 2100u) << name.err.size();
+    EXPECT_NE(name.err.find("more bytes)"), std::string::npos) << name.err.substr(0, 300);
 }
 
 }  // namespace

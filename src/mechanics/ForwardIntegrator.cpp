@@ -339,21 +339,25 @@ ForwardIntegrator::Candidate ForwardIntegrator::evaluate(const Pose2& X_WO, cons
                 continue;
             }
             lower = std::min(lower, from.contacts_W[k].distance);
-            if (isContacting(state)) {
-                // A contact that carries force stays touching and slides only as its state says,
-                // along the exact motion: the same pair followed from the step's first pose.
-                upper = forceGap_;
-                const ContactFeature& pair = from.contacts_W[k].feature;
-                candidate.driftExcess =
-                    std::max({candidate.driftExcess, detector_.followPair(pair, X_WO).distance - forceGap_,
-                              slipExcess(state, detector_.pairSlip(pair, from.pose, X_WO), slipLimit_)});
-            }
+            if (isContacting(state)) upper = forceGap_;
         }
         candidate.driftExcess =
             std::max({candidate.driftExcess, lower - contact_W.distance, contact_W.distance - upper});
     }
     for (std::size_t j = 0; j < command.mode.size(); ++j) {
         if (!match.present[j] && isContacting(command.mode[j].state)) candidate.vanished = true;
+    }
+    // A contact that carries force in this step stays touching and slides only as its state says,
+    // along the exact motion: the pair that holds its entry at the first pose, followed to this one
+    // (whichever description holds the entry here).
+    for (std::size_t j = 0; j < command.mode.size(); ++j) {
+        const ContactState state = command.mode[j].state;
+        if (from.contactOf[j] < 0 || !isContacting(state)) continue;
+        const Contact& held = from.contacts_W[static_cast<std::size_t>(from.contactOf[j])];
+        if (held.distance > forceGap_) continue;  // not touching: it carries nothing
+        candidate.driftExcess =
+            std::max({candidate.driftExcess, detector_.followPair(held.feature, X_WO).distance - forceGap_,
+                      slipExcess(state, detector_.pairSlip(held.feature, from.pose, X_WO), slipLimit_)});
     }
     candidate.penetrating = candidate.minUnmatchedDistance < -window ||
                             detector_.penetrationDepth(X_WO) > detector_.parameters().maxPenetration;

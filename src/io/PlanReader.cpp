@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cmgp/common/Exception.h"
-#include "cmgp/io/AtomicFile.h"
+#include "cmgp/io/InputFile.h"
 
 namespace cmgp {
 
@@ -348,6 +348,6 @@ Plan parsePlan(const std::string& json, const std::string& sourceName) {
     return plan;
 }
 
-Plan readPlan(const std::string& path) { return parsePlan(readTextFile(path), path); }
+Plan readPlan(const std::string& path) { return parsePlan(readInputFile(path), path); }
 
 }  // namespace cmgp

@@ -22,7 +22,7 @@
 #include "cmgp/common/Exception.h"
 #include "cmgp/geometry/ContactDetector.h"
 #include "cmgp/geometry/Polygon.h"
-#include "cmgp/io/AtomicFile.h"
+#include "cmgp/io/InputFile.h"
 
 namespace cmgp {
 
@@ -657,7 +657,7 @@ Problem parseProblem(const std::string& yamlText, const std::string& sourceName,
 }
 
 Problem loadProblem(const std::string& path, const ProblemLoadOptions& options) {
-    return parseProblem(readTextFile(path), path, options);
+    return parseProblem(readInputFile(path), path, options);
 }
 
 }  // namespace cmgp

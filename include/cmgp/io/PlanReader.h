@@ -36,7 +36,8 @@ Plan parsePlan(const std::string& json, const std::string& sourceName);
  * \brief Reads and parses a plan file.
  * @param[in] path the `cmgp-plan/1` JSON file
  * @return the plan
- * @throws cmgp::Exception "<path>: cannot read: <reason>" or as parsePlan()
+ * @throws cmgp::Exception "<path>: cannot read: <reason>" (also for a file larger than the input
+ *         limit, see readInputFile()) or as parsePlan()
  */
 Plan readPlan(const std::string& path);
 

@@ -24,7 +24,8 @@ struct ProblemLoadOptions {
  * @return the problem with its derived quantities; sourcePath = path
  * @throws cmgp::Exception with the message "<file>: <field path>: <what is wrong>", e.g.
  *         "p.yaml: environment[2].polygon: polygon is clockwise; list its vertices counter-clockwise",
- *         or "<file>: cannot read: <reason>"; also if options.maxPenetration is negative or not finite
+ *         or "<file>: cannot read: <reason>" (also for a file larger than the input limit, see
+ *         readInputFile()); also if options.maxPenetration is negative or not finite
  */
 Problem loadProblem(const std::string& path, const ProblemLoadOptions& options = {});
 

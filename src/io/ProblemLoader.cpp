@@ -40,9 +40,40 @@ constexpr double kDegenerateRelative = 1e-12;
 // Significant digits of numbers quoted in messages.
 constexpr int kMessageDigits = 6;
 
+// Text quoted from the file (values, keys) is cut to this many characters in messages, so that a
+// 10 MB name or a 400-digit number does not come back as a 10 MB error line.
+constexpr std::size_t kMaxQuotedLength = 60;
+
+// A closed interval a kind of number must lie in (the ranges of ProblemLoader.h), and its name.
+struct Interval {
+    double lo;
+    double hi;
+    const char* what;
+};
+
+// Any finite number, for values whose sign is checked (with its own message) before their range.
+constexpr Interval kFinite{-std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), "finite numbers"};
+constexpr Interval kCoordinates{-kMaxProblemCoordinate, kMaxProblemCoordinate, "the range of coordinates, m or rad"};
+constexpr Interval kGravityComponents{-kMaxProblemScale, kMaxProblemScale, "the range of gravity, m/s^2"};
+// The longest side spans the whole range of coordinates.
+constexpr Interval kBoxSides{kMinProblemLength, 2.0 * kMaxProblemCoordinate, "the range of box sides, m"};
+constexpr Interval kScales{kMinProblemScale, kMaxProblemScale, "the range of physical scales, SI units"};
+constexpr Interval kFrictionCoefficients{0.0, kMaxProblemScale, "the range of friction coefficients"};
+constexpr Interval kFingerRadii{0.0, kMaxProblemCoordinate, "the range of finger radii, m"};
+// The largest radius spans the whole range of coordinates; the smallest keeps (d / r)^2 finite.
+constexpr Interval kToleranceRadii{kMinProblemScale, 2.0 * kMaxProblemCoordinate,
+                                   "the range of goal tolerances, m or rad"};
+
 const char* const kAxisNames[3] = {"x", "y", "theta"};
 
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+// `text` cut to kMaxQuotedLength characters ("..." marks a cut).
+std::string clipped(const std::string& text) {
+    return text.size() <= kMaxQuotedLength ? text : text.substr(0, kMaxQuotedLength) + "...";
+}
+
+std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? clipped(key) : path + "." + clipped(key);
+}
 
 std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
@@ -62,7 +93,7 @@ std::string describe(const YAML::Node& node) {
         case YAML::NodeType::Null:
             return "null";
         case YAML::NodeType::Scalar:
-            return node.Tag() == "?" ? node.Scalar() : "the string \"" + node.Scalar() + "\"";
+            return node.Tag() == "?" ? clipped(node.Scalar()) : "the string \"" + clipped(node.Scalar()) + "\"";
         case YAML::NodeType::Sequence:
             return "a list of " + std::to_string(node.size());
         case YAML::NodeType::Map:
@@ -124,17 +155,28 @@ public:
         if (!node.IsScalar() || node.Tag() != "?") fail(field.path, "expected a number, got " + describe(node));
         const std::string& text = node.Scalar();
         if (isYamlInfinityOrNan(text)) fail(field.path, "expected a finite number, got " + text);
-        if (!isDecimal(text)) fail(field.path, "expected a number, got " + text);
+        if (!isDecimal(text)) fail(field.path, "expected a number, got " + clipped(text));
         const char* first = text.data() + (text.front() == '+' ? 1 : 0);
         const char* last = text.data() + text.size();
         double value = 0.0;
         const auto result = std::from_chars(first, last, value);
-        if (result.ec == std::errc() && result.ptr != last) fail(field.path, "expected a number, got " + text);
+        if (result.ec == std::errc() && result.ptr != last) fail(field.path, "expected a number, got " + clipped(text));
         if (result.ec != std::errc() || !std::isfinite(value)) {
-            fail(field.path, "expected a finite number, got " + text + " (out of the range of a double)");
+            fail(field.path, "expected a finite number, got " + clipped(text) + " (out of the range of a double)");
         }
         return value;
     }
+
+    // `value`, read from `field`, if it lies in `range`.
+    double inRange(const Field& field, double value, const Interval& range) const {
+        if (!(value >= range.lo && value <= range.hi)) {
+            fail(field.path, "out of range: expected a number in [" + show(range.lo) + ", " + show(range.hi) + "] (" +
+                                 range.what + "), got " + show(value));
+        }
+        return value;
+    }
+
+    double numberIn(const Field& field, const Interval& range) const { return inRange(field, number(field), range); }
 
     double numberAtLeast(const Field& field, double minimum) const {
         const double value = number(field);
@@ -148,6 +190,14 @@ public:
         return value;
     }
 
+    // A positive physical scale (mass, force, torque) in the range of scales.
+    double scale(const Field& field) const { return inRange(field, positiveNumber(field), kScales); }
+
+    // A number >= 0 in `range`.
+    double nonNegativeIn(const Field& field, const Interval& range) const {
+        return inRange(field, numberAtLeast(field, 0.0), range);
+    }
+
     int integer(const Field& field) const {
         const YAML::Node& node = field.node;
         if (!node.IsScalar() || node.Tag() != "?") fail(field.path, "expected an integer, got " + describe(node));
@@ -157,7 +207,7 @@ public:
         int value = 0;
         const auto result = std::from_chars(first, last, value);
         if (text.empty() || result.ec != std::errc() || result.ptr != last) {
-            fail(field.path, "expected an integer, got " + text);
+            fail(field.path, "expected an integer, got " + clipped(text));
         }
         return value;
     }
@@ -174,24 +224,28 @@ public:
         return items;
     }
 
-    // Exactly `count` numbers; `shape` names them in messages, e.g. "[x, y]".
-    std::vector<double> numbers(const Field& field, std::size_t count, const std::string& shape) const {
+    // Exactly `count` numbers, each in `range`; `shape` names them in messages, e.g. "[x, y]".
+    std::vector<double> numbers(const Field& field, std::size_t count, const std::string& shape,
+                                const Interval& range) const {
         if (!field.node.IsSequence() || field.node.size() != count) {
             fail(field.path,
                  "expected " + shape + " (" + std::to_string(count) + " finite numbers), got " + describe(field.node));
         }
         std::vector<double> values;
-        for (const Field& item : sequence(field)) values.push_back(number(item));
+        for (const Field& item : sequence(field)) values.push_back(numberIn(item, range));
         return values;
     }
 
-    Vector2 vector2(const Field& field, const std::string& shape = "[x, y]") const {
-        const std::vector<double> v = numbers(field, 2, shape);
+    Vector2 vector2(const Field& field, const std::string& shape, const Interval& range) const {
+        const std::vector<double> v = numbers(field, 2, shape, range);
         return Vector2(v[0], v[1]);
     }
 
+    // A point [x, y] in the range of coordinates.
+    Vector2 point(const Field& field) const { return vector2(field, "[x, y]", kCoordinates); }
+
     Pose2 pose(const Field& field) const {
-        const std::vector<double> v = numbers(field, 3, "[x, y, theta]");
+        const std::vector<double> v = numbers(field, 3, "[x, y, theta]", kCoordinates);
         return Pose2(v[0], v[1], v[2]);
     }
 
@@ -201,7 +255,7 @@ public:
             fail(field.path, "expected " + shape + ", got " + describe(field.node));
         }
         const std::vector<Field> items = sequence(field);
-        return {vector2(items[0]), vector2(items[1])};
+        return {point(items[0]), point(items[1])};
     }
 
     // A convex counter-clockwise polygon with at least 3 distinct vertices and non-zero area.
@@ -211,8 +265,23 @@ public:
             fail(field.path, "a polygon needs at least 3 vertices, got " + std::to_string(items.size()));
         }
         Polygon polygon;
-        for (const Field& item : items) polygon.push_back(vector2(item));
+        for (const Field& item : items) polygon.push_back(point(item));
+        checkShape(field.path, polygon);
+        return polygon;
+    }
 
+    // A polygon (vertices in the range of coordinates) with distinct vertices, at least
+    // kMinProblemLength across, non-zero area, convex and counter-clockwise.
+    void checkShape(const std::string& path, const Polygon& polygon) const {
+        const std::size_t n = polygon.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vector2& v = polygon[i];
+            if (!(std::abs(v.x()) <= kMaxProblemCoordinate && std::abs(v.y()) <= kMaxProblemCoordinate)) {
+                fail(path, "vertex " + std::to_string(i) + " = " + showPair(v.x(), v.y()) +
+                               " lies outside [-" + show(kMaxProblemCoordinate) + ", " + show(kMaxProblemCoordinate) +
+                               "] (" + kCoordinates.what + ")");
+            }
+        }
         Vector2 lo = polygon.front();
         Vector2 hi = polygon.front();
         for (const Vector2& v : polygon) {
@@ -220,19 +289,20 @@ public:
             hi = hi.cwiseMax(v);
         }
         const double extent = (hi - lo).norm();
-        const std::size_t n = polygon.size();
+        if (!(extent >= kMinProblemLength)) {
+            fail(path, "the polygon is " + show(extent) + " m across, smaller than " + show(kMinProblemLength) + " m");
+        }
         for (std::size_t i = 0; i < n; ++i) {
             if ((polygon[(i + 1) % n] - polygon[i]).norm() <= kDegenerateRelative * extent) {
-                fail(field.path, "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " coincide");
+                fail(path, "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " coincide");
             }
         }
         const double area = signedArea(polygon);
-        if (std::abs(area) <= kDegenerateRelative * extent * extent) fail(field.path, "polygon has zero area");
-        if (area < 0.0) fail(field.path, "polygon is clockwise; list its vertices counter-clockwise");
+        if (std::abs(area) <= kDegenerateRelative * extent * extent) fail(path, "polygon has zero area");
+        if (area < 0.0) fail(path, "polygon is clockwise; list its vertices counter-clockwise");
         if (!isConvexCounterClockwise(polygon)) {
-            fail(field.path, "polygon is not convex; split a non-convex shape into convex pieces");
+            fail(path, "polygon is not convex; split a non-convex shape into convex pieces");
         }
-        return polygon;
     }
 
 private:
@@ -299,18 +369,22 @@ bool isValidName(const std::string& name) {
 // The four corners of a box {center, size, angle}, counter-clockwise.
 Polygon boxPolygon(const YamlReader& reader, const Field& field) {
     const Map box(reader, field, {"center", "size", "angle"});
-    const Vector2 center = reader.vector2(box.required("center"));
+    const Vector2 center = reader.point(box.required("center"));
     const Field sizeField = box.required("size");
-    const Vector2 size = reader.vector2(sizeField, "[width, height]");
+    const Vector2 size = reader.vector2(sizeField, "[width, height]", kFinite);
     if (!(size.x() > 0.0 && size.y() > 0.0)) {
         reader.fail(sizeField.path, "both sides must be > 0, got " + showPair(size.x(), size.y()));
     }
+    const std::vector<Field> sides = reader.sequence(sizeField);
+    for (std::size_t i = 0; i < sides.size(); ++i) reader.inRange(sides[i], size[static_cast<Eigen::Index>(i)], kBoxSides);
     const std::optional<Field> angleField = box.optional("angle");
-    const double angle = angleField ? reader.number(*angleField) : 0.0;
+    const double angle = angleField ? reader.numberIn(*angleField, kCoordinates) : 0.0;
     const Pose2 X(center, angle);
     const Vector2 half = 0.5 * size;
-    return {X.transformPoint(Vector2(-half.x(), -half.y())), X.transformPoint(Vector2(half.x(), -half.y())),
-            X.transformPoint(Vector2(half.x(), half.y())), X.transformPoint(Vector2(-half.x(), half.y()))};
+    const Polygon corners{X.transformPoint(Vector2(-half.x(), -half.y())), X.transformPoint(Vector2(half.x(), -half.y())),
+                          X.transformPoint(Vector2(half.x(), half.y())), X.transformPoint(Vector2(-half.x(), half.y()))};
+    reader.checkShape(field.path, corners);
+    return corners;
 }
 
 // How the planar support was given: explicit limits or a Coulomb coefficient.
@@ -326,13 +400,13 @@ void readWorld(const YamlReader& reader, const Field& field, Problem& problem, S
     const std::string type = reader.string(typeField);
     if (type == "vertical") {
         problem.worldType = WorldType::kVertical;
-        problem.gravity = reader.vector2(world.required("gravity"), "[g_x, g_y]");
+        problem.gravity = reader.vector2(world.required("gravity"), "[g_x, g_y]", kGravityComponents);
         if (const auto supportField = world.optional("support")) {
             reader.fail(supportField->path, "only a planar world has a support (a vertical world has gravity)");
         }
         return;
     }
-    if (type != "planar") reader.fail(typeField.path, "expected \"vertical\" or \"planar\", got \"" + type + "\"");
+    if (type != "planar") reader.fail(typeField.path, "expected \"vertical\" or \"planar\", got \"" + clipped(type) + "\"");
     problem.worldType = WorldType::kPlanar;
     if (const auto gravityField = world.optional("gravity")) {
         reader.fail(gravityField->path, "only a vertical world has gravity (a planar world has a support)");
@@ -343,12 +417,12 @@ void readWorld(const YamlReader& reader, const Field& field, Problem& problem, S
         if (hasLimits) {
             reader.fail(supportMap.path(), "give either friction or max_force and max_torque, not both");
         }
-        support.friction = reader.numberAtLeast(*frictionField, 0.0);
+        support.friction = reader.nonNegativeIn(*frictionField, kFrictionCoefficients);
         return;
     }
     if (!hasLimits) reader.fail(supportMap.path(), "expected {max_force, max_torque} or {friction}");
-    support.maxForce = reader.positiveNumber(supportMap.required("max_force"));
-    support.maxTorque = reader.positiveNumber(supportMap.required("max_torque"));
+    support.maxForce = reader.scale(supportMap.required("max_force"));
+    support.maxTorque = reader.scale(supportMap.required("max_torque"));
 }
 
 void readObject(const YamlReader& reader, const Field& field, Problem& problem) {
@@ -372,9 +446,9 @@ void readObject(const YamlReader& reader, const Field& field, Problem& problem) 
     const auto outer = std::find_if(rings.begin(), rings.end(), [](const Polygon& r) { return signedArea(r) > 0.0; });
     problem.objectOutline = Outline(*outer);
 
-    problem.mass = reader.positiveNumber(object.required("mass"));
+    problem.mass = reader.scale(object.required("mass"));
     const std::optional<Field> comField = object.optional("center_of_mass");
-    problem.centerOfMass = comField ? reader.vector2(*comField) : problem.objectOutline.centroid();
+    problem.centerOfMass = comField ? reader.point(*comField) : problem.objectOutline.centroid();
 }
 
 void readEnvironment(const YamlReader& reader, const Field& field, Problem& problem) {
@@ -394,8 +468,8 @@ void readEnvironment(const YamlReader& reader, const Field& field, Problem& prob
 
 void readFriction(const YamlReader& reader, const Field& field, Problem& problem) {
     const Map friction(reader, field, {"environment", "manipulator"});
-    problem.muEnvironment = reader.numberAtLeast(friction.required("environment"), 0.0);
-    problem.muManipulator = reader.numberAtLeast(friction.required("manipulator"), 0.0);
+    problem.muEnvironment = reader.nonNegativeIn(friction.required("environment"), kFrictionCoefficients);
+    problem.muManipulator = reader.nonNegativeIn(friction.required("manipulator"), kFrictionCoefficients);
 }
 
 // A list that must hold exactly one entry per finger.
@@ -416,9 +490,13 @@ void readFingers(const YamlReader& reader, const Field& field, Problem& problem)
     if (problem.fingerCount < 1) {
         reader.fail(countField.path, "must be >= 1, got " + std::to_string(problem.fingerCount));
     }
-    problem.fingerRadius = reader.numberAtLeast(fingers.required("radius"), 0.0);
+    if (problem.fingerCount > kMaxFingerCount) {
+        reader.fail(countField.path, "at most " + std::to_string(kMaxFingerCount) + " fingers, got " +
+                                         std::to_string(problem.fingerCount));
+    }
+    problem.fingerRadius = reader.nonNegativeIn(fingers.required("radius"), kFingerRadii);
     if (const auto forceField = fingers.optional("max_normal_force")) {
-        if (!forceField->node.IsNull()) problem.fingerMaxNormalForce = reader.positiveNumber(*forceField);
+        if (!forceField->node.IsNull()) problem.fingerMaxNormalForce = reader.scale(*forceField);
     }
 
     if (const auto segmentsField = fingers.optional("forbidden_segments")) {
@@ -444,7 +522,7 @@ void readFingers(const YamlReader& reader, const Field& field, Problem& problem)
     }
     if (const auto initialField = fingers.optional("initial")) {
         for (const Field& pointField : perFinger(reader, *initialField, problem.fingerCount, "points")) {
-            const Vector2 p_O = reader.vector2(pointField);
+            const Vector2 p_O = reader.point(pointField);
             const double distance = problem.objectOutline.distance(p_O);
             if (distance > kOnOutlineTolerance) {
                 reader.fail(pointField.path, "the point is " + show(distance) +
@@ -471,7 +549,7 @@ void readGoal(const YamlReader& reader, const Field& field, Problem& problem) {
         if (!(radius > 0.0)) {
             reader.fail(radii[axis].path, "a radius must be > 0 (or null to ignore the axis), got " + show(radius));
         }
-        problem.goal.tolerance[axis] = radius;
+        problem.goal.tolerance[axis] = reader.inRange(radii[axis], radius, kToleranceRadii);
     }
 }
 
@@ -482,7 +560,7 @@ void readBounds(const YamlReader& reader, const Field& field, Problem& problem) 
     }
     const std::vector<Field> pairs = reader.sequence(field);
     for (std::size_t axis = 0; axis < pairs.size(); ++axis) {
-        const std::vector<double> range = reader.numbers(pairs[axis], 2, "[min, max]");
+        const std::vector<double> range = reader.numbers(pairs[axis], 2, "[min, max]", kCoordinates);
         if (!(range[0] < range[1])) {
             reader.fail(pairs[axis].path, "expected min < max, got " + showPair(range[0], range[1]));
         }
@@ -499,6 +577,20 @@ void readPlanner(const YamlReader& reader, const Field& field, Problem& problem)
         }
         problem.plannerParameters.emplace_back(key, node.Scalar());
     }
+}
+
+// The force scale the planner divides every force by (the weight, or the planar support's f_max)
+// lies in the range of scales; the field named is the one that sets it.
+void checkForceScale(const YamlReader& reader, const Problem& problem, const SupportSpec& support) {
+    const bool planar = problem.worldType == WorldType::kPlanar;
+    const double scale = planar ? problem.supportMaxForce : problem.weight();
+    if (scale >= kMinProblemScale && scale <= kMaxProblemScale) return;
+    const std::string quantity = !planar          ? "the weight m |g| = "
+                                 : support.friction ? "the support's f_max = mu m g = "
+                                                    : "the support's f_max = ";
+    reader.fail(!planar ? "world.gravity" : support.friction ? "world.support.friction" : "world.support.max_force",
+                quantity + show(scale) + " N is outside [" + show(kMinProblemScale) + ", " + show(kMaxProblemScale) +
+                    "] (the force scale of the planner)");
 }
 
 // The rules that involve several fields: the start lies inside the bounds and clear of the environment.
@@ -532,12 +624,12 @@ Problem readProblem(const YamlReader& reader, const YAML::Node& root, const Prob
     const Field formatField = document.required("format");
     const std::string format = reader.string(formatField);
     if (format != kFormat) {
-        reader.fail(formatField.path, std::string("expected \"") + kFormat + "\", got \"" + format + "\"");
+        reader.fail(formatField.path, std::string("expected \"") + kFormat + "\", got \"" + clipped(format) + "\"");
     }
     const Field nameField = document.required("name");
     problem.name = reader.string(nameField);
     if (!isValidName(problem.name)) {
-        reader.fail(nameField.path, "\"" + problem.name + "\" is not a valid name (use only a-z, 0-9 and _)");
+        reader.fail(nameField.path, "\"" + clipped(problem.name) + "\" is not a valid name (use only a-z, 0-9 and _)");
     }
     if (const auto descriptionField = document.optional("description")) {
         problem.description = reader.string(*descriptionField);
@@ -557,6 +649,7 @@ Problem readProblem(const YamlReader& reader, const YAML::Node& root, const Prob
             problem.supportMaxTorque = support.maxTorque;
         }
     }
+    checkForceScale(reader, problem, support);
     readEnvironment(reader, document.required("environment"), problem);
     readFriction(reader, document.required("friction"), problem);
     readFingers(reader, document.required("fingers"), problem);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "cmgp/common/Exception.h"
+#include "cmgp/geometry/ContactDetector.h"
 #include "cmgp/io/ProblemWriter.h"
 #include "support/TestUtilities.h"
 
@@ -203,9 +204,10 @@ TEST(ProblemLoader, GoalOutsideBoundsIsAccepted) {
     EXPECT_EQ(p.goal.pose.x(), 9.0);
 }
 
-TEST(ProblemLoader, ZeroGravityVerticalWorldIsAccepted) {
-    const Problem p = parseProblem(mutated("gravity: [0.0, -10.0]", "gravity: [0, 0]"), "p.yaml");
-    EXPECT_EQ(p.gravity, Vector2::Zero());
+// The weight is the planner's force scale: zero gravity leaves it nothing to scale forces by.
+TEST(ProblemLoader, ZeroGravityVerticalWorldIsRejected) {
+    expectRejected(mutated("gravity: [0.0, -10.0]", "gravity: [0, 0]"),
+                   "world.gravity: the weight m |g| = 0 N is outside [1e-12, 1e+12]");
 }
 
 TEST(ProblemLoader, EmptyEnvironmentIsAccepted) {
@@ -247,10 +249,10 @@ TEST(ProblemLoader, SupportFrictionGivesUniformPressureLimits) {
     EXPECT_NEAR(c, 0.5932, 1e-4);  // sanity: between b = 0.5 and |(a, b)| = 1.118
 }
 
-TEST(ProblemLoader, SupportFrictionZeroIsAccepted) {
-    const Problem p = parseProblem(planar("world:\n  type: planar\n  support: {friction: 0}\n"), "p.yaml");
-    EXPECT_EQ(p.supportMaxForce, 0.0);
-    EXPECT_EQ(p.supportMaxTorque, 0.0);
+// f_max is the planar world's force scale: a frictionless table gives it none.
+TEST(ProblemLoader, SupportFrictionZeroIsRejected) {
+    expectRejected(planar("world:\n  type: planar\n  support: {friction: 0}\n"),
+                   "world.support.friction: the support's f_max = mu m g = 0 N is outside [1e-12, 1e+12]");
 }
 
 TEST(ProblemLoader, SmallStartPenetrationIsTolerated) {
@@ -342,8 +344,7 @@ TEST(ProblemLoader, ReferenceProblemsRoundTripThroughYaml) {
 
 TEST(ProblemLoader, BaseAndPlanarProblemsRoundTripThroughYaml) {
     for (const std::string& text :
-         {kBase, planar(kPlanarWorld), planar("world:\n  type: planar\n  support: {friction: 0.4}\n"),
-          planar("world:\n  type: planar\n  support: {friction: 0}\n")}) {
+         {kBase, planar(kPlanarWorld), planar("world:\n  type: planar\n  support: {friction: 0.4}\n")}) {
         const Problem loaded = parseProblem(text, "p.yaml");
         expectProblemsEqual(parseProblem(problemToYaml(loaded), "written.yaml"), loaded);
     }
@@ -768,6 +769,72 @@ double fastestParseSeconds(const std::string& yaml) {
         EXPECT_GT(problem.environment.size(), 2u);
     }
     return fastest;
+}
+
+// Numbers at the edges of the ranges of ProblemLoader.h load, and the geometry at the edge of the
+// coordinate range still has its contacts (a table 1e16 wide once had none: rounding).
+TEST(ProblemLoader, NumbersAtTheEdgesOfTheirRangesLoad) {
+    std::string text = mutated("{name: table, polygon: [[-10.0, -3.0], [10.0, -3.0], [10.0, 0.0], [-10.0, 0.0]]}",
+                               "{name: table, box: {center: [0.0, -1.5], size: [2.0e6, 3.0], angle: 0.0}}");
+    text = replaced(text, "mass: 1.0", "mass: 1e11");
+    text = replaced(text, "max_normal_force: 6.0", "max_normal_force: 1e12");
+    text = replaced(text, "bounds: [[0.0, 4.0]", "bounds: [[-1e6, 1e6]");
+    const Problem p = parseProblem(text, "p.yaml");
+    EXPECT_DOUBLE_EQ(p.weight(), 1e12);
+    const Polygon& table = p.environment[0].polygon;
+    EXPECT_EQ(table[0], Vector2(-kMaxProblemCoordinate, -3.0));
+    EXPECT_EQ(table[2], Vector2(kMaxProblemCoordinate, 0.0));
+    const ContactDetector detector(p.objectPieces, {table, p.environment[1].polygon});
+    EXPECT_EQ(detector.contacts(p.start).size(), 2u);
+
+    const std::string tiny = replaced(kBase, "{center: [5.0, 1.0], size: [1.0, 2.0]", "{center: [5.0, 1.0], size: [1e-6, 2.0]");
+    EXPECT_NO_THROW(parseProblem(tiny, "p.yaml"));
+    const std::string problem01 = test::readFile(test::problemPath("01_move_and_pivot_block"));
+    EXPECT_EQ(parseProblem(replaced(problem01, "count: 2", "count: 100"), "p.yaml").fingerCount, kMaxFingerCount);
+}
+
+TEST(ProblemLoader, RejectsNumbersOutsideTheirRanges) {
+    expectRejected(mutated("size: [1.0, 2.0]", "size: [2.1e6, 2.0]"),
+                   "environment[1].box.size[0]: out of range: expected a number in [1e-06, 2e+06]");
+    expectRejected(mutated("size: [1.0, 2.0]", "size: [1.0, 1e-7]"),
+                   "environment[1].box.size[1]: out of range: expected a number in [1e-06, 2e+06]");
+    expectRejected(mutated("center: [5.0, 1.0]", "center: [5.0, 1.1e6]"), "environment[1].box.center[1]: out of range");
+    expectRejected(mutated("center: [5.0, 1.0], size: [1.0, 2.0]", "center: [9.9e5, 1.0], size: [1e5, 2.0]"),
+                   "environment[1].box: vertex 1 = [1.04e+06, 0] lies outside [-1e+06, 1e+06]");
+    expectRejected(mutated("[10.0, -3.0], [10.0, 0.0]", "[2e6, -3.0], [10.0, 0.0]"),
+                   "environment[0].polygon[1][0]: out of range: expected a number in [-1e+06, 1e+06]");
+    expectRejected(mutated("- {name: step, box: {center: [5.0, 1.0], size: [1.0, 2.0], angle: 0.0}}",
+                           "- {name: step, polygon: [[5.0, 1.0], [5.0000005, 1.0], [5.0, 1.0000005]]}"),
+                   "environment[1].polygon: the polygon is 7.07107e-07 m across, smaller than 1e-06 m");
+    expectRejected(mutated("angle: 0.0", "angle: 1e7"), "environment[1].box.angle: out of range");
+    expectRejected(mutated("mass: 1.0", "mass: 1e13"), "object.mass: out of range: expected a number in [1e-12, 1e+12]");
+    expectRejected(mutated("mass: 1.0", "mass: 1e-13"), "object.mass: out of range");
+    expectRejected(mutated("mass: 1.0", "mass: 1e12"),
+                   "world.gravity: the weight m |g| = 1e+13 N is outside [1e-12, 1e+12] (the force scale of the planner)");
+    expectRejected(mutated("gravity: [0.0, -10.0]", "gravity: [0.0, -1e13]"), "world.gravity[1]: out of range");
+    expectRejected(mutated("max_normal_force: 6.0", "max_normal_force: 1e13"), "fingers.max_normal_force: out of range");
+    expectRejected(mutated("radius: 0.15", "radius: 2e6"), "fingers.radius: out of range");
+    expectRejected(mutated("environment: 0.3", "environment: 1e13"), "friction.environment: out of range");
+    expectRejected(mutated("start: [2.0, 1.0, 0.0]", "start: [2.0, 1.0, 1e7]"), "start[2]: out of range");
+    expectRejected(mutated("pose: [2.0, 1.0, -1.5707963267948966]", "pose: [-2e6, 1.0, 0.0]"), "goal.pose[0]: out of range");
+    expectRejected(mutated("tolerance: [0.632, 0.632, 0.0632]", "tolerance: [1e-13, 0.632, 0.0632]"),
+                   "goal.tolerance[0]: out of range");
+    expectRejected(mutated("[[0.0, 4.0], [0.0, 4.0]", "[[0.0, 4.0], [0.0, 1e300]"), "bounds[1][1]: out of range");
+    expectRejected(mutated("[[-4.0, -4.0], [4.0, 4.0]]", "[[-4.0, -4.0], [4.0, 4e6]]"), "fingers.workspaces[0][1][1]: out of range");
+    expectRejected(mutated("  mass: 1.0\n", "  mass: 1.0\n  center_of_mass: [0.25, 3e6]\n"),
+                   "object.center_of_mass[1]: out of range");
+    expectRejected(planar("world:\n  type: planar\n  support: {max_force: 1e13, max_torque: 2.5}\n"),
+                   "world.support.max_force: out of range");
+    expectRejected(planar("world:\n  type: planar\n  support: {max_force: 1.0, max_torque: 1e-13}\n"),
+                   "world.support.max_torque: out of range");
+    expectRejected(planar("world:\n  type: planar\n  support: {friction: 1e-14}\n"),
+                   "world.support.friction: the support's f_max = mu m g = 9.81e-14 N is outside [1e-12, 1e+12]");
+}
+
+TEST(ProblemLoader, RejectsMoreFingersThanTheProgramHolds) {
+    expectRejected(mutated("count: 2", "count: 101"), "fingers.count: at most 100 fingers, got 101");
+    expectRejected(mutated("count: 2", "count: 1000000000"), "fingers.count: at most 100 fingers, got 1000000000");
+    expectRejected(mutated("count: 2", "count: 99999999999"), "fingers.count: expected an integer, got 99999999999");
 }
 
 TEST(ProblemLoader, LoadingTimeGrowsNearLinearlyWithTheObstacleCount) {

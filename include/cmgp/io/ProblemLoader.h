@@ -11,6 +11,44 @@
 
 namespace cmgp {
 
+/**
+ * \name The range of numbers a problem can represent
+ * The loader rejects a file whose numbers, or the quantities derived from them, lie outside these
+ * ranges (problem-format.md: every number and derived quantity finite, counts the program can hold).
+ * @{
+ */
+
+/// \brief The largest magnitude of a coordinate: every polygon vertex (box corners included), box
+/// centre, centre of mass, pose component, bound and workspace corner [m, or rad for angles]. A
+/// double near 1e6 resolves 1.2e-10, finer than the finest plan tolerance (1e-9, "unchanged pose"),
+/// so every tolerance the plan rules apply is resolvable anywhere in the world, and squared
+/// extents stay far from overflow (FCL's broad phase squares them: a box of size 1e308 crashed it,
+/// and one of 1e16 lost every contact to rounding).
+inline constexpr double kMaxProblemCoordinate = 1e6;
+
+/// \brief The smallest side of a box and the smallest extent (bounding-box diagonal) of a polygon
+/// [m]. The plan tolerances scale with the object (eps_slip = L / 1000), so an object of this size
+/// keeps eps_slip = 1e-9 m, still about ten roundings of a coordinate at kMaxProblemCoordinate.
+inline constexpr double kMinProblemLength = 1e-6;
+
+/// \brief The range [kMinProblemScale, kMaxProblemScale] of every physical scale, in SI units: the
+/// mass [kg], the components and norm of gravity [m/s^2], the support's max_force [N] and
+/// max_torque [N m], max_normal_force [N], friction coefficients (which may also be 0), and the
+/// force scale derived from them (the weight m |g|, or the planar support's f_max) [N]. Products of
+/// a few such scales and lengths (torques, the limit surface's (m_max / f_max)^2, the planner's
+/// scaled wrenches) stay within about 1e+-60, far inside a double's 1e+-308, so every derived
+/// quantity is finite and non-zero; no manipulation problem comes near either end.
+inline constexpr double kMinProblemScale = 1e-12;
+/// \copydoc kMinProblemScale
+inline constexpr double kMaxProblemScale = 1e12;
+
+/// \brief The most fingers a problem may have (`fingers.count`). Every finger adds a contact to
+/// each state and a force block to each quasi-static solve; a billion made the planner allocate
+/// without bound, and a hand with more than 100 point fingers is not a manipulation problem.
+inline constexpr int kMaxFingerCount = 100;
+
+/** @} */
+
 /// \brief Options of the loader that come from the planner rather than the file.
 struct ProblemLoadOptions {
     /// The start pose may penetrate the environment by at most this much [m].

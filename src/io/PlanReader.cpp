@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -25,15 +26,24 @@ constexpr const char* kFormat = "cmgp-plan/1";
 // A contact normal must have unit length within this tolerance.
 constexpr double kUnitTolerance = 1e-6;
 
-// Values quoted in messages are cut to this many characters.
+// Values and keys quoted in messages are cut to this many characters, and nlohmann's syntax error
+// messages (which quote the last token read, a whole string or number) to kMaxParserMessageLength.
 constexpr std::size_t kMaxQuotedLength = 60;
+constexpr std::size_t kMaxParserMessageLength = 200;
 
 // Arrays and objects may nest this deep (a valid plan nests 6 levels: steps[i].env_contacts[j].point).
 // Deeper documents are rejected while parsing, before any recursive walk (quoting a value in a
 // message dumps it recursively) could overflow the stack.
 constexpr std::size_t kMaxNesting = 64;
 
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+// `text` cut to kMaxQuotedLength characters ("..." marks a cut).
+std::string clipped(const std::string& text) {
+    return text.size() <= kMaxQuotedLength ? text : text.substr(0, kMaxQuotedLength) + "...";
+}
+
+std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? clipped(key) : path + "." + clipped(key);
+}
 
 std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
@@ -55,81 +65,120 @@ std::string show(double value) {
     return out.str();
 }
 
-// Tracks where the parser is, so that a duplicate key, a number out of range or nesting deeper than
-// kMaxNesting is reported with its field path.
-class DuplicateKeyDetector {
+// Builds the document from nlohmann's SAX events, appending each object member in file order
+// without a lookup (ordered_json's own parser looks every key up in a vector: quadratic, 80,000
+// keys took 8 s), and tracks where the parser is, so that a duplicate key, a number out of range
+// or nesting deeper than kMaxNesting is reported with its field path.
+class PlanDocumentBuilder {
 public:
-    explicit DuplicateKeyDetector(const std::string& source) : source_(source) {}
+    PlanDocumentBuilder(const std::string& source, Json& root) : source_(source), root_(root) {}
 
-    bool operator()(int /*depth*/, Json::parse_event_t event, const Json& parsed) {
-        using Event = Json::parse_event_t;
-        switch (event) {
-            case Event::object_start:
-                open(/*array=*/false);
-                break;
-            case Event::array_start:
-                open(/*array=*/true);
-                break;
-            case Event::object_end:
-            case Event::array_end:
-                frames_.pop_back();
-                elementDone();
-                break;
-            case Event::key: {
-                Frame& frame = frames_.back();
-                frame.key = parsed.get<std::string>();
-                if (!frame.keys.insert(frame.key).second) {
-                    throw Exception(source_ + ": " + path() + ": duplicate key");
-                }
-                break;
-            }
-            case Event::value:
-                elementDone();
-                break;
-        }
+    bool null() { return value(Json(nullptr)); }
+    bool boolean(bool b) { return value(Json(b)); }
+    bool number_integer(Json::number_integer_t n) { return value(Json(n)); }
+    bool number_unsigned(Json::number_unsigned_t n) { return value(Json(n)); }
+    bool number_float(Json::number_float_t x, const Json::string_t& /*text*/) { return value(Json(x)); }
+    bool string(Json::string_t& text) { return value(Json(std::move(text))); }
+    bool binary(Json::binary_t& bytes) { return value(Json(std::move(bytes))); }
+    bool start_object(std::size_t /*elements*/) { return open(Json::object()); }
+    bool start_array(std::size_t /*elements*/) { return open(Json::array()); }
+    bool end_object() { return close(); }
+    bool end_array() { return close(); }
+
+    bool key(Json::string_t& name) {
+        Frame& frame = frames_.back();
+        frame.key = std::move(name);
+        if (!frame.keys.insert(frame.key).second) throw Exception(source_ + ": " + path() + ": duplicate key");
         return true;
     }
 
-    /// Path of the value being parsed, e.g. "steps[1].pose[2]".
-    std::string path() const { return path(frames_.size()); }
+    // A syntax error or a number too large for a double. what() reads "[json.exception.parse_error.101]
+    // parse error at line 1, column 2: ..."; keep the part after the bracketed id. A number out of
+    // range has no position in nlohmann's message: name its field instead.
+    template <typename Error>
+    bool parse_error(std::size_t /*position*/, const std::string& /*token*/, const Error& error) {
+        const std::string what = error.what();
+        const std::size_t start = what.find("] ");
+        std::string message = start == std::string::npos ? what : what.substr(start + 2);
+        if (message.size() > kMaxParserMessageLength) message = message.substr(0, kMaxParserMessageLength) + "...";
+        const std::string field = std::is_same_v<Error, Json::parse_error> ? "" : path();
+        throw Exception(field.empty() ? source_ + ": " + message : source_ + ": " + field + ": " + message);
+    }
 
 private:
     struct Frame {
-        bool array{false};
+        Json* container{nullptr};
         std::size_t index{0};  // elements of an array completed so far
         std::string key;       // the current key of an object
         std::set<std::string> keys;
     };
+
+    // Path of the value being parsed, e.g. "steps[1].pose[2]".
+    std::string path() const { return path(frames_.size()); }
 
     // Path of the value inside the outermost `depth` frames.
     std::string path(std::size_t depth) const {
         std::string result;
         for (std::size_t i = 0; i < depth; ++i) {
             const Frame& frame = frames_[i];
-            result = frame.array ? indexed(result, frame.index) : join(result, frame.key);
+            result = frame.container->is_array() ? indexed(result, frame.index) : join(result, frame.key);
         }
         return result;
+    }
+
+    // Puts `item` where the parser is (the root, the end of an array, or under the current key)
+    // and returns where it now lives.
+    Json* place(Json item) {
+        if (frames_.empty()) {
+            root_ = std::move(item);
+            return &root_;
+        }
+        Frame& frame = frames_.back();
+        if (frame.container->is_array()) {
+            Json::array_t& array = frame.container->get_ref<Json::array_t&>();
+            array.push_back(std::move(item));
+            return &array.back();
+        }
+        Json::object_t& object = frame.container->get_ref<Json::object_t&>();
+        object.Container::emplace_back(frame.key, std::move(item));
+        return &object.back().second;
+    }
+
+    bool value(Json item) {
+        place(std::move(item));
+        elementDone();
+        return true;
     }
 
     // Enters an object or an array, refusing the level past kMaxNesting. The message names the
     // field whose value nests too deeply (the innermost key, e.g. "steps[0].pose"), not the list
     // indexes below it.
-    void open(bool array) {
+    bool open(Json container) {
         if (frames_.size() == kMaxNesting) {
-            const auto object = std::find_if(frames_.rbegin(), frames_.rend(), [](const Frame& f) { return !f.array; });
+            const auto object = std::find_if(frames_.rbegin(), frames_.rend(),
+                                             [](const Frame& f) { return f.container->is_object(); });
             const std::string field = path(static_cast<std::size_t>(frames_.rend() - object));
             const std::string prefix = field.empty() ? source_ + ": " : source_ + ": " + field + ": ";
             throw Exception(prefix + "nested deeper than " + std::to_string(kMaxNesting) + " levels of lists and objects");
         }
+        Json* placed = place(std::move(container));
         frames_.emplace_back();
-        frames_.back().array = array;
+        frames_.back().container = placed;
+        return true;
+    }
+
+    bool close() {
+        frames_.pop_back();
+        elementDone();
+        return true;
     }
 
     void elementDone() {
-        if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+        if (!frames_.empty() && frames_.back().container->is_array()) ++frames_.back().index;
     }
 
     const std::string& source_;
+    Json& root_;
     std::vector<Frame> frames_;
 };
 
@@ -225,7 +274,7 @@ PlanEvent planEvent(const JsonReader& reader, const Json& value, const std::stri
     for (const PlanEvent event : {PlanEvent::kStart, PlanEvent::kMove, PlanEvent::kRelocate}) {
         if (name == planEventName(event)) return event;
     }
-    reader.fail(path, "unknown event \"" + name + "\" (expected \"start\", \"move\" or \"relocate\")");
+    reader.fail(path, "unknown event \"" + clipped(name) + "\" (expected \"start\", \"move\" or \"relocate\")");
 }
 
 ContactState contactMode(const JsonReader& reader, const Json& value, const std::string& path) {
@@ -235,7 +284,7 @@ ContactState contactMode(const JsonReader& reader, const Json& value, const std:
         if (name == contactStateName(state)) return state;
     }
     reader.fail(path,
-                "unknown mode \"" + name + "\" (expected \"fixed\", \"left-slide\", \"right-slide\" or \"separate\")");
+                "unknown mode \"" + clipped(name) + "\" (expected \"fixed\", \"left-slide\", \"right-slide\" or \"separate\")");
 }
 
 PlanPlannerInfo readPlanner(const JsonReader& reader, const Json& value, const std::string& path) {
@@ -316,24 +365,12 @@ PlanStep readStep(const JsonReader& reader, const Json& value, const std::string
 Plan parsePlan(const std::string& json, const std::string& sourceName) {
     const JsonReader reader(sourceName);
     Json root;
-    DuplicateKeyDetector detector(sourceName);
-    try {
-        root = Json::parse(json, [&detector](int depth, Json::parse_event_t event, Json& parsed) {
-            return detector(depth, event, parsed);
-        });
-    } catch (const Json::exception& error) {
-        // what() reads "[json.exception.parse_error.101] parse error at line 1, column 2: ..."; keep the
-        // part after the bracketed id. A number too large for a double (out_of_range) has no position
-        // in nlohmann's message; the detector knows which field it is.
-        const std::string what = error.what();
-        const std::size_t start = what.find("] ");
-        const std::string message = start == std::string::npos ? what : what.substr(start + 2);
-        reader.fail(dynamic_cast<const Json::parse_error*>(&error) != nullptr ? "" : detector.path(), message);
-    }
+    PlanDocumentBuilder builder(sourceName, root);
+    Json::sax_parse(json, &builder);
 
     reader.object(root, "", {"format", "problem", "solved", "planner", "steps"});
     const std::string format = reader.string(reader.required(root, "", "format"), "format");
-    if (format != kFormat) reader.fail("format", std::string("expected \"") + kFormat + "\", got \"" + format + "\"");
+    if (format != kFormat) reader.fail("format", std::string("expected \"") + kFormat + "\", got \"" + clipped(format) + "\"");
 
     Plan plan;
     plan.problemName = reader.string(reader.required(root, "", "problem"), "problem");

@@ -65,6 +65,49 @@ TEST(PlanReaderRegression, ControlCharactersInKeysAndValuesStayOnOneLine) {
     EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(badFormat, "p.json"); }), "p.json: format"));
 }
 
+// An object with 100,000 keys: nlohmann's ordered_json parser looked each key up in a vector (80,000
+// keys took 8 s, 500,000 over 2 minutes); the reader now appends members in file order.
+TEST(PlanReaderRegression, ObjectsWithManyKeysParseInFileOrder) {
+    constexpr std::size_t kKeys = 100000;
+    std::string parameters;
+    for (std::size_t i = 0; i < kKeys; ++i) parameters += (i > 0 ? ", \"k" : "\"k") + std::to_string(i) + "\": \"" + std::to_string(i) + "\"";
+    const std::string json = R"({"format": "cmgp-plan/1", "problem": "p", "solved": false, "planner": {"name": "x", )"
+                             R"("seed": 1, "time_s": 0, "tree_nodes": 0, "parameters": {)" +
+                             parameters + "}}, \"steps\": [" + kStep + "]}";
+    const Plan parsed = parsePlan(json, "keys.json");
+    ASSERT_EQ(parsed.planner.parameters.size(), kKeys);
+    EXPECT_EQ(parsed.planner.parameters.front(), std::make_pair(std::string("k0"), std::string("0")));
+    EXPECT_EQ(parsed.planner.parameters.back(), std::make_pair("k" + std::to_string(kKeys - 1), std::to_string(kKeys - 1)));
+    const std::string duplicate = json.substr(0, json.size() - 1) + R"(, "steps": []})";
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(duplicate, "keys.json"); }), "keys.json: steps: duplicate key"));
+}
+
+// Quoted text is cut: a 10 MB name (here 1 MB) or key, or a 400-digit number, came back whole in the message.
+TEST(ReaderRegression, QuotedTextInMessagesIsCut) {
+    constexpr std::size_t kLongText = 1000000;
+    constexpr std::size_t kMaxMessage = 400;
+    const std::string longName(kLongText, 'N');
+    const std::string digits(400, '9');
+    std::string problem = test::readFile(test::problemPath("01_move_and_pivot_block"));
+    const std::string renamed = std::string(problem).replace(problem.find("name: move_and_pivot_block"), 26,
+                                                             "name: " + longName);
+    const std::string remassed = std::string(problem).replace(problem.find("mass: 1.0"), 9, "mass: 1" + digits);
+    const std::string rekeyed = problem + longName + ": 1\n";
+    for (const std::string& text : {renamed, remassed, rekeyed}) {
+        const std::string message = rejection([&] { parseProblem(text, "long.yaml"); });
+        EXPECT_TRUE(isOneLineNaming(message, "long.yaml: "));
+        EXPECT_LT(message.size(), kMaxMessage) << message.substr(0, kMaxMessage);
+    }
+    const std::string longEvent = std::string(kStep).replace(std::string(kStep).find("start"), 5, longName);
+    for (const std::string& json :
+         {plan("p", longEvent), plan("p", std::string(kStep).replace(10, 3, "1" + digits)),
+          R"({"format": ")" + longName + R"("})", "{\"" + longName + "\": 1}", R"({"format": ")" + longName + "\\q\"}"}) {
+        const std::string message = rejection([&] { parsePlan(json, "long.json"); });
+        EXPECT_TRUE(isOneLineNaming(message, "long.json: "));
+        EXPECT_LT(message.size(), kMaxMessage) << message.substr(0, kMaxMessage);
+    }
+}
+
 // The same for the problem loader: YAML keys and values with line breaks are quoted on one line.
 TEST(ProblemLoaderRegression, ControlCharactersInKeysAndValuesStayOnOneLine) {
     EXPECT_TRUE(isOneLineNaming(rejection([] { parseProblem("format: cmgp-problem/1\n\"a\\nb\": 1\n", "p.yaml"); }),

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <limits>
 #include <locale>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -662,6 +663,13 @@ Problem readProblem(const YamlReader& reader, const YAML::Node& root, const Prob
     return problem;
 }
 
+// A document without aliases has fewer nodes per byte of its text than this (the densest, "[?,?]",
+// has 3 nodes per '?': a one-pair map, its null key and null value).
+constexpr std::size_t kMaxNodesPerByte = 4;
+// Nodes that aliases may add to a document beyond kMaxNodesPerByte per byte of the file: ample for
+// reusing shapes, and bounded work and memory for reading it.
+constexpr std::size_t kAliasAllowanceNodes = 1000000;
+
 // "line L, column C" (1-based) of a yaml-cpp mark.
 std::string position(const YAML::Mark& mark) {
     return "line " + std::to_string(mark.line + 1) + ", column " + std::to_string(mark.column + 1);
@@ -672,8 +680,15 @@ std::string position(const YAML::Mark& mark) {
 // an empty document without consuming the token, again and again, so its LoadAll() never returns
 // and allocates without bound (yaml-cpp issue #1040, fixed upstream by pull request #1319). Such a
 // document starts where the one before it did.
+//
+// It also counts the nodes of the stream with every alias expanded (an alias stands for a copy of
+// its anchor's node) and stops past `maxNodes`: yaml-cpp shares an aliased node, but reading the
+// problem visits and stores every copy, so 20,000 aliases of a 2,000-vertex polygon (a 190 KB
+// file) took minutes and gigabytes.
 class DocumentCounter final : public YAML::EventHandler {
 public:
+    DocumentCounter(const YamlReader& reader, std::size_t maxNodes) : reader_(reader), maxNodes_(maxNodes) {}
+
     std::size_t count() const { return count_; }
     /// Whether the last document started at the same place as the one before it.
     bool stalled() const { return stalled_; }
@@ -685,21 +700,63 @@ public:
         ++count_;
     }
     void OnDocumentEnd() override {}
-    void OnNull(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
-    void OnAlias(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
-    void OnScalar(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
-                  const std::string& /*value*/) override {}
-    void OnSequenceStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
-                         YAML::EmitterStyle::value /*style*/) override {}
-    void OnSequenceEnd() override {}
-    void OnMapStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
-                    YAML::EmitterStyle::value /*style*/) override {}
-    void OnMapEnd() override {}
+    void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
+    void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+        const auto size = anchorSizes_.find(anchor);
+        add(mark, size == anchorSizes_.end() ? 1 : size->second);
+    }
+    void OnScalar(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor,
+                  const std::string& /*value*/) override {
+        leaf(mark, anchor);
+    }
+    void OnSequenceStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor,
+                         YAML::EmitterStyle::value /*style*/) override {
+        open(mark, anchor);
+    }
+    void OnSequenceEnd() override { close(); }
+    void OnMapStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor,
+                    YAML::EmitterStyle::value /*style*/) override {
+        open(mark, anchor);
+    }
+    void OnMapEnd() override { close(); }
 
 private:
+    // A collection being read: its anchor and the expanded node count before it.
+    struct OpenCollection {
+        YAML::anchor_t anchor;
+        std::size_t nodesBefore;
+    };
+
+    void add(const YAML::Mark& mark, std::size_t nodes) {
+        nodes_ += nodes;
+        if (nodes_ > maxNodes_) {
+            reader_.fail("", position(mark) + ": with its aliases expanded the document has more than " +
+                                 std::to_string(maxNodes_) + " nodes (" + std::to_string(kMaxNodesPerByte) + " per byte of the file, plus " +
+                                 std::to_string(kAliasAllowanceNodes) + ")");
+        }
+    }
+    void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
+        add(mark, 1);
+        if (anchor != YAML::NullAnchor) anchorSizes_[anchor] = 1;
+    }
+    void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+        open_.push_back({anchor, nodes_});
+        add(mark, 1);
+    }
+    void close() {
+        const OpenCollection collection = open_.back();
+        open_.pop_back();
+        if (collection.anchor != YAML::NullAnchor) anchorSizes_[collection.anchor] = nodes_ - collection.nodesBefore;
+    }
+
+    const YamlReader& reader_;
+    std::size_t maxNodes_;
     std::size_t count_{0};
     bool stalled_{false};
     YAML::Mark lastStart_;
+    std::size_t nodes_{0};
+    std::vector<OpenCollection> open_;
+    std::map<YAML::anchor_t, std::size_t> anchorSizes_;
 };
 
 // The first document of the stream, and how many documents the stream holds: a counting pass that
@@ -709,7 +766,7 @@ std::pair<YAML::Node, std::size_t> firstDocument(const YamlReader& reader, const
     try {
         std::istringstream stream(yamlText);
         YAML::Parser parser(stream);
-        DocumentCounter counter;
+        DocumentCounter counter(reader, kMaxNodesPerByte * yamlText.size() + kAliasAllowanceNodes);
         while (parser.HandleNextDocument(counter)) {
             if (counter.stalled()) {
                 const auto at = static_cast<std::size_t>(counter.lastStart().pos);

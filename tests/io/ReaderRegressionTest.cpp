@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "cmgp/common/Exception.h"
@@ -132,6 +133,33 @@ TEST(ProblemLoaderRegression, DeeplyNestedYamlIsASyntaxError) {
     EXPECT_TRUE(isOneLineNaming(rejection([&] { parseProblem(block, "deep.yaml"); }), "deep.yaml: "));
     const std::string belowLimit = "format: " + std::string(490, '[') + std::string(490, ']') + "\n";
     EXPECT_TRUE(isOneLineNaming(rejection([&] { parseProblem(belowLimit, "deep.yaml"); }), "deep.yaml: format"));
+}
+
+// yaml-cpp shares an aliased node, but the loader visits and stores every copy: 20,000 aliases of a
+// 2,000-vertex polygon (a 190 KB file) took over a minute and 3 GB. Now a one-line error, while a
+// few aliases of a shape still load.
+TEST(ProblemLoaderRegression, AliasesThatMultiplyTheDocumentAreRejected) {
+    constexpr int kVertices = 2000;
+    constexpr int kAliases = 20000;
+    constexpr double kTwoPi = 6.283185307179586;
+    std::string polygon;
+    for (int i = 0; i < kVertices; ++i) {
+        const double angle = kTwoPi * i / kVertices;
+        polygon += (i > 0 ? ", [" : "[") + std::to_string(100.0 + std::cos(angle)) + ", " +
+                   std::to_string(100.0 + std::sin(angle)) + "]";
+    }
+    const std::string problem = test::readFile(test::problemPath("01_move_and_pivot_block"));
+    const std::string table = "angle: 0.0}}\n";
+    const std::size_t at = problem.find(table) + table.size();
+    std::string aliases = "  - &ring {polygon: [" + polygon + "]}\n";
+    for (int i = 0; i < kAliases; ++i) aliases += "  - *ring\n";
+    const std::string bomb = std::string(problem).insert(at, aliases);
+    const std::string message = rejection([&] { parseProblem(bomb, "alias.yaml"); });
+    EXPECT_TRUE(isOneLineNaming(message, "alias.yaml: line ")) << message;
+    EXPECT_NE(message.find("with its aliases expanded the document has more than"), std::string::npos) << message;
+
+    const std::string reuse = std::string(problem).insert(at, "  - &box {box: {center: [9, 1], size: [1, 1]}}\n  - *box\n  - *box\n");
+    EXPECT_EQ(parseProblem(reuse, "alias.yaml").environment.size(), 4u);
 }
 
 // Found by scripts/fuzz.sh (a libFuzzer timeout): on a ',' that starts no node, yaml-cpp 0.7's

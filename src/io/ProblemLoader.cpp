@@ -1,18 +1,12 @@
 #include "cmgp/io/ProblemLoader.h"
 
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/mark.h>
-#include <yaml-cpp/parser.h>
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <exception>
 #include <limits>
 #include <locale>
-#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -24,10 +18,13 @@
 #include "cmgp/geometry/ContactDetector.h"
 #include "cmgp/geometry/Polygon.h"
 #include "cmgp/io/InputFile.h"
+#include "internal/YamlTree.h"
 
 namespace cmgp {
 
 namespace {
+
+using internal::YamlNode;
 
 constexpr const char* kFormat = "cmgp-problem/1";
 
@@ -89,20 +86,18 @@ std::string show(double value) {
 std::string showPair(double a, double b) { return "[" + show(a) + ", " + show(b) + "]"; }
 
 // How a node reads in a message: plain scalars as written, quoted ones in quotes.
-std::string describe(const YAML::Node& node) {
-    switch (node.Type()) {
-        case YAML::NodeType::Null:
+std::string describe(const YamlNode& node) {
+    switch (node.kind()) {
+        case YamlNode::Kind::kNull:
             return "null";
-        case YAML::NodeType::Scalar:
-            return node.Tag() == "?" ? clipped(node.Scalar()) : "the string \"" + clipped(node.Scalar()) + "\"";
-        case YAML::NodeType::Sequence:
+        case YamlNode::Kind::kScalar:
+            return node.isPlain() ? clipped(node.scalar()) : "the string \"" + clipped(node.scalar()) + "\"";
+        case YamlNode::Kind::kSequence:
             return "a list of " + std::to_string(node.size());
-        case YAML::NodeType::Map:
-            return "a map";
-        case YAML::NodeType::Undefined:
+        case YamlNode::Kind::kMap:
             break;
     }
-    return "nothing";
+    return "a map";
 }
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
@@ -138,7 +133,7 @@ bool isYamlInfinityOrNan(const std::string& text) {
 
 // A node with the path that names it in messages.
 struct Field {
-    YAML::Node node;
+    YamlNode node;
     std::string path;
 };
 
@@ -152,9 +147,9 @@ public:
     }
 
     double number(const Field& field) const {
-        const YAML::Node& node = field.node;
-        if (!node.IsScalar() || node.Tag() != "?") fail(field.path, "expected a number, got " + describe(node));
-        const std::string& text = node.Scalar();
+        const YamlNode& node = field.node;
+        if (!node.isScalar() || !node.isPlain()) fail(field.path, "expected a number, got " + describe(node));
+        const std::string& text = node.scalar();
         if (isYamlInfinityOrNan(text)) fail(field.path, "expected a finite number, got " + text);
         if (!isDecimal(text)) fail(field.path, "expected a number, got " + clipped(text));
         const char* first = text.data() + (text.front() == '+' ? 1 : 0);
@@ -200,9 +195,9 @@ public:
     }
 
     int integer(const Field& field) const {
-        const YAML::Node& node = field.node;
-        if (!node.IsScalar() || node.Tag() != "?") fail(field.path, "expected an integer, got " + describe(node));
-        const std::string& text = node.Scalar();
+        const YamlNode& node = field.node;
+        if (!node.isScalar() || !node.isPlain()) fail(field.path, "expected an integer, got " + describe(node));
+        const std::string& text = node.scalar();
         const char* first = text.data() + (!text.empty() && text.front() == '+' ? 1 : 0);
         const char* last = text.data() + text.size();
         int value = 0;
@@ -214,21 +209,23 @@ public:
     }
 
     std::string string(const Field& field) const {
-        if (!field.node.IsScalar()) fail(field.path, "expected a string, got " + describe(field.node));
-        return field.node.Scalar();
+        if (!field.node.isScalar()) fail(field.path, "expected a string, got " + describe(field.node));
+        return field.node.scalar();
     }
 
     std::vector<Field> sequence(const Field& field) const {
-        if (!field.node.IsSequence()) fail(field.path, "expected a list, got " + describe(field.node));
+        if (!field.node.isSequence()) fail(field.path, "expected a list, got " + describe(field.node));
+        const std::vector<YamlNode> nodes = field.node.items();
         std::vector<Field> items;
-        for (std::size_t i = 0; i < field.node.size(); ++i) items.push_back({field.node[i], indexed(field.path, i)});
+        items.reserve(nodes.size());
+        for (std::size_t i = 0; i < nodes.size(); ++i) items.push_back({nodes[i], indexed(field.path, i)});
         return items;
     }
 
     // Exactly `count` numbers, each in `range`; `shape` names them in messages, e.g. "[x, y]".
     std::vector<double> numbers(const Field& field, std::size_t count, const std::string& shape,
                                 const Interval& range) const {
-        if (!field.node.IsSequence() || field.node.size() != count) {
+        if (!field.node.isSequence() || field.node.size() != count) {
             fail(field.path,
                  "expected " + shape + " (" + std::to_string(count) + " finite numbers), got " + describe(field.node));
         }
@@ -252,7 +249,7 @@ public:
 
     // Two points, e.g. a segment [[x, y], [x, y]] or a box [[xmin, ymin], [xmax, ymax]].
     std::pair<Vector2, Vector2> pointPair(const Field& field, const std::string& shape) const {
-        if (!field.node.IsSequence() || field.node.size() != 2) {
+        if (!field.node.isSequence() || field.node.size() != 2) {
             fail(field.path, "expected " + shape + ", got " + describe(field.node));
         }
         const std::vector<Field> items = sequence(field);
@@ -316,11 +313,11 @@ public:
     // `allowed` empty with `anyKey` set accepts every key (the planner block).
     Map(const YamlReader& reader, const Field& field, std::vector<std::string> allowed, bool anyKey = false)
         : reader_(reader), path_(field.path) {
-        if (!field.node.IsMap()) reader.fail(field.path, "expected a map, got " + describe(field.node));
+        if (!field.node.isMap()) reader.fail(field.path, "expected a map, got " + describe(field.node));
         std::set<std::string> seen;
-        for (auto it = field.node.begin(); it != field.node.end(); ++it) {
-            if (!it->first.IsScalar()) reader.fail(field.path, "keys must be names, got " + describe(it->first));
-            const std::string key = it->first.Scalar();
+        for (const auto& [keyNode, value] : field.node.pairs()) {
+            if (!keyNode.isScalar()) reader.fail(field.path, "keys must be names, got " + describe(keyNode));
+            const std::string& key = keyNode.scalar();
             const std::string keyPath = join(path_, key);
             if (!anyKey && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
                 std::string expected;
@@ -328,14 +325,14 @@ public:
                 reader.fail(keyPath, "unknown key (expected one of: " + expected + ")");
             }
             if (!seen.insert(key).second) reader.fail(keyPath, "duplicate key");
-            entries_.push_back({key, it->second});
+            entries_.emplace_back(key, value);
         }
     }
 
     bool has(const std::string& key) const { return find(key) != nullptr; }
 
     std::optional<Field> optional(const std::string& key) const {
-        const YAML::Node* node = find(key);
+        const YamlNode* node = find(key);
         if (node == nullptr) return std::nullopt;
         return Field{*node, join(path_, key)};
     }
@@ -346,11 +343,11 @@ public:
         return *field;
     }
 
-    const std::vector<std::pair<std::string, YAML::Node>>& entries() const { return entries_; }
+    const std::vector<std::pair<std::string, YamlNode>>& entries() const { return entries_; }
     const std::string& path() const { return path_; }
 
 private:
-    const YAML::Node* find(const std::string& key) const {
+    const YamlNode* find(const std::string& key) const {
         for (const auto& entry : entries_) {
             if (entry.first == key) return &entry.second;
         }
@@ -359,7 +356,7 @@ private:
 
     const YamlReader& reader_;
     std::string path_;
-    std::vector<std::pair<std::string, YAML::Node>> entries_;
+    std::vector<std::pair<std::string, YamlNode>> entries_;
 };
 
 bool isValidName(const std::string& name) {
@@ -452,19 +449,55 @@ void readObject(const YamlReader& reader, const Field& field, Problem& problem) 
     problem.centerOfMass = comField ? reader.point(*comField) : problem.objectOutline.centroid();
 }
 
-void readEnvironment(const YamlReader& reader, const Field& field, Problem& problem) {
-    for (const Field& entryField : reader.sequence(field)) {
-        const Map entry(reader, entryField, {"name", "polygon", "box"});
-        Obstacle obstacle;
-        if (const auto nameField = entry.optional("name")) obstacle.name = reader.string(*nameField);
-        const std::optional<Field> polygonField = entry.optional("polygon");
-        const std::optional<Field> boxField = entry.optional("box");
-        if (polygonField.has_value() == boxField.has_value()) {
-            reader.fail(entryField.path, "give exactly one of polygon or box");
-        }
-        obstacle.polygon = polygonField ? reader.polygon(*polygonField) : boxPolygon(reader, *boxField);
-        problem.environment.push_back(std::move(obstacle));
+Obstacle readObstacle(const YamlReader& reader, const Field& entryField) {
+    const Map entry(reader, entryField, {"name", "polygon", "box"});
+    Obstacle obstacle;
+    if (const auto nameField = entry.optional("name")) obstacle.name = reader.string(*nameField);
+    const std::optional<Field> polygonField = entry.optional("polygon");
+    const std::optional<Field> boxField = entry.optional("box");
+    if (polygonField.has_value() == boxField.has_value()) {
+        reader.fail(entryField.path, "give exactly one of polygon or box");
     }
+    obstacle.polygon = polygonField ? reader.polygon(*polygonField) : boxPolygon(reader, *boxField);
+    return obstacle;
+}
+
+// The obstacles of the top-level `environment` list, read while the parser streams its entries
+// (so that a million boxes are never held as a parse tree). The first entry that breaks a rule is
+// kept and reported when the environment's turn comes: fields are checked in a fixed order.
+class StreamedEnvironment {
+public:
+    explicit StreamedEnvironment(const YamlReader& reader) : reader_(reader) {}
+
+    void add(const YamlNode& entry, std::size_t index) {
+        if (error_) return;
+        try {
+            obstacles_.push_back(readObstacle(reader_, Field{entry, indexed(kKey, index)}));
+        } catch (const Exception&) {
+            error_ = std::current_exception();
+        }
+    }
+
+    /// The obstacles, or the first entry's error.
+    std::vector<Obstacle> take() {
+        if (error_) std::rethrow_exception(error_);
+        return std::move(obstacles_);
+    }
+
+    static constexpr const char* kKey = "environment";
+
+private:
+    const YamlReader& reader_;
+    std::vector<Obstacle> obstacles_;
+    std::exception_ptr error_;
+};
+
+void readEnvironment(const YamlReader& reader, const Field& field, StreamedEnvironment& streamed, Problem& problem) {
+    if (field.node.streamed()) {
+        problem.environment = streamed.take();
+        return;
+    }
+    for (const Field& entryField : reader.sequence(field)) problem.environment.push_back(readObstacle(reader, entryField));
 }
 
 void readFriction(const YamlReader& reader, const Field& field, Problem& problem) {
@@ -497,7 +530,7 @@ void readFingers(const YamlReader& reader, const Field& field, Problem& problem)
     }
     problem.fingerRadius = reader.nonNegativeIn(fingers.required("radius"), kFingerRadii);
     if (const auto forceField = fingers.optional("max_normal_force")) {
-        if (!forceField->node.IsNull()) problem.fingerMaxNormalForce = reader.scale(*forceField);
+        if (!forceField->node.isNull()) problem.fingerMaxNormalForce = reader.scale(*forceField);
     }
 
     if (const auto segmentsField = fingers.optional("forbidden_segments")) {
@@ -539,13 +572,13 @@ void readGoal(const YamlReader& reader, const Field& field, Problem& problem) {
     const Map goal(reader, field, {"pose", "tolerance"});
     problem.goal.pose = reader.pose(goal.required("pose"));
     const Field toleranceField = goal.required("tolerance");
-    if (!toleranceField.node.IsSequence() || toleranceField.node.size() != 3) {
+    if (!toleranceField.node.isSequence() || toleranceField.node.size() != 3) {
         reader.fail(toleranceField.path,
                     "expected [r_x, r_y, r_theta] (3 radii, each > 0 or null), got " + describe(toleranceField.node));
     }
     const std::vector<Field> radii = reader.sequence(toleranceField);
     for (std::size_t axis = 0; axis < radii.size(); ++axis) {
-        if (radii[axis].node.IsNull()) continue;
+        if (radii[axis].node.isNull()) continue;
         const double radius = reader.number(radii[axis]);
         if (!(radius > 0.0)) {
             reader.fail(radii[axis].path, "a radius must be > 0 (or null to ignore the axis), got " + show(radius));
@@ -555,7 +588,7 @@ void readGoal(const YamlReader& reader, const Field& field, Problem& problem) {
 }
 
 void readBounds(const YamlReader& reader, const Field& field, Problem& problem) {
-    if (!field.node.IsSequence() || field.node.size() != 3) {
+    if (!field.node.isSequence() || field.node.size() != 3) {
         reader.fail(field.path,
                     "expected [[xmin, xmax], [ymin, ymax], [thetamin, thetamax]], got " + describe(field.node));
     }
@@ -572,11 +605,11 @@ void readBounds(const YamlReader& reader, const Field& field, Problem& problem) 
 void readPlanner(const YamlReader& reader, const Field& field, Problem& problem) {
     const Map planner(reader, field, {}, /*anyKey=*/true);
     for (const auto& [key, node] : planner.entries()) {
-        if (!node.IsScalar()) {
+        if (!node.isScalar()) {
             reader.fail(join(planner.path(), key),
                         "expected a single value (a number or a word), got " + describe(node));
         }
-        problem.plannerParameters.emplace_back(key, node.Scalar());
+        problem.plannerParameters.emplace_back(key, node.scalar());
     }
 }
 
@@ -616,7 +649,8 @@ void checkStart(const YamlReader& reader, const Problem& problem, const ProblemL
     }
 }
 
-Problem readProblem(const YamlReader& reader, const YAML::Node& root, const ProblemLoadOptions& options) {
+Problem readProblem(const YamlReader& reader, const YamlNode& root, StreamedEnvironment& environment,
+                    const ProblemLoadOptions& options) {
     const Map document(reader, Field{root, ""},
                        {"format", "name", "description", "world", "object", "environment", "friction", "fingers",
                         "start", "goal", "bounds", "planner"});
@@ -651,7 +685,7 @@ Problem readProblem(const YamlReader& reader, const YAML::Node& root, const Prob
         }
     }
     checkForceScale(reader, problem, support);
-    readEnvironment(reader, document.required("environment"), problem);
+    readEnvironment(reader, document.required("environment"), environment, problem);
     readFriction(reader, document.required("friction"), problem);
     readFingers(reader, document.required("fingers"), problem);
     problem.start = reader.pose(document.required("start"));
@@ -670,138 +704,26 @@ constexpr std::size_t kMaxNodesPerByte = 4;
 // reusing shapes, and bounded work and memory for reading it.
 constexpr std::size_t kAliasAllowanceNodes = 1000000;
 
-// "line L, column C" (1-based) of a yaml-cpp mark.
-std::string position(const YAML::Mark& mark) {
-    return "line " + std::to_string(mark.line + 1) + ", column " + std::to_string(mark.column + 1);
-}
-
-// Counts the documents of a YAML stream without building them, and notices when yaml-cpp makes no
-// progress: on a token no node starts with (a ',' outside a flow collection), yaml-cpp 0.7 reports
-// an empty document without consuming the token, again and again, so its LoadAll() never returns
-// and allocates without bound (yaml-cpp issue #1040, fixed upstream by pull request #1319). Such a
-// document starts where the one before it did.
-//
-// It also counts the nodes of the stream with every alias expanded (an alias stands for a copy of
-// its anchor's node) and stops past `maxNodes`: yaml-cpp shares an aliased node, but reading the
-// problem visits and stores every copy, so 20,000 aliases of a 2,000-vertex polygon (a 190 KB
-// file) took minutes and gigabytes.
-class DocumentCounter final : public YAML::EventHandler {
-public:
-    DocumentCounter(const YamlReader& reader, std::size_t maxNodes) : reader_(reader), maxNodes_(maxNodes) {}
-
-    std::size_t count() const { return count_; }
-    /// Whether the last document started at the same place as the one before it.
-    bool stalled() const { return stalled_; }
-    const YAML::Mark& lastStart() const { return lastStart_; }
-
-    void OnDocumentStart(const YAML::Mark& mark) override {
-        stalled_ = count_ > 0 && mark.pos == lastStart_.pos;
-        lastStart_ = mark;
-        ++count_;
-    }
-    void OnDocumentEnd() override {}
-    void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
-    void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
-        const auto size = anchorSizes_.find(anchor);
-        add(mark, size == anchorSizes_.end() ? 1 : size->second);
-    }
-    void OnScalar(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor,
-                  const std::string& /*value*/) override {
-        leaf(mark, anchor);
-    }
-    void OnSequenceStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor,
-                         YAML::EmitterStyle::value /*style*/) override {
-        open(mark, anchor);
-    }
-    void OnSequenceEnd() override { close(); }
-    void OnMapStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor,
-                    YAML::EmitterStyle::value /*style*/) override {
-        open(mark, anchor);
-    }
-    void OnMapEnd() override { close(); }
-
-private:
-    // A collection being read: its anchor and the expanded node count before it.
-    struct OpenCollection {
-        YAML::anchor_t anchor;
-        std::size_t nodesBefore;
-    };
-
-    void add(const YAML::Mark& mark, std::size_t nodes) {
-        nodes_ += nodes;
-        if (nodes_ > maxNodes_) {
-            reader_.fail("", position(mark) + ": with its aliases expanded the document has more than " +
-                                 std::to_string(maxNodes_) + " nodes (" + std::to_string(kMaxNodesPerByte) + " per byte of the file, plus " +
-                                 std::to_string(kAliasAllowanceNodes) + ")");
-        }
-    }
-    void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
-        add(mark, 1);
-        if (anchor != YAML::NullAnchor) anchorSizes_[anchor] = 1;
-    }
-    void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
-        open_.push_back({anchor, nodes_});
-        add(mark, 1);
-    }
-    void close() {
-        const OpenCollection collection = open_.back();
-        open_.pop_back();
-        if (collection.anchor != YAML::NullAnchor) anchorSizes_[collection.anchor] = nodes_ - collection.nodesBefore;
-    }
-
-    const YamlReader& reader_;
-    std::size_t maxNodes_;
-    std::size_t count_{0};
-    bool stalled_{false};
-    YAML::Mark lastStart_;
-    std::size_t nodes_{0};
-    std::vector<OpenCollection> open_;
-    std::map<YAML::anchor_t, std::size_t> anchorSizes_;
-};
-
-// The first document of the stream, and how many documents the stream holds: a counting pass that
-// stops where yaml-cpp would loop, then yaml-cpp's Load() of the first document (which parses no
-// further). yaml-cpp's errors become "<file>: line L, column C: ...".
-std::pair<YAML::Node, std::size_t> firstDocument(const YamlReader& reader, const std::string& yamlText) {
-    try {
-        std::istringstream stream(yamlText);
-        YAML::Parser parser(stream);
-        DocumentCounter counter(reader, kMaxNodesPerByte * yamlText.size() + kAliasAllowanceNodes);
-        while (parser.HandleNextDocument(counter)) {
-            if (counter.stalled()) {
-                const auto at = static_cast<std::size_t>(counter.lastStart().pos);
-                const std::string token = at < yamlText.size() ? " \"" + yamlText.substr(at, 1) + "\"" : "";
-                reader.fail("", position(counter.lastStart()) + ": YAML syntax error: unexpected token" + token);
-            }
-        }
-        if (counter.count() == 0) return {YAML::Node(), 0};
-        return {YAML::Load(yamlText), counter.count()};
-    } catch (const YAML::DeepRecursion& error) {
-        // yaml-cpp's parser recurses once per level and stops itself at a fixed depth (500 in 0.7).
-        reader.fail("", position(error.mark) + ": lists and maps nested deeper than " + std::to_string(error.depth()) +
-                            " levels");
-    } catch (const YAML::ParserException& error) {
-        reader.fail("", position(error.mark) + ": YAML syntax error: " + error.msg);
-    } catch (const YAML::Exception& error) {
-        reader.fail("", std::string("YAML error: ") + error.what());
-    }
-}
-
 }  // namespace
 
 Problem parseProblem(const std::string& yamlText, const std::string& sourceName, const ProblemLoadOptions& options) {
     CMGP_THROW_UNLESS(std::isfinite(options.maxPenetration) && options.maxPenetration >= 0.0,
                       "ProblemLoadOptions: maxPenetration must be finite and >= 0, got " << options.maxPenetration);
     const YamlReader reader(sourceName);
-    const auto [root, documents] = firstDocument(reader, yamlText);
-    if (documents == 0 || root.IsNull()) {
+    StreamedEnvironment environment(reader);
+    const internal::YamlStreamedList streamed{
+        StreamedEnvironment::kKey, [&environment](const YamlNode& entry, std::size_t index) { environment.add(entry, index); }};
+    const internal::YamlDocument document =
+        internal::parseYaml(yamlText, sourceName, kMaxNodesPerByte * yamlText.size() + kAliasAllowanceNodes, streamed);
+    if (document.documents == 0 || document.tree.empty() || document.tree.root().isNull()) {
         reader.fail("", std::string("the file is empty; expected a ") + kFormat + " map");
     }
-    if (documents > 1) reader.fail("", "expected one YAML document, found " + std::to_string(documents));
-    if (!root.IsMap()) {
+    if (document.documents > 1) reader.fail("", "expected one YAML document, found " + std::to_string(document.documents));
+    const YamlNode root = document.tree.root();
+    if (!root.isMap()) {
         reader.fail("", std::string("expected a ") + kFormat + " map at the top level, got " + describe(root));
     }
-    Problem problem = readProblem(reader, root, options);
+    Problem problem = readProblem(reader, root, environment, options);
     problem.sourcePath = sourceName;
     return problem;
 }

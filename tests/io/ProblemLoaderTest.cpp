@@ -837,6 +837,28 @@ TEST(ProblemLoader, RejectsMoreFingersThanTheProgramHolds) {
     expectRejected(mutated("count: 2", "count: 99999999999"), "fingers.count: expected an integer, got 99999999999");
 }
 
+// The environment list is read while it is parsed (its entries are not kept as a tree), unless it
+// carries an anchor; both ways give the same obstacles, and the same first error, in field order.
+TEST(ProblemLoader, StreamedAndKeptEnvironmentsAgree) {
+    const std::string anchored = mutated("environment:\n", "environment: &all\n");
+    const Problem streamed = parseProblem(kBase, "p.yaml");
+    const Problem kept = parseProblem(anchored, "p.yaml");
+    ASSERT_EQ(streamed.environment.size(), 2u);
+    ASSERT_EQ(kept.environment.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+        EXPECT_EQ(streamed.environment[i].name, kept.environment[i].name);
+        EXPECT_EQ(streamed.environment[i].polygon, kept.environment[i].polygon);
+    }
+    const std::string badEntry = "{name: step, box: {center: [5.0, 1.0], size: [1.0, 2.0], angle: 0.0}}";
+    const std::string unknownKey = "{name: step, box: {center: [5.0, 1.0], size: [1.0, 2.0], angle: 0.0}, colour: red}";
+    expectRejected(mutated(badEntry, unknownKey), "environment[1].colour: unknown key");
+    expectRejected(replaced(anchored, badEntry, unknownKey), "environment[1].colour: unknown key");
+    // An earlier field's error comes first, as if the environment had been read in its turn.
+    expectRejected(replaced(mutated(badEntry, unknownKey), "format: cmgp-problem/1", "format: cmgp-problem/2"),
+                   "format: expected \"cmgp-problem/1\"");
+    expectRejected(mutated("friction: {", "environment: []\nfriction: {"), "environment: duplicate key");
+}
+
 TEST(ProblemLoader, LoadingTimeGrowsNearLinearlyWithTheObstacleCount) {
     // 8 times the obstacles (500 -> 4000): the near-linear load takes 5 to 8 times as long; the
     // quadratic union and snapping it replaced took about 50 times as long (0.13 s -> 6.5 s). The

@@ -58,7 +58,7 @@ TEST(InputFile, TheLimitDefaultsTo256MiBAndTheEnvironmentOverridesIt) {
 }
 
 TEST(InputFile, AMalformedLimitIsAnError) {
-    for (const std::string& value : {"", "0", "-1", "1e6", "12 ", " 12", "abc", "99999999999999999999999"}) {
+    for (const std::string value : {"", "0", "-1", "1e6", "12 ", " 12", "abc", "99999999999999999999999"}) {
         const ScopedLimit limit(value);
         CMGP_EXPECT_THROW_WITH(maxInputBytes(), "CMGP_MAX_INPUT_BYTES: expected a whole number of bytes >= 1, got \"" +
                                                     value + "\"");

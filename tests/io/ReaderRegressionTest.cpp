@@ -160,6 +160,16 @@ TEST(ProblemLoaderRegression, AliasesThatMultiplyTheDocumentAreRejected) {
 
     const std::string reuse = std::string(problem).insert(at, "  - &box {box: {center: [9, 1], size: [1, 1]}}\n  - *box\n  - *box\n");
     EXPECT_EQ(parseProblem(reuse, "alias.yaml").environment.size(), 4u);
+
+    // An alias inside the node it names (yaml-cpp builds a cycle) is refused where it stands.
+    const std::string piece = "  pieces:\n    - [[-1.0";
+    const std::string selfContaining =
+        std::string(problem).replace(problem.find(piece), piece.size(), "  pieces: &p\n    - *p\n    - [[-1.0");
+    for (const std::string& text : {std::string("&a [*a]"), std::string("&a {x: *a}"), selfContaining}) {
+        const std::string recursive = rejection([&] { parseProblem(text, "alias.yaml"); });
+        EXPECT_TRUE(isOneLineNaming(recursive, "alias.yaml: line ")) << recursive;
+        EXPECT_NE(recursive.find("recursive alias"), std::string::npos) << recursive;
+    }
 }
 
 // Found by scripts/fuzz.sh (a libFuzzer timeout): on a ',' that starts no node, yaml-cpp 0.7's

@@ -100,9 +100,15 @@ public:
         leaf(mark, anchor, YamlNode::Kind::kScalar, tag == "?", value);
     }
     void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+        if (!building()) {
+            count(mark, 1);
+            return;
+        }
+        // yaml-cpp refuses an alias to an undefined anchor; one whose node is still open names a
+        // node that contains it, which no problem or plan can be.
         const auto named = anchors_.find(anchor);
-        count(mark, named == anchors_.end() ? 1 : named->second.expandedNodes);
-        if (!building() || named == anchors_.end()) return;
+        if (named == anchors_.end()) fail(mark, "recursive alias: it names a node that contains it");
+        count(mark, named->second.expandedNodes);
         const std::size_t index = add(YamlTree::Entry{});
         YamlTree::Entry& entry = entries()[index];
         entry.alias = true;

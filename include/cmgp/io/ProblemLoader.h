@@ -74,7 +74,9 @@ Problem loadProblem(const std::string& path, const ProblemLoadOptions& options =
  * @param[in] options the tolerated start penetration [m]
  * @return the problem with its derived quantities
  * @throws cmgp::Exception "<sourceName>: <field path>: <what is wrong>" for any broken rule or YAML
- *         syntax error; also if options.maxPenetration is negative or not finite
+ *         syntax error, for a recursive YAML alias and for aliases that expand the document
+ *         beyond 4 nodes per byte of text plus 10^6; also if options.maxPenetration is negative
+ *         or not finite
  */
 Problem parseProblem(const std::string& yamlText, const std::string& sourceName,
                      const ProblemLoadOptions& options = {});

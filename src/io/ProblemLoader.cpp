@@ -1,15 +1,10 @@
 #include "cmgp/io/ProblemLoader.h"
 
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/mark.h>
-#include <yaml-cpp/parser.h>
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <exception>
 #include <limits>
 #include <locale>
 #include <optional>
@@ -22,12 +17,15 @@
 #include "cmgp/common/Exception.h"
 #include "cmgp/geometry/ContactDetector.h"
 #include "cmgp/geometry/Polygon.h"
-#include "cmgp/io/AtomicFile.h"
+#include "cmgp/io/InputFile.h"
 #include "cmgp/io/PlanChecker.h"
+#include "internal/YamlTree.h"
 
 namespace cmgp {
 
 namespace {
+
+using internal::YamlNode;
 
 constexpr const char* kFormat = "cmgp-problem/1";
 
@@ -41,9 +39,40 @@ constexpr double kDegenerateRelative = 1e-12;
 // Significant digits of numbers quoted in messages.
 constexpr int kMessageDigits = 6;
 
+// Text quoted from the file (values, keys) is cut to this many characters in messages, so that a
+// 10 MB name or a 400-digit number does not come back as a 10 MB error line.
+constexpr std::size_t kMaxQuotedLength = 60;
+
+// A closed interval a kind of number must lie in (the ranges of ProblemLoader.h), and its name.
+struct Interval {
+    double lo;
+    double hi;
+    const char* what;
+};
+
+// Any finite number, for values whose sign is checked (with its own message) before their range.
+constexpr Interval kFinite{-std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), "finite numbers"};
+constexpr Interval kCoordinates{-kMaxProblemCoordinate, kMaxProblemCoordinate, "the range of coordinates, m or rad"};
+constexpr Interval kGravityComponents{-kMaxProblemScale, kMaxProblemScale, "the range of gravity, m/s^2"};
+// The longest side spans the whole range of coordinates.
+constexpr Interval kBoxSides{kMinProblemLength, 2.0 * kMaxProblemCoordinate, "the range of box sides, m"};
+constexpr Interval kScales{kMinProblemScale, kMaxProblemScale, "the range of physical scales, SI units"};
+constexpr Interval kFrictionCoefficients{0.0, kMaxProblemScale, "the range of friction coefficients"};
+constexpr Interval kFingerRadii{0.0, kMaxProblemCoordinate, "the range of finger radii, m"};
+// The largest radius spans the whole range of coordinates; the smallest keeps (d / r)^2 finite.
+constexpr Interval kToleranceRadii{kMinProblemScale, 2.0 * kMaxProblemCoordinate,
+                                   "the range of goal tolerances, m or rad"};
+
 const char* const kAxisNames[3] = {"x", "y", "theta"};
 
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+// `text` cut to kMaxQuotedLength characters ("..." marks a cut).
+std::string clipped(const std::string& text) {
+    return text.size() <= kMaxQuotedLength ? text : text.substr(0, kMaxQuotedLength) + "...";
+}
+
+std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? clipped(key) : path + "." + clipped(key);
+}
 
 std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
@@ -58,20 +87,18 @@ std::string show(double value) {
 std::string showPair(double a, double b) { return "[" + show(a) + ", " + show(b) + "]"; }
 
 // How a node reads in a message: plain scalars as written, quoted ones in quotes.
-std::string describe(const YAML::Node& node) {
-    switch (node.Type()) {
-        case YAML::NodeType::Null:
+std::string describe(const YamlNode& node) {
+    switch (node.kind()) {
+        case YamlNode::Kind::kNull:
             return "null";
-        case YAML::NodeType::Scalar:
-            return node.Tag() == "?" ? node.Scalar() : "the string \"" + node.Scalar() + "\"";
-        case YAML::NodeType::Sequence:
+        case YamlNode::Kind::kScalar:
+            return node.isPlain() ? clipped(node.scalar()) : "the string \"" + clipped(node.scalar()) + "\"";
+        case YamlNode::Kind::kSequence:
             return "a list of " + std::to_string(node.size());
-        case YAML::NodeType::Map:
-            return "a map";
-        case YAML::NodeType::Undefined:
+        case YamlNode::Kind::kMap:
             break;
     }
-    return "nothing";
+    return "a map";
 }
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
@@ -107,7 +134,7 @@ bool isYamlInfinityOrNan(const std::string& text) {
 
 // A node with the path that names it in messages.
 struct Field {
-    YAML::Node node;
+    YamlNode node;
     std::string path;
 };
 
@@ -121,21 +148,32 @@ public:
     }
 
     double number(const Field& field) const {
-        const YAML::Node& node = field.node;
-        if (!node.IsScalar() || node.Tag() != "?") fail(field.path, "expected a number, got " + describe(node));
-        const std::string& text = node.Scalar();
+        const YamlNode& node = field.node;
+        if (!node.isScalar() || !node.isPlain()) fail(field.path, "expected a number, got " + describe(node));
+        const std::string& text = node.scalar();
         if (isYamlInfinityOrNan(text)) fail(field.path, "expected a finite number, got " + text);
-        if (!isDecimal(text)) fail(field.path, "expected a number, got " + text);
+        if (!isDecimal(text)) fail(field.path, "expected a number, got " + clipped(text));
         const char* first = text.data() + (text.front() == '+' ? 1 : 0);
         const char* last = text.data() + text.size();
         double value = 0.0;
         const auto result = std::from_chars(first, last, value);
-        if (result.ec == std::errc() && result.ptr != last) fail(field.path, "expected a number, got " + text);
+        if (result.ec == std::errc() && result.ptr != last) fail(field.path, "expected a number, got " + clipped(text));
         if (result.ec != std::errc() || !std::isfinite(value)) {
-            fail(field.path, "expected a finite number, got " + text + " (out of the range of a double)");
+            fail(field.path, "expected a finite number, got " + clipped(text) + " (out of the range of a double)");
         }
         return value;
     }
+
+    // `value`, read from `field`, if it lies in `range`.
+    double inRange(const Field& field, double value, const Interval& range) const {
+        if (!(value >= range.lo && value <= range.hi)) {
+            fail(field.path, "out of range: expected a number in [" + show(range.lo) + ", " + show(range.hi) + "] (" +
+                                 range.what + "), got " + show(value));
+        }
+        return value;
+    }
+
+    double numberIn(const Field& field, const Interval& range) const { return inRange(field, number(field), range); }
 
     double numberAtLeast(const Field& field, double minimum) const {
         const double value = number(field);
@@ -149,60 +187,74 @@ public:
         return value;
     }
 
+    // A positive physical scale (mass, force, torque) in the range of scales.
+    double scale(const Field& field) const { return inRange(field, positiveNumber(field), kScales); }
+
+    // A number >= 0 in `range`.
+    double nonNegativeIn(const Field& field, const Interval& range) const {
+        return inRange(field, numberAtLeast(field, 0.0), range);
+    }
+
     int integer(const Field& field) const {
-        const YAML::Node& node = field.node;
-        if (!node.IsScalar() || node.Tag() != "?") fail(field.path, "expected an integer, got " + describe(node));
-        const std::string& text = node.Scalar();
+        const YamlNode& node = field.node;
+        if (!node.isScalar() || !node.isPlain()) fail(field.path, "expected an integer, got " + describe(node));
+        const std::string& text = node.scalar();
         const char* first = text.data() + (!text.empty() && text.front() == '+' ? 1 : 0);
         const char* last = text.data() + text.size();
         int value = 0;
         const auto result = std::from_chars(first, last, value);
         if (text.empty() || result.ec != std::errc() || result.ptr != last) {
-            fail(field.path, "expected an integer, got " + text);
+            fail(field.path, "expected an integer, got " + clipped(text));
         }
         return value;
     }
 
     std::string string(const Field& field) const {
-        if (!field.node.IsScalar()) fail(field.path, "expected a string, got " + describe(field.node));
-        return field.node.Scalar();
+        if (!field.node.isScalar()) fail(field.path, "expected a string, got " + describe(field.node));
+        return field.node.scalar();
     }
 
     std::vector<Field> sequence(const Field& field) const {
-        if (!field.node.IsSequence()) fail(field.path, "expected a list, got " + describe(field.node));
+        if (!field.node.isSequence()) fail(field.path, "expected a list, got " + describe(field.node));
+        const std::vector<YamlNode> nodes = field.node.items();
         std::vector<Field> items;
-        for (std::size_t i = 0; i < field.node.size(); ++i) items.push_back({field.node[i], indexed(field.path, i)});
+        items.reserve(nodes.size());
+        for (std::size_t i = 0; i < nodes.size(); ++i) items.push_back({nodes[i], indexed(field.path, i)});
         return items;
     }
 
-    // Exactly `count` numbers; `shape` names them in messages, e.g. "[x, y]".
-    std::vector<double> numbers(const Field& field, std::size_t count, const std::string& shape) const {
-        if (!field.node.IsSequence() || field.node.size() != count) {
+    // Exactly `count` numbers, each in `range`; `shape` names them in messages, e.g. "[x, y]".
+    std::vector<double> numbers(const Field& field, std::size_t count, const std::string& shape,
+                                const Interval& range) const {
+        if (!field.node.isSequence() || field.node.size() != count) {
             fail(field.path,
                  "expected " + shape + " (" + std::to_string(count) + " finite numbers), got " + describe(field.node));
         }
         std::vector<double> values;
-        for (const Field& item : sequence(field)) values.push_back(number(item));
+        for (const Field& item : sequence(field)) values.push_back(numberIn(item, range));
         return values;
     }
 
-    Vector2 vector2(const Field& field, const std::string& shape = "[x, y]") const {
-        const std::vector<double> v = numbers(field, 2, shape);
+    Vector2 vector2(const Field& field, const std::string& shape, const Interval& range) const {
+        const std::vector<double> v = numbers(field, 2, shape, range);
         return Vector2(v[0], v[1]);
     }
 
+    // A point [x, y] in the range of coordinates.
+    Vector2 point(const Field& field) const { return vector2(field, "[x, y]", kCoordinates); }
+
     Pose2 pose(const Field& field) const {
-        const std::vector<double> v = numbers(field, 3, "[x, y, theta]");
+        const std::vector<double> v = numbers(field, 3, "[x, y, theta]", kCoordinates);
         return Pose2(v[0], v[1], v[2]);
     }
 
     // Two points, e.g. a segment [[x, y], [x, y]] or a box [[xmin, ymin], [xmax, ymax]].
     std::pair<Vector2, Vector2> pointPair(const Field& field, const std::string& shape) const {
-        if (!field.node.IsSequence() || field.node.size() != 2) {
+        if (!field.node.isSequence() || field.node.size() != 2) {
             fail(field.path, "expected " + shape + ", got " + describe(field.node));
         }
         const std::vector<Field> items = sequence(field);
-        return {vector2(items[0]), vector2(items[1])};
+        return {point(items[0]), point(items[1])};
     }
 
     // A convex counter-clockwise polygon with at least 3 distinct vertices and non-zero area.
@@ -212,8 +264,23 @@ public:
             fail(field.path, "a polygon needs at least 3 vertices, got " + std::to_string(items.size()));
         }
         Polygon polygon;
-        for (const Field& item : items) polygon.push_back(vector2(item));
+        for (const Field& item : items) polygon.push_back(point(item));
+        checkShape(field.path, polygon);
+        return polygon;
+    }
 
+    // A polygon (vertices in the range of coordinates) with distinct vertices, at least
+    // kMinProblemLength across, non-zero area, convex and counter-clockwise.
+    void checkShape(const std::string& path, const Polygon& polygon) const {
+        const std::size_t n = polygon.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vector2& v = polygon[i];
+            if (!(std::abs(v.x()) <= kMaxProblemCoordinate && std::abs(v.y()) <= kMaxProblemCoordinate)) {
+                fail(path, "vertex " + std::to_string(i) + " = " + showPair(v.x(), v.y()) +
+                               " lies outside [-" + show(kMaxProblemCoordinate) + ", " + show(kMaxProblemCoordinate) +
+                               "] (" + kCoordinates.what + ")");
+            }
+        }
         Vector2 lo = polygon.front();
         Vector2 hi = polygon.front();
         for (const Vector2& v : polygon) {
@@ -221,19 +288,20 @@ public:
             hi = hi.cwiseMax(v);
         }
         const double extent = (hi - lo).norm();
-        const std::size_t n = polygon.size();
+        if (!(extent >= kMinProblemLength)) {
+            fail(path, "the polygon is " + show(extent) + " m across, smaller than " + show(kMinProblemLength) + " m");
+        }
         for (std::size_t i = 0; i < n; ++i) {
             if ((polygon[(i + 1) % n] - polygon[i]).norm() <= kDegenerateRelative * extent) {
-                fail(field.path, "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " coincide");
+                fail(path, "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " coincide");
             }
         }
         const double area = signedArea(polygon);
-        if (std::abs(area) <= kDegenerateRelative * extent * extent) fail(field.path, "polygon has zero area");
-        if (area < 0.0) fail(field.path, "polygon is clockwise; list its vertices counter-clockwise");
+        if (std::abs(area) <= kDegenerateRelative * extent * extent) fail(path, "polygon has zero area");
+        if (area < 0.0) fail(path, "polygon is clockwise; list its vertices counter-clockwise");
         if (!isConvexCounterClockwise(polygon)) {
-            fail(field.path, "polygon is not convex; split a non-convex shape into convex pieces");
+            fail(path, "polygon is not convex; split a non-convex shape into convex pieces");
         }
-        return polygon;
     }
 
 private:
@@ -246,11 +314,11 @@ public:
     // `allowed` empty with `anyKey` set accepts every key (the planner block).
     Map(const YamlReader& reader, const Field& field, std::vector<std::string> allowed, bool anyKey = false)
         : reader_(reader), path_(field.path) {
-        if (!field.node.IsMap()) reader.fail(field.path, "expected a map, got " + describe(field.node));
+        if (!field.node.isMap()) reader.fail(field.path, "expected a map, got " + describe(field.node));
         std::set<std::string> seen;
-        for (auto it = field.node.begin(); it != field.node.end(); ++it) {
-            if (!it->first.IsScalar()) reader.fail(field.path, "keys must be names, got " + describe(it->first));
-            const std::string key = it->first.Scalar();
+        for (const auto& [keyNode, value] : field.node.pairs()) {
+            if (!keyNode.isScalar()) reader.fail(field.path, "keys must be names, got " + describe(keyNode));
+            const std::string& key = keyNode.scalar();
             const std::string keyPath = join(path_, key);
             if (!anyKey && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
                 std::string expected;
@@ -258,14 +326,14 @@ public:
                 reader.fail(keyPath, "unknown key (expected one of: " + expected + ")");
             }
             if (!seen.insert(key).second) reader.fail(keyPath, "duplicate key");
-            entries_.push_back({key, it->second});
+            entries_.emplace_back(key, value);
         }
     }
 
     bool has(const std::string& key) const { return find(key) != nullptr; }
 
     std::optional<Field> optional(const std::string& key) const {
-        const YAML::Node* node = find(key);
+        const YamlNode* node = find(key);
         if (node == nullptr) return std::nullopt;
         return Field{*node, join(path_, key)};
     }
@@ -276,11 +344,11 @@ public:
         return *field;
     }
 
-    const std::vector<std::pair<std::string, YAML::Node>>& entries() const { return entries_; }
+    const std::vector<std::pair<std::string, YamlNode>>& entries() const { return entries_; }
     const std::string& path() const { return path_; }
 
 private:
-    const YAML::Node* find(const std::string& key) const {
+    const YamlNode* find(const std::string& key) const {
         for (const auto& entry : entries_) {
             if (entry.first == key) return &entry.second;
         }
@@ -289,7 +357,7 @@ private:
 
     const YamlReader& reader_;
     std::string path_;
-    std::vector<std::pair<std::string, YAML::Node>> entries_;
+    std::vector<std::pair<std::string, YamlNode>> entries_;
 };
 
 bool isValidName(const std::string& name) {
@@ -300,18 +368,22 @@ bool isValidName(const std::string& name) {
 // The four corners of a box {center, size, angle}, counter-clockwise.
 Polygon boxPolygon(const YamlReader& reader, const Field& field) {
     const Map box(reader, field, {"center", "size", "angle"});
-    const Vector2 center = reader.vector2(box.required("center"));
+    const Vector2 center = reader.point(box.required("center"));
     const Field sizeField = box.required("size");
-    const Vector2 size = reader.vector2(sizeField, "[width, height]");
+    const Vector2 size = reader.vector2(sizeField, "[width, height]", kFinite);
     if (!(size.x() > 0.0 && size.y() > 0.0)) {
         reader.fail(sizeField.path, "both sides must be > 0, got " + showPair(size.x(), size.y()));
     }
+    const std::vector<Field> sides = reader.sequence(sizeField);
+    for (std::size_t i = 0; i < sides.size(); ++i) reader.inRange(sides[i], size[static_cast<Eigen::Index>(i)], kBoxSides);
     const std::optional<Field> angleField = box.optional("angle");
-    const double angle = angleField ? reader.number(*angleField) : 0.0;
+    const double angle = angleField ? reader.numberIn(*angleField, kCoordinates) : 0.0;
     const Pose2 X(center, angle);
     const Vector2 half = 0.5 * size;
-    return {X.transformPoint(Vector2(-half.x(), -half.y())), X.transformPoint(Vector2(half.x(), -half.y())),
-            X.transformPoint(Vector2(half.x(), half.y())), X.transformPoint(Vector2(-half.x(), half.y()))};
+    const Polygon corners{X.transformPoint(Vector2(-half.x(), -half.y())), X.transformPoint(Vector2(half.x(), -half.y())),
+                          X.transformPoint(Vector2(half.x(), half.y())), X.transformPoint(Vector2(-half.x(), half.y()))};
+    reader.checkShape(field.path, corners);
+    return corners;
 }
 
 // How the planar support was given: explicit limits or a Coulomb coefficient.
@@ -327,13 +399,13 @@ void readWorld(const YamlReader& reader, const Field& field, Problem& problem, S
     const std::string type = reader.string(typeField);
     if (type == "vertical") {
         problem.worldType = WorldType::kVertical;
-        problem.gravity = reader.vector2(world.required("gravity"), "[g_x, g_y]");
+        problem.gravity = reader.vector2(world.required("gravity"), "[g_x, g_y]", kGravityComponents);
         if (const auto supportField = world.optional("support")) {
             reader.fail(supportField->path, "only a planar world has a support (a vertical world has gravity)");
         }
         return;
     }
-    if (type != "planar") reader.fail(typeField.path, "expected \"vertical\" or \"planar\", got \"" + type + "\"");
+    if (type != "planar") reader.fail(typeField.path, "expected \"vertical\" or \"planar\", got \"" + clipped(type) + "\"");
     problem.worldType = WorldType::kPlanar;
     if (const auto gravityField = world.optional("gravity")) {
         reader.fail(gravityField->path, "only a vertical world has gravity (a planar world has a support)");
@@ -344,12 +416,12 @@ void readWorld(const YamlReader& reader, const Field& field, Problem& problem, S
         if (hasLimits) {
             reader.fail(supportMap.path(), "give either friction or max_force and max_torque, not both");
         }
-        support.friction = reader.numberAtLeast(*frictionField, 0.0);
+        support.friction = reader.nonNegativeIn(*frictionField, kFrictionCoefficients);
         return;
     }
     if (!hasLimits) reader.fail(supportMap.path(), "expected {max_force, max_torque} or {friction}");
-    support.maxForce = reader.positiveNumber(supportMap.required("max_force"));
-    support.maxTorque = reader.positiveNumber(supportMap.required("max_torque"));
+    support.maxForce = reader.scale(supportMap.required("max_force"));
+    support.maxTorque = reader.scale(supportMap.required("max_torque"));
 }
 
 void readObject(const YamlReader& reader, const Field& field, Problem& problem) {
@@ -373,30 +445,66 @@ void readObject(const YamlReader& reader, const Field& field, Problem& problem) 
     const auto outer = std::find_if(rings.begin(), rings.end(), [](const Polygon& r) { return signedArea(r) > 0.0; });
     problem.objectOutline = Outline(*outer);
 
-    problem.mass = reader.positiveNumber(object.required("mass"));
+    problem.mass = reader.scale(object.required("mass"));
     const std::optional<Field> comField = object.optional("center_of_mass");
-    problem.centerOfMass = comField ? reader.vector2(*comField) : problem.objectOutline.centroid();
+    problem.centerOfMass = comField ? reader.point(*comField) : problem.objectOutline.centroid();
 }
 
-void readEnvironment(const YamlReader& reader, const Field& field, Problem& problem) {
-    for (const Field& entryField : reader.sequence(field)) {
-        const Map entry(reader, entryField, {"name", "polygon", "box"});
-        Obstacle obstacle;
-        if (const auto nameField = entry.optional("name")) obstacle.name = reader.string(*nameField);
-        const std::optional<Field> polygonField = entry.optional("polygon");
-        const std::optional<Field> boxField = entry.optional("box");
-        if (polygonField.has_value() == boxField.has_value()) {
-            reader.fail(entryField.path, "give exactly one of polygon or box");
-        }
-        obstacle.polygon = polygonField ? reader.polygon(*polygonField) : boxPolygon(reader, *boxField);
-        problem.environment.push_back(std::move(obstacle));
+Obstacle readObstacle(const YamlReader& reader, const Field& entryField) {
+    const Map entry(reader, entryField, {"name", "polygon", "box"});
+    Obstacle obstacle;
+    if (const auto nameField = entry.optional("name")) obstacle.name = reader.string(*nameField);
+    const std::optional<Field> polygonField = entry.optional("polygon");
+    const std::optional<Field> boxField = entry.optional("box");
+    if (polygonField.has_value() == boxField.has_value()) {
+        reader.fail(entryField.path, "give exactly one of polygon or box");
     }
+    obstacle.polygon = polygonField ? reader.polygon(*polygonField) : boxPolygon(reader, *boxField);
+    return obstacle;
+}
+
+// The obstacles of the top-level `environment` list, read while the parser streams its entries
+// (so that a million boxes are never held as a parse tree). The first entry that breaks a rule is
+// kept and reported when the environment's turn comes: fields are checked in a fixed order.
+class StreamedEnvironment {
+public:
+    explicit StreamedEnvironment(const YamlReader& reader) : reader_(reader) {}
+
+    void add(const YamlNode& entry, std::size_t index) {
+        if (error_) return;
+        try {
+            obstacles_.push_back(readObstacle(reader_, Field{entry, indexed(kKey, index)}));
+        } catch (const Exception&) {
+            error_ = std::current_exception();
+        }
+    }
+
+    /// The obstacles, or the first entry's error.
+    std::vector<Obstacle> take() {
+        if (error_) std::rethrow_exception(error_);
+        return std::move(obstacles_);
+    }
+
+    static constexpr const char* kKey = "environment";
+
+private:
+    const YamlReader& reader_;
+    std::vector<Obstacle> obstacles_;
+    std::exception_ptr error_;
+};
+
+void readEnvironment(const YamlReader& reader, const Field& field, StreamedEnvironment& streamed, Problem& problem) {
+    if (field.node.streamed()) {
+        problem.environment = streamed.take();
+        return;
+    }
+    for (const Field& entryField : reader.sequence(field)) problem.environment.push_back(readObstacle(reader, entryField));
 }
 
 void readFriction(const YamlReader& reader, const Field& field, Problem& problem) {
     const Map friction(reader, field, {"environment", "manipulator"});
-    problem.muEnvironment = reader.numberAtLeast(friction.required("environment"), 0.0);
-    problem.muManipulator = reader.numberAtLeast(friction.required("manipulator"), 0.0);
+    problem.muEnvironment = reader.nonNegativeIn(friction.required("environment"), kFrictionCoefficients);
+    problem.muManipulator = reader.nonNegativeIn(friction.required("manipulator"), kFrictionCoefficients);
 }
 
 // A list that must hold exactly one entry per finger.
@@ -417,9 +525,13 @@ void readFingers(const YamlReader& reader, const Field& field, Problem& problem)
     if (problem.fingerCount < 1) {
         reader.fail(countField.path, "must be >= 1, got " + std::to_string(problem.fingerCount));
     }
-    problem.fingerRadius = reader.numberAtLeast(fingers.required("radius"), 0.0);
+    if (problem.fingerCount > kMaxFingerCount) {
+        reader.fail(countField.path, "at most " + std::to_string(kMaxFingerCount) + " fingers, got " +
+                                         std::to_string(problem.fingerCount));
+    }
+    problem.fingerRadius = reader.nonNegativeIn(fingers.required("radius"), kFingerRadii);
     if (const auto forceField = fingers.optional("max_normal_force")) {
-        if (!forceField->node.IsNull()) problem.fingerMaxNormalForce = reader.positiveNumber(*forceField);
+        if (!forceField->node.isNull()) problem.fingerMaxNormalForce = reader.scale(*forceField);
     }
 
     if (const auto segmentsField = fingers.optional("forbidden_segments")) {
@@ -445,7 +557,7 @@ void readFingers(const YamlReader& reader, const Field& field, Problem& problem)
     }
     if (const auto initialField = fingers.optional("initial")) {
         for (const Field& pointField : perFinger(reader, *initialField, problem.fingerCount, "points")) {
-            const Vector2 p_O = reader.vector2(pointField);
+            const Vector2 p_O = reader.point(pointField);
             const double distance = problem.objectOutline.distance(p_O);
             if (distance > kOnOutlineTolerance) {
                 reader.fail(pointField.path, "the point is " + show(distance) +
@@ -461,29 +573,29 @@ void readGoal(const YamlReader& reader, const Field& field, Problem& problem) {
     const Map goal(reader, field, {"pose", "tolerance"});
     problem.goal.pose = reader.pose(goal.required("pose"));
     const Field toleranceField = goal.required("tolerance");
-    if (!toleranceField.node.IsSequence() || toleranceField.node.size() != 3) {
+    if (!toleranceField.node.isSequence() || toleranceField.node.size() != 3) {
         reader.fail(toleranceField.path,
                     "expected [r_x, r_y, r_theta] (3 radii, each > 0 or null), got " + describe(toleranceField.node));
     }
     const std::vector<Field> radii = reader.sequence(toleranceField);
     for (std::size_t axis = 0; axis < radii.size(); ++axis) {
-        if (radii[axis].node.IsNull()) continue;
+        if (radii[axis].node.isNull()) continue;
         const double radius = reader.number(radii[axis]);
         if (!(radius > 0.0)) {
             reader.fail(radii[axis].path, "a radius must be > 0 (or null to ignore the axis), got " + show(radius));
         }
-        problem.goal.tolerance[axis] = radius;
+        problem.goal.tolerance[axis] = reader.inRange(radii[axis], radius, kToleranceRadii);
     }
 }
 
 void readBounds(const YamlReader& reader, const Field& field, Problem& problem) {
-    if (!field.node.IsSequence() || field.node.size() != 3) {
+    if (!field.node.isSequence() || field.node.size() != 3) {
         reader.fail(field.path,
                     "expected [[xmin, xmax], [ymin, ymax], [thetamin, thetamax]], got " + describe(field.node));
     }
     const std::vector<Field> pairs = reader.sequence(field);
     for (std::size_t axis = 0; axis < pairs.size(); ++axis) {
-        const std::vector<double> range = reader.numbers(pairs[axis], 2, "[min, max]");
+        const std::vector<double> range = reader.numbers(pairs[axis], 2, "[min, max]", kCoordinates);
         if (!(range[0] < range[1])) {
             reader.fail(pairs[axis].path, "expected min < max, got " + showPair(range[0], range[1]));
         }
@@ -494,12 +606,26 @@ void readBounds(const YamlReader& reader, const Field& field, Problem& problem) 
 void readPlanner(const YamlReader& reader, const Field& field, Problem& problem) {
     const Map planner(reader, field, {}, /*anyKey=*/true);
     for (const auto& [key, node] : planner.entries()) {
-        if (!node.IsScalar()) {
+        if (!node.isScalar()) {
             reader.fail(join(planner.path(), key),
                         "expected a single value (a number or a word), got " + describe(node));
         }
-        problem.plannerParameters.emplace_back(key, node.Scalar());
+        problem.plannerParameters.emplace_back(key, node.scalar());
     }
+}
+
+// The force scale the planner divides every force by (the weight, or the planar support's f_max)
+// lies in the range of scales; the field named is the one that sets it.
+void checkForceScale(const YamlReader& reader, const Problem& problem, const SupportSpec& support) {
+    const bool planar = problem.worldType == WorldType::kPlanar;
+    const double scale = planar ? problem.supportMaxForce : problem.weight();
+    if (scale >= kMinProblemScale && scale <= kMaxProblemScale) return;
+    const std::string quantity = !planar          ? "the weight m |g| = "
+                                 : support.friction ? "the support's f_max = mu m g = "
+                                                    : "the support's f_max = ";
+    reader.fail(!planar ? "world.gravity" : support.friction ? "world.support.friction" : "world.support.max_force",
+                quantity + show(scale) + " N is outside [" + show(kMinProblemScale) + ", " + show(kMaxProblemScale) +
+                    "] (the force scale of the planner)");
 }
 
 // The rules that involve several fields: the start lies inside the bounds and clear of the environment.
@@ -524,7 +650,8 @@ void checkStart(const YamlReader& reader, const Problem& problem, const ProblemL
     }
 }
 
-Problem readProblem(const YamlReader& reader, const YAML::Node& root, const ProblemLoadOptions& options) {
+Problem readProblem(const YamlReader& reader, const YamlNode& root, StreamedEnvironment& environment,
+                    const ProblemLoadOptions& options) {
     const Map document(reader, Field{root, ""},
                        {"format", "name", "description", "world", "object", "environment", "friction", "fingers",
                         "start", "goal", "bounds", "planner"});
@@ -533,12 +660,12 @@ Problem readProblem(const YamlReader& reader, const YAML::Node& root, const Prob
     const Field formatField = document.required("format");
     const std::string format = reader.string(formatField);
     if (format != kFormat) {
-        reader.fail(formatField.path, std::string("expected \"") + kFormat + "\", got \"" + format + "\"");
+        reader.fail(formatField.path, std::string("expected \"") + kFormat + "\", got \"" + clipped(format) + "\"");
     }
     const Field nameField = document.required("name");
     problem.name = reader.string(nameField);
     if (!isValidName(problem.name)) {
-        reader.fail(nameField.path, "\"" + problem.name + "\" is not a valid name (use only a-z, 0-9 and _)");
+        reader.fail(nameField.path, "\"" + clipped(problem.name) + "\" is not a valid name (use only a-z, 0-9 and _)");
     }
     if (const auto descriptionField = document.optional("description")) {
         problem.description = reader.string(*descriptionField);
@@ -558,7 +685,8 @@ Problem readProblem(const YamlReader& reader, const YAML::Node& root, const Prob
             problem.supportMaxTorque = support.maxTorque;
         }
     }
-    readEnvironment(reader, document.required("environment"), problem);
+    checkForceScale(reader, problem, support);
+    readEnvironment(reader, document.required("environment"), environment, problem);
     readFriction(reader, document.required("friction"), problem);
     readFingers(reader, document.required("fingers"), problem);
     problem.start = reader.pose(document.required("start"));
@@ -577,73 +705,12 @@ Problem readProblem(const YamlReader& reader, const YAML::Node& root, const Prob
     return problem;
 }
 
-// "line L, column C" (1-based) of a yaml-cpp mark.
-std::string position(const YAML::Mark& mark) {
-    return "line " + std::to_string(mark.line + 1) + ", column " + std::to_string(mark.column + 1);
-}
-
-// Counts the documents of a YAML stream without building them, and notices when yaml-cpp makes no
-// progress: on a token no node starts with (a ',' outside a flow collection), yaml-cpp 0.7 reports
-// an empty document without consuming the token, again and again, so its LoadAll() never returns
-// and allocates without bound (yaml-cpp issue #1040, fixed upstream by pull request #1319). Such a
-// document starts where the one before it did.
-class DocumentCounter final : public YAML::EventHandler {
-public:
-    std::size_t count() const { return count_; }
-    /// Whether the last document started at the same place as the one before it.
-    bool stalled() const { return stalled_; }
-    const YAML::Mark& lastStart() const { return lastStart_; }
-
-    void OnDocumentStart(const YAML::Mark& mark) override {
-        stalled_ = count_ > 0 && mark.pos == lastStart_.pos;
-        lastStart_ = mark;
-        ++count_;
-    }
-    void OnDocumentEnd() override {}
-    void OnNull(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
-    void OnAlias(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
-    void OnScalar(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
-                  const std::string& /*value*/) override {}
-    void OnSequenceStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
-                         YAML::EmitterStyle::value /*style*/) override {}
-    void OnSequenceEnd() override {}
-    void OnMapStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
-                    YAML::EmitterStyle::value /*style*/) override {}
-    void OnMapEnd() override {}
-
-private:
-    std::size_t count_{0};
-    bool stalled_{false};
-    YAML::Mark lastStart_;
-};
-
-// The first document of the stream, and how many documents the stream holds: a counting pass that
-// stops where yaml-cpp would loop, then yaml-cpp's Load() of the first document (which parses no
-// further). yaml-cpp's errors become "<file>: line L, column C: ...".
-std::pair<YAML::Node, std::size_t> firstDocument(const YamlReader& reader, const std::string& yamlText) {
-    try {
-        std::istringstream stream(yamlText);
-        YAML::Parser parser(stream);
-        DocumentCounter counter;
-        while (parser.HandleNextDocument(counter)) {
-            if (counter.stalled()) {
-                const auto at = static_cast<std::size_t>(counter.lastStart().pos);
-                const std::string token = at < yamlText.size() ? " \"" + yamlText.substr(at, 1) + "\"" : "";
-                reader.fail("", position(counter.lastStart()) + ": YAML syntax error: unexpected token" + token);
-            }
-        }
-        if (counter.count() == 0) return {YAML::Node(), 0};
-        return {YAML::Load(yamlText), counter.count()};
-    } catch (const YAML::DeepRecursion& error) {
-        // yaml-cpp's parser recurses once per level and stops itself at a fixed depth (500 in 0.7).
-        reader.fail("", position(error.mark) + ": lists and maps nested deeper than " + std::to_string(error.depth()) +
-                            " levels");
-    } catch (const YAML::ParserException& error) {
-        reader.fail("", position(error.mark) + ": YAML syntax error: " + error.msg);
-    } catch (const YAML::Exception& error) {
-        reader.fail("", std::string("YAML error: ") + error.what());
-    }
-}
+// A document without aliases has fewer nodes per byte of its text than this (the densest, "[?,?]",
+// has 3 nodes per '?': a one-pair map, its null key and null value).
+constexpr std::size_t kMaxNodesPerByte = 4;
+// Nodes that aliases may add to a document beyond kMaxNodesPerByte per byte of the file: ample for
+// reusing shapes, and bounded work and memory for reading it.
+constexpr std::size_t kAliasAllowanceNodes = 1000000;
 
 }  // namespace
 
@@ -651,21 +718,26 @@ Problem parseProblem(const std::string& yamlText, const std::string& sourceName,
     CMGP_THROW_UNLESS(std::isfinite(options.maxPenetration) && options.maxPenetration >= 0.0,
                       "ProblemLoadOptions: maxPenetration must be finite and >= 0, got " << options.maxPenetration);
     const YamlReader reader(sourceName);
-    const auto [root, documents] = firstDocument(reader, yamlText);
-    if (documents == 0 || root.IsNull()) {
+    StreamedEnvironment environment(reader);
+    const internal::YamlStreamedList streamed{
+        StreamedEnvironment::kKey, [&environment](const YamlNode& entry, std::size_t index) { environment.add(entry, index); }};
+    const internal::YamlDocument document =
+        internal::parseYaml(yamlText, sourceName, kMaxNodesPerByte * yamlText.size() + kAliasAllowanceNodes, streamed);
+    if (document.documents == 0 || document.tree.empty() || document.tree.root().isNull()) {
         reader.fail("", std::string("the file is empty; expected a ") + kFormat + " map");
     }
-    if (documents > 1) reader.fail("", "expected one YAML document, found " + std::to_string(documents));
-    if (!root.IsMap()) {
+    if (document.documents > 1) reader.fail("", "expected one YAML document, found " + std::to_string(document.documents));
+    const YamlNode root = document.tree.root();
+    if (!root.isMap()) {
         reader.fail("", std::string("expected a ") + kFormat + " map at the top level, got " + describe(root));
     }
-    Problem problem = readProblem(reader, root, options);
+    Problem problem = readProblem(reader, root, environment, options);
     problem.sourcePath = sourceName;
     return problem;
 }
 
 Problem loadProblem(const std::string& path, const ProblemLoadOptions& options) {
-    return parseProblem(readTextFile(path), path, options);
+    return parseProblem(readInputFile(path), path, options);
 }
 
 }  // namespace cmgp

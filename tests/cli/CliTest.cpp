@@ -144,18 +144,16 @@ TEST(CmgpPlan, UnsolvedRunsWriteAPartialPlanAndExitTwo) {
 TEST(CmgpPlan, WritesTheFigureAndTheViewer) {
     const std::string dir = test::makeTempDir();
     const auto r = runCmgp("plan " + quoted(problemPath("01_move_and_pivot_block")) +
-                           " --seed 2 --max-iterations 400 --quiet --out " + quoted(dir + "/p.json") + " --svg " +
+                           " --seed 3 --max-iterations 400 --quiet --out " + quoted(dir + "/p.json") + " --svg " +
                            quoted(dir + "/p.svg") + " --html " + quoted(dir + "/p.html"));
-    // Solved or not within 400 iterations, the plan, its figure and its viewer are written, the
-    // figure and the viewer with the plan's verdict.
-    ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 2) << r.err;
-    const bool valid = nlohmann::json::parse(test::readFile(dir + "/p.json")).at("valid").get<bool>();
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(nlohmann::json::parse(test::readFile(dir + "/p.json")).at("valid").get<bool>());
     const std::string svg = test::readFile(dir + "/p.svg");
     EXPECT_NE(svg.find("<svg"), std::string::npos);
-    EXPECT_NE(svg.find(valid ? ">valid</text>" : ">invalid: "), std::string::npos);
+    EXPECT_NE(svg.find(">valid</text>"), std::string::npos);
     const std::string html = test::readFile(dir + "/p.html");
     EXPECT_NE(html.find("<html"), std::string::npos);
-    EXPECT_NE(html.find(valid ? "; valid</p>" : "; invalid: "), std::string::npos);
+    EXPECT_NE(html.find("; valid</p>"), std::string::npos);
 }
 
 }  // namespace

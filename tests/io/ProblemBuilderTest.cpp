@@ -179,10 +179,10 @@ TEST(ProblemBuilder, NumbersRoundTripBitForBit) {
 
 TEST(ProblemBuilder, CenterOfMassDefaultsToTheAreaCentroid) {
     // An L of the unit squares [0,2]x[0,1] (area 2, centroid (1, 0.5)) and [0,1]x[1,2] (area 1,
-    // centroid (0.5, 1.5)): centroid (2 (1, 0.5) + (0.5, 1.5)) / 3 = (5/6, 5/6). Weightless, so
-    // that alone in free space it is at rest at the start (plan-format.md rule 5).
+    // centroid (0.5, 1.5)): centroid (2 (1, 0.5) + (0.5, 1.5)) / 3 = (5/6, 5/6). On a table, so
+    // that alone it is at rest at the start (plan rule 5).
     const ProblemBuilder lOnly = ProblemBuilder("l_shape")
-                                     .verticalWorld({0.0, 0.0})
+                                     .planarWorldWithFriction(0.5)
                                      .addObjectPiece({{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.0}, {0.0, 1.0}})
                                      .addObjectPiece({{0.0, 1.0}, {1.0, 1.0}, {1.0, 2.0}, {0.0, 2.0}})
                                      .mass(1.0)

@@ -507,6 +507,7 @@ public:
     PlanCheckReport run(const Plan& plan) {
         PlanCheckReport report;
         report.steps = plan.steps.size();
+        report.gapLimit = mechanics_.object().gap;
         if (plan.steps.empty()) {
             log_.add(0, kRuleStart, "the plan has no steps; it must begin at the start pose");
             report.violations = log_.release();
@@ -531,6 +532,7 @@ public:
                          number(problem_.goal.normalizedDistance(plan.steps.back().pose)) + " > 1)");
         }
         report.violations = log_.release();
+        report.largestLoadedGap = largestLoadedGap_;
         return report;
     }
 
@@ -836,6 +838,7 @@ private:
                 continue;
             }
             checkCone(k, name, force, mu);
+            if (loaded) largestLoadedGap_ = std::max(largestLoadedGap_.value_or(0.0), pair->gap());
             const int sign = slidingSign(declared.mode, *pair, target != nullptr);
             if (declared.mode == ContactState::kSeparate && loaded) {
                 log_.add(k, kRuleForces, name + " is declared separate but carries " + number(force.norm()) + " N");
@@ -928,6 +931,7 @@ private:
     PlanCheckerTolerances tolerances_;
     Mechanics mechanics_;
     ViolationLog log_;
+    std::optional<double> largestLoadedGap_;  ///< see PlanCheckReport::largestLoadedGap
     std::vector<bool> finite_;
     std::vector<std::vector<Contact>> candidates_W_;  ///< per step: every pair within the pairing band
 };
@@ -953,10 +957,14 @@ std::string formatViolation(const PlanViolation& violation) {
 }
 
 std::string formatSummary(const PlanCheckReport& report) {
-    if (report.valid()) return "valid: " + std::to_string(report.steps) + " steps, 0 violations";
+    const std::string gap = report.largestLoadedGap ? "; largest gap under force " +
+                                                          millimetres(*report.largestLoadedGap) + " (limit " +
+                                                          millimetres(report.gapLimit) + ")"
+                                                    : "";
+    if (report.valid()) return "valid: " + std::to_string(report.steps) + " steps, 0 violations" + gap;
     const std::size_t count = report.violations.size();
     return "invalid: " + std::to_string(count) + (count == 1 ? " violation" : " violations") + " in " +
-           std::to_string(report.steps) + " steps";
+           std::to_string(report.steps) + " steps" + gap;
 }
 
 }  // namespace cmgp

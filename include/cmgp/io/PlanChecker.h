@@ -89,6 +89,10 @@ struct PlanViolation {
 struct PlanCheckReport {
     std::vector<PlanViolation> violations;  ///< every broken rule, ordered by step
     std::size_t steps{0};  ///< number of steps checked
+    /// The largest gap [m], at either pose of its motion, of an environment contact the plan loads
+    /// with a force (empty when it declares none): what rule 3 holds to eps_gap.
+    std::optional<double> largestLoadedGap;
+    double gapLimit{0.0};  ///< eps_gap of the problem [m]
     /// \brief Whether the plan passed.
     /// @return true when there are no violations
     bool valid() const { return violations.empty(); }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <locale>
 #include <set>
 #include <sstream>
@@ -65,13 +67,25 @@ std::string show(double value) {
     return out.str();
 }
 
+// The top-level key whose list is streamed: each element goes to a callback as soon as it is
+// parsed, and out of the document.
+constexpr const char* kStepsKey = "steps";
+
 // Builds the document from nlohmann's SAX events, appending each object member in file order
 // without a lookup (ordered_json's own parser looks every key up in a vector: quadratic, 80,000
 // keys took 8 s), and tracks where the parser is, so that a duplicate key, a number out of range
-// or nesting deeper than kMaxNesting is reported with its field path.
+// or nesting deeper than kMaxNesting is reported with its field path. The elements of the
+// top-level "steps" list are handed to `onStep` as each is complete and not kept: a 98 MB plan
+// held as a JSON tree took 970 MB.
 class PlanDocumentBuilder {
 public:
-    PlanDocumentBuilder(const std::string& source, Json& root) : source_(source), root_(root) {}
+    using StepHandler = std::function<void(const Json& step, std::size_t index)>;
+
+    PlanDocumentBuilder(const std::string& source, Json& root, StepHandler onStep)
+        : source_(source), root_(root), onStep_(std::move(onStep)) {}
+
+    /// Whether the top-level "steps" value was a list, its elements handed to onStep.
+    bool streamedSteps() const { return streamedSteps_; }
 
     bool null() { return value(Json(nullptr)); }
     bool boolean(bool b) { return value(Json(b)); }
@@ -111,6 +125,7 @@ private:
         std::size_t index{0};  // elements of an array completed so far
         std::string key;       // the current key of an object
         std::set<std::string> keys;
+        bool streamed{false};  // the top-level "steps" list
     };
 
     // Path of the value being parsed, e.g. "steps[1].pose[2]".
@@ -146,8 +161,23 @@ private:
 
     bool value(Json item) {
         place(std::move(item));
+        handOverStep();
         elementDone();
         return true;
+    }
+
+    // Whether a list opened now is the value of the top-level "steps" key.
+    bool opensSteps() const {
+        return frames_.size() == 1 && frames_.front().container->is_object() && frames_.front().key == kStepsKey;
+    }
+
+    // A complete element of the streamed list goes to onStep and out of the document.
+    void handOverStep() {
+        if (frames_.empty() || !frames_.back().streamed) return;
+        Frame& steps = frames_.back();
+        Json::array_t& elements = steps.container->get_ref<Json::array_t&>();
+        onStep_(elements.back(), steps.index);
+        elements.pop_back();
     }
 
     // Enters an object or an array, refusing the level past kMaxNesting. The message names the
@@ -161,14 +191,18 @@ private:
             const std::string prefix = field.empty() ? source_ + ": " : source_ + ": " + field + ": ";
             throw Exception(prefix + "nested deeper than " + std::to_string(kMaxNesting) + " levels of lists and objects");
         }
+        const bool steps = container.is_array() && opensSteps();
         Json* placed = place(std::move(container));
         frames_.emplace_back();
         frames_.back().container = placed;
+        frames_.back().streamed = steps;
+        streamedSteps_ = streamedSteps_ || steps;
         return true;
     }
 
     bool close() {
         frames_.pop_back();
+        handOverStep();
         elementDone();
         return true;
     }
@@ -179,6 +213,8 @@ private:
 
     const std::string& source_;
     Json& root_;
+    StepHandler onStep_;
+    bool streamedSteps_{false};
     std::vector<Frame> frames_;
 };
 
@@ -360,12 +396,42 @@ PlanStep readStep(const JsonReader& reader, const Json& value, const std::string
     return step;
 }
 
+// The steps of the plan, read as the parser completes each. The first step that breaks a rule is
+// kept and reported in its turn, after the fields before it (the messages come in the same order
+// as when the whole document was read first).
+class StreamedSteps {
+public:
+    explicit StreamedSteps(const JsonReader& reader) : reader_(reader) {}
+
+    void add(const Json& step, std::size_t index) {
+        if (error_) return;
+        try {
+            steps_.push_back(readStep(reader_, step, indexed(kStepsKey, index)));
+        } catch (const Exception&) {
+            error_ = std::current_exception();
+        }
+    }
+
+    /// The steps, or the first step's error.
+    std::vector<PlanStep> take() {
+        if (error_) std::rethrow_exception(error_);
+        return std::move(steps_);
+    }
+
+private:
+    const JsonReader& reader_;
+    std::vector<PlanStep> steps_;
+    std::exception_ptr error_;
+};
+
 }  // namespace
 
 Plan parsePlan(const std::string& json, const std::string& sourceName) {
     const JsonReader reader(sourceName);
     Json root;
-    PlanDocumentBuilder builder(sourceName, root);
+    StreamedSteps streamed(reader);
+    PlanDocumentBuilder builder(sourceName, root,
+                                [&streamed](const Json& step, std::size_t index) { streamed.add(step, index); });
     Json::sax_parse(json, &builder);
 
     reader.object(root, "", {"format", "problem", "solved", "planner", "steps"});
@@ -378,10 +444,9 @@ Plan parsePlan(const std::string& json, const std::string& sourceName) {
     const auto planner = root.find("planner");
     if (planner != root.end()) plan.planner = readPlanner(reader, *planner, "planner");
 
-    const Json& steps = reader.array(reader.required(root, "", "steps"), "steps");
-    if (steps.empty()) reader.fail("steps", "a plan has at least one step (the start)");
-    for (std::size_t i = 0; i < steps.size(); ++i)
-        plan.steps.push_back(readStep(reader, steps[i], indexed("steps", i)));
+    reader.array(reader.required(root, "", kStepsKey), kStepsKey);
+    if (builder.streamedSteps()) plan.steps = streamed.take();
+    if (plan.steps.empty()) reader.fail(kStepsKey, "a plan has at least one step (the start)");
     return plan;
 }
 

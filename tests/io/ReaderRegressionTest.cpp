@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cmgp/common/Exception.h"
+#include "cmgp/io/Plan.h"
 #include "cmgp/io/PlanReader.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "support/TestUtilities.h"
@@ -81,6 +82,33 @@ TEST(PlanReaderRegression, ObjectsWithManyKeysParseInFileOrder) {
     EXPECT_EQ(parsed.planner.parameters.back(), std::make_pair("k" + std::to_string(kKeys - 1), std::to_string(kKeys - 1)));
     const std::string duplicate = json.substr(0, json.size() - 1) + R"(, "steps": []})";
     EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(duplicate, "keys.json"); }), "keys.json: steps: duplicate key"));
+}
+
+// The steps are read as the parser completes each, not held as a JSON tree (a 98 MB plan took
+// 970 MB, now 420 MB); every step is read, in order, and the messages keep their order: the
+// fields before "steps" first, then the first bad step, and a syntax error before either.
+TEST(PlanReaderRegression, StreamedStepsKeepTheirOrderAndTheOrderOfMessages) {
+    constexpr std::size_t kSteps = 100000;
+    std::string steps = kStep;
+    for (std::size_t i = 1; i < kSteps; ++i) {
+        steps += R"(, {"pose": [)" + std::to_string(i) + R"(, 1.0, 0.0], "fingers": [null, null], "env_contacts": [], "event": "move"})";
+    }
+    const Plan parsed = parsePlan(plan("p", steps), "long.json");
+    ASSERT_EQ(parsed.steps.size(), kSteps);
+    EXPECT_EQ(parsed.steps.back().pose.x(), static_cast<double>(kSteps - 1));
+
+    const std::string badStep = std::string(kStep).replace(std::string(kStep).find("\"start\""), 7, "\"jump\"");
+    const std::string badSteps = kStep + std::string(", ") + badStep + ", " + badStep;
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(plan("p", badSteps), "p.json"); }), "p.json: steps[1].event"));
+    std::string badFormat = plan("p", badSteps);
+    badFormat.replace(badFormat.find("cmgp-plan/1"), 11, "cmgp-plan/2");
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(badFormat, "p.json"); }), "p.json: format"));
+    const std::string unknownKey = plan("p", badSteps).insert(1, R"("colour": "red", )");
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(unknownKey, "p.json"); }), "p.json: colour: unknown key"));
+    const std::string truncated = plan("p", badSteps).substr(0, plan("p", badSteps).size() - 2);
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(truncated, "p.json"); }), "p.json: parse error"));
+    EXPECT_TRUE(isOneLineNaming(rejection([&] { parsePlan(plan("p", ""), "p.json"); }),
+                                "p.json: steps: a plan has at least one step"));
 }
 
 // Quoted text is cut: a 10 MB name (here 1 MB) or key, or a 400-digit number, came back whole in the message.

@@ -627,6 +627,39 @@ void checkForceScale(const YamlReader& reader, const Problem& problem, const Sup
                     "] (the force scale of the planner)");
 }
 
+// The corners (lower, upper) of the axis-aligned box around `points`.
+std::pair<Vector2, Vector2> boundingBox(const std::vector<Vector2>& points) {
+    Vector2 lo = points.front();
+    Vector2 hi = lo;
+    for (const Vector2& p : points) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    return {lo, hi};
+}
+
+// The obstacles whose bounding box comes within `margin` of the object's at pose X_WO: the only
+// ones the object can touch or penetrate there, so a contact detector over them answers every
+// query at that pose within `margin` as one over the whole environment would, without building
+// the whole environment's union and index (a third of the load time of 10^5 boxes).
+std::vector<Polygon> obstaclesNear(const Problem& problem, const Pose2& X_WO, double margin) {
+    std::vector<Vector2> objectPoints;
+    for (const Polygon& piece : problem.objectPieces) {
+        for (const Vector2& v : piece) objectPoints.push_back(X_WO.transformPoint(v));
+    }
+    const auto [lo, hi] = boundingBox(objectPoints);
+    const Vector2 grownLo = lo - Vector2::Constant(margin);
+    const Vector2 grownHi = hi + Vector2::Constant(margin);
+    std::vector<Polygon> nearby;
+    for (const Obstacle& obstacle : problem.environment) {
+        const auto [obstacleLo, obstacleHi] = boundingBox(obstacle.polygon);
+        if ((obstacleLo.array() <= grownHi.array()).all() && (obstacleHi.array() >= grownLo.array()).all()) {
+            nearby.push_back(obstacle.polygon);
+        }
+    }
+    return nearby;
+}
+
 // The rules that involve several fields: the start lies inside the bounds and clear of the environment.
 void checkStart(const YamlReader& reader, const Problem& problem, const ProblemLoadOptions& options) {
     const Vector3 start = problem.start.vector();
@@ -638,10 +671,10 @@ void checkStart(const YamlReader& reader, const Problem& problem, const ProblemL
                                      std::to_string(axis) + "] = " + showPair(lo, hi));
         }
     }
-    if (problem.environment.empty()) return;
-    std::vector<Polygon> obstacles;
-    for (const Obstacle& obstacle : problem.environment) obstacles.push_back(obstacle.polygon);
-    const ContactDetector detector(problem.objectPieces, obstacles);
+    const ContactDetectorParameters parameters;
+    const std::vector<Polygon> obstacles = obstaclesNear(problem, problem.start, parameters.contactBand);
+    if (obstacles.empty()) return;
+    const ContactDetector detector(problem.objectPieces, obstacles, parameters);
     const double depth = detector.penetrationDepth(problem.start);
     if (depth > options.maxPenetration) {
         reader.fail("start", "the object penetrates the environment by " + show(depth) +

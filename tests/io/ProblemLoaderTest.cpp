@@ -708,6 +708,20 @@ TEST(ProblemLoader, RejectsPenetratingStart) {
         "start: the object penetrates the environment by 0.5 m at the start pose (at most 0.001 m is allowed)");
 }
 
+// The start is checked against the obstacles near it only; far ones (here 1000, listed first)
+// neither hide a penetration nor count as one.
+TEST(ProblemLoader, StartPenetrationIsFoundAmongManyFarObstacles) {
+    std::string far;
+    for (int i = 0; i < 1000; ++i) {
+        far += "  - {box: {center: [" + std::to_string(100 + 2 * (i % 100)) + ", " + std::to_string(100 + 2 * (i / 100)) +
+               "], size: [1, 1]}}\n";
+    }
+    const std::string crowded = mutated("environment:\n", "environment:\n" + far);
+    EXPECT_EQ(parseProblem(crowded, "p.yaml").environment.size(), 1002u);
+    expectRejected(replaced(crowded, "start: [2.0, 1.0, 0.0]", "start: [4.0, 1.0, 0.0]"),
+                   "start: the object penetrates the environment by 0.5 m at the start pose");
+}
+
 TEST(ProblemLoader, RejectsNonPositiveToleranceRadius) {
     expectRejected(mutated("[0.632, 0.632, 0.0632]", "[0.632, 0.632, 0]"),
                    "goal.tolerance[2]: a radius must be > 0 (or null to ignore the axis), got 0");

@@ -16,6 +16,8 @@ constexpr std::size_t kHexEscapeBuffer = 8;
 // kMaxMessageBytes; the rest is replaced by kCutMark and the number of bytes left out.
 constexpr std::size_t kMaxQuotedBytes = 200;
 constexpr std::size_t kMaxMessageBytes = 2000;
+// What the readers quote of a key or a value of a file: enough to recognise it.
+constexpr std::size_t kMaxEchoedBytes = 60;
 constexpr const char* kCutMark = "\u2026 (";
 // UTF-8 continuation bytes are 10xxxxxx: a cut never splits a character.
 constexpr unsigned char kContinuationMask = 0xc0;
@@ -95,6 +97,8 @@ std::string escapeControlCharacters(const std::string& text) {
 }
 
 }  // namespace
+
+std::string clipForMessage(const std::string& text) { return capped(text, kMaxEchoedBytes); }
 
 std::string singleLine(const std::string& text) {
     return capped(escapeControlCharacters(capQuoted(text)), kMaxMessageBytes);

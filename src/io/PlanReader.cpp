@@ -28,9 +28,8 @@ constexpr const char* kFormat = "cmgp-plan/1";
 // A contact normal must have unit length within this tolerance.
 constexpr double kUnitTolerance = 1e-6;
 
-// Values and keys quoted in messages are cut to this many characters, and nlohmann's syntax error
-// messages (which quote the last token read, a whole string or number) to kMaxParserMessageLength.
-constexpr std::size_t kMaxQuotedLength = 60;
+// Values and keys quoted in messages are cut (clipForMessage()), and nlohmann's syntax error
+// messages (which quote the last token read, a whole string or number) to this many characters.
 constexpr std::size_t kMaxParserMessageLength = 200;
 
 // Arrays and objects may nest this deep (a valid plan nests 6 levels: steps[i].env_contacts[j].point).
@@ -38,22 +37,15 @@ constexpr std::size_t kMaxParserMessageLength = 200;
 // message dumps it recursively) could overflow the stack.
 constexpr std::size_t kMaxNesting = 64;
 
-// `text` cut to kMaxQuotedLength characters ("..." marks a cut).
-std::string clipped(const std::string& text) {
-    return text.size() <= kMaxQuotedLength ? text : text.substr(0, kMaxQuotedLength) + "...";
-}
-
 std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? clipped(key) : path + "." + clipped(key);
+    return path.empty() ? clipForMessage(key) : path + "." + clipForMessage(key);
 }
 
 std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 // How a value reads in a message: its compact JSON, shortened.
 std::string describe(const Json& value) {
-    std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
-    if (text.size() > kMaxQuotedLength) text = text.substr(0, kMaxQuotedLength) + "...";
-    return text;
+    return clipForMessage(value.dump(-1, ' ', false, Json::error_handler_t::replace));
 }
 
 // Significant digits of numbers quoted in messages.
@@ -310,7 +302,7 @@ PlanEvent planEvent(const JsonReader& reader, const Json& value, const std::stri
     for (const PlanEvent event : {PlanEvent::kStart, PlanEvent::kMove, PlanEvent::kRelocate}) {
         if (name == planEventName(event)) return event;
     }
-    reader.fail(path, "unknown event \"" + clipped(name) + "\" (expected \"start\", \"move\" or \"relocate\")");
+    reader.fail(path, "unknown event \"" + clipForMessage(name) + "\" (expected \"start\", \"move\" or \"relocate\")");
 }
 
 ContactState contactMode(const JsonReader& reader, const Json& value, const std::string& path) {
@@ -320,7 +312,7 @@ ContactState contactMode(const JsonReader& reader, const Json& value, const std:
         if (name == contactStateName(state)) return state;
     }
     reader.fail(path,
-                "unknown mode \"" + clipped(name) + "\" (expected \"fixed\", \"left-slide\", \"right-slide\" or \"separate\")");
+                "unknown mode \"" + clipForMessage(name) + "\" (expected \"fixed\", \"left-slide\", \"right-slide\" or \"separate\")");
 }
 
 PlanPlannerInfo readPlanner(const JsonReader& reader, const Json& value, const std::string& path) {
@@ -436,7 +428,7 @@ Plan parsePlan(const std::string& json, const std::string& sourceName) {
 
     reader.object(root, "", {"format", "problem", "solved", "valid", "violations", "planner", "steps"});
     const std::string format = reader.string(reader.required(root, "", "format"), "format");
-    if (format != kFormat) reader.fail("format", std::string("expected \"") + kFormat + "\", got \"" + clipped(format) + "\"");
+    if (format != kFormat) reader.fail("format", std::string("expected \"") + kFormat + "\", got \"" + clipForMessage(format) + "\"");
 
     Plan plan;
     plan.problemName = reader.string(reader.required(root, "", "problem"), "problem");

@@ -39,10 +39,6 @@ constexpr double kDegenerateRelative = 1e-12;
 // Significant digits of numbers quoted in messages.
 constexpr int kMessageDigits = 6;
 
-// Text quoted from the file (values, keys) is cut to this many characters in messages, so that a
-// 10 MB name or a 400-digit number does not come back as a 10 MB error line.
-constexpr std::size_t kMaxQuotedLength = 60;
-
 // A closed interval a kind of number must lie in (the ranges of ProblemLoader.h), and its name.
 struct Interval {
     double lo;
@@ -65,13 +61,8 @@ constexpr Interval kToleranceRadii{kMinProblemScale, 2.0 * kMaxProblemCoordinate
 
 const char* const kAxisNames[3] = {"x", "y", "theta"};
 
-// `text` cut to kMaxQuotedLength characters ("..." marks a cut).
-std::string clipped(const std::string& text) {
-    return text.size() <= kMaxQuotedLength ? text : text.substr(0, kMaxQuotedLength) + "...";
-}
-
 std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? clipped(key) : path + "." + clipped(key);
+    return path.empty() ? clipForMessage(key) : path + "." + clipForMessage(key);
 }
 
 std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
@@ -92,7 +83,7 @@ std::string describe(const YamlNode& node) {
         case YamlNode::Kind::kNull:
             return "null";
         case YamlNode::Kind::kScalar:
-            return node.isPlain() ? clipped(node.scalar()) : "the string \"" + clipped(node.scalar()) + "\"";
+            return node.isPlain() ? clipForMessage(node.scalar()) : "the string \"" + clipForMessage(node.scalar()) + "\"";
         case YamlNode::Kind::kSequence:
             return "a list of " + std::to_string(node.size());
         case YamlNode::Kind::kMap:
@@ -152,14 +143,14 @@ public:
         if (!node.isScalar() || !node.isPlain()) fail(field.path, "expected a number, got " + describe(node));
         const std::string& text = node.scalar();
         if (isYamlInfinityOrNan(text)) fail(field.path, "expected a finite number, got " + text);
-        if (!isDecimal(text)) fail(field.path, "expected a number, got " + clipped(text));
+        if (!isDecimal(text)) fail(field.path, "expected a number, got " + clipForMessage(text));
         const char* first = text.data() + (text.front() == '+' ? 1 : 0);
         const char* last = text.data() + text.size();
         double value = 0.0;
         const auto result = std::from_chars(first, last, value);
-        if (result.ec == std::errc() && result.ptr != last) fail(field.path, "expected a number, got " + clipped(text));
+        if (result.ec == std::errc() && result.ptr != last) fail(field.path, "expected a number, got " + clipForMessage(text));
         if (result.ec != std::errc() || !std::isfinite(value)) {
-            fail(field.path, "expected a finite number, got " + clipped(text) + " (out of the range of a double)");
+            fail(field.path, "expected a finite number, got " + clipForMessage(text) + " (out of the range of a double)");
         }
         return value;
     }
@@ -204,7 +195,7 @@ public:
         int value = 0;
         const auto result = std::from_chars(first, last, value);
         if (text.empty() || result.ec != std::errc() || result.ptr != last) {
-            fail(field.path, "expected an integer, got " + clipped(text));
+            fail(field.path, "expected an integer, got " + clipForMessage(text));
         }
         return value;
     }
@@ -405,7 +396,7 @@ void readWorld(const YamlReader& reader, const Field& field, Problem& problem, S
         }
         return;
     }
-    if (type != "planar") reader.fail(typeField.path, "expected \"vertical\" or \"planar\", got \"" + clipped(type) + "\"");
+    if (type != "planar") reader.fail(typeField.path, "expected \"vertical\" or \"planar\", got \"" + clipForMessage(type) + "\"");
     problem.worldType = WorldType::kPlanar;
     if (const auto gravityField = world.optional("gravity")) {
         reader.fail(gravityField->path, "only a vertical world has gravity (a planar world has a support)");
@@ -693,12 +684,12 @@ Problem readProblem(const YamlReader& reader, const YamlNode& root, StreamedEnvi
     const Field formatField = document.required("format");
     const std::string format = reader.string(formatField);
     if (format != kFormat) {
-        reader.fail(formatField.path, std::string("expected \"") + kFormat + "\", got \"" + clipped(format) + "\"");
+        reader.fail(formatField.path, std::string("expected \"") + kFormat + "\", got \"" + clipForMessage(format) + "\"");
     }
     const Field nameField = document.required("name");
     problem.name = reader.string(nameField);
     if (!isValidName(problem.name)) {
-        reader.fail(nameField.path, "\"" + clipped(problem.name) + "\" is not a valid name (use only a-z, 0-9 and _)");
+        reader.fail(nameField.path, "\"" + clipForMessage(problem.name) + "\" is not a valid name (use only a-z, 0-9 and _)");
     }
     if (const auto descriptionField = document.optional("description")) {
         problem.description = reader.string(*descriptionField);

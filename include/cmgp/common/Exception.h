@@ -33,6 +33,14 @@ namespace cmgp {
 std::string singleLine(const std::string& text);
 
 /**
+ * \brief `text` as the readers quote a key or a value of a file in a message: at most 60 bytes, cut
+ * at a UTF-8 character boundary and marked "… (N more bytes)".
+ * @param[in] text any bytes
+ * @return `text`, or its cut
+ */
+std::string clipForMessage(const std::string& text);
+
+/**
  * \brief The exception thrown for bad input at load time or at a public entry point.
  *
  * Derived from std::runtime_error, like ompl::Exception, so OMPL's Benchmark catches it. Loader

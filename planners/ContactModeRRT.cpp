@@ -186,7 +186,7 @@ bool ContactModeRRT::isDuplicate(const Pose2& pose, const ompl::base::State* sta
     Motion query;
     query.pose = pose;
     std::vector<Motion*> neighbours;
-    nn_->nearestR(&query, duplicateDistance_, neighbours);
+    nn_->nearestR(&query, duplicateDistance_ * space_->model().mechanics().characteristicLength, neighbours);
     const ompl::base::StateSpace& fingers = space_->perimeterSpace();
     const auto* candidate = state->as<ManipulationStateSpace::StateType>()->fingers();
     return std::any_of(neighbours.begin(), neighbours.end(), [&](const Motion* m) {
@@ -415,12 +415,17 @@ std::vector<Twist2> ContactModeRRT::progressDirections(const Motion& node, const
         return directions;
     }
     // The mode's velocity cone: contacting rows a.u = 0, separating a.u >= 0, fixed b.u = 0,
-    // sliding +-b.u >= 0 (closed: the QP's strict margins only shrink it). The projection P of u_d
+    // sliding +-b.u >= 0 (closed: the QP's strict margins only shrink it), over the touching contacts
+    // (a gap does not constrain the motion at first order). The projection P of u_d
     // onto a closed convex cone C satisfies u.u_d <= u.P for every u in C, so P = 0 means that no
     // twist of the mode, whatever forces the fingers add, makes progress toward the target.
+    const double forceGap = model.mechanics().forceGap;
+    const auto touching = [&](std::size_t k) { return environment_O[k].distance <= forceGap; };
     int equalities = 0;
     int inequalities = 0;
-    for (ContactState state : mode.states()) {
+    for (std::size_t k = 0; k < environment_O.size(); ++k) {
+        if (!touching(k)) continue;
+        const ContactState state = mode[k];
         if (state == ContactState::kSeparate) {
             ++inequalities;
         } else {
@@ -437,6 +442,7 @@ std::vector<Twist2> ContactModeRRT::progressDirections(const Motion& node, const
     int e = 0;
     int i = 0;
     for (std::size_t k = 0; k < environment_O.size(); ++k) {
+        if (!touching(k)) continue;
         Vector3 a = normalRow(environment_O[k]);
         Vector3 b = tangentRow(environment_O[k]);
         a.z() /= l;

@@ -91,17 +91,23 @@ Contact ManipulationModel::fingerContact(double s) const {
 
 std::vector<EnumeratedMode> ManipulationModel::modes(const std::vector<Contact>& contacts_W,
                                                      const Pose2& X_WO) const {
-    // A contact that is not touching can only separate: a mode that makes it stick or slide would
-    // claim a contact that carries no force.
-    std::vector<EnumeratedMode> modes = enumerateContactModes(toObjectFrame(contacts_W, X_WO), parameters_.enumeration);
-    const double forceGap = mechanics_.forceGap;
-    const auto claimsGap = [&](const EnumeratedMode& candidate) {
-        for (std::size_t i = 0; i < contacts_W.size(); ++i) {
-            if (contacts_W[i].distance > forceGap && isContacting(candidate.mode[i])) return true;
-        }
-        return false;
-    };
-    modes.erase(std::remove_if(modes.begin(), modes.end(), claimsGap), modes.end());
+    // A contact that is not touching neither constrains the motion at first order nor carries
+    // force: the modes are those of the touching contacts, with every other contact separate (the
+    // integrator keeps the motion from closing a gap by more than it is wide).
+    const std::vector<Contact> contacts_O = toObjectFrame(contacts_W, X_WO);
+    std::vector<Contact> touching;
+    std::vector<std::size_t> touchingIndex;
+    for (std::size_t i = 0; i < contacts_O.size(); ++i) {
+        if (contacts_O[i].distance > mechanics_.forceGap) continue;
+        touching.push_back(contacts_O[i]);
+        touchingIndex.push_back(i);
+    }
+    std::vector<EnumeratedMode> modes = enumerateContactModes(touching, parameters_.enumeration);
+    for (EnumeratedMode& mode : modes) {
+        std::vector<ContactState> states(contacts_O.size(), ContactState::kSeparate);
+        for (std::size_t t = 0; t < touchingIndex.size(); ++t) states[touchingIndex[t]] = mode.mode[t];
+        mode.mode = ContactMode(std::move(states));
+    }
     return modes;
 }
 

@@ -90,10 +90,12 @@ public:
     /// @return contacts with points p_WC [m] and normals n_W, world frame, in detector order
     std::vector<Contact> contacts(const Pose2& X_WO) const { return detector_->contacts(X_WO); }
 
-    /// \brief Every feasible mode of the contacts at a pose (enumerateContactModes()).
+    /// \brief Every feasible mode of the contacts at a pose: enumerateContactModes() of the touching
+    /// contacts (gap <= MechanicsModel::forceGap), every other contact separate.
     /// @param[in] contacts_W contacts at X_WO, world frame, e.g. from contacts()
     /// @param[in] X_WO object pose in the world
-    /// @return the feasible modes with witness body twists, sorted by letters
+    /// @return the feasible modes, one state per contact of contacts_W, sorted by letters, with
+    /// witness body twists of the touching contacts' modes
     /// @throws cmgp::Exception if a contact is not finite or has a zero normal, or
     /// parameters().enumeration.tolerance is negative or not finite
     std::vector<EnumeratedMode> modes(const std::vector<Contact>& contacts_W, const Pose2& X_WO) const;

@@ -135,13 +135,14 @@ public:
     /// \brief `stability_margin_threshold`.
     /// @return the minimum margin [N]; negative = no filter
     double getStabilityMarginThreshold() const { return stabilityMarginThreshold_; }
-    /// \brief Sets `duplicate_distance`: a new node closer than this (eq. 8 metric) to a node with
-    /// the same fingers is a duplicate and not added.
-    /// @param[in] distance [m], >= 0
+    /// \brief Sets `duplicate_distance`: a new node closer than this times the object's
+    /// characteristic length l (eq. 8 metric) to a node with the same fingers is a duplicate and
+    /// not added. Relative, so that a problem scaled down keeps distinct nodes distinct.
+    /// @param[in] distance [l], >= 0
     /// @throws cmgp::Exception if distance < 0
     void setDuplicateDistance(double distance);
     /// \brief `duplicate_distance`.
-    /// @return the duplicate distance [m]
+    /// @return the duplicate distance [l]
     double getDuplicateDistance() const { return duplicateDistance_; }
 
     /// \brief The number of nodes in the tree (safe to read while solve() runs).

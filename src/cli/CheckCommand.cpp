@@ -1,4 +1,4 @@
-// `cmgp check PROBLEM.yaml PLAN.json`: re-verifies a plan against the rules of spec/plan-format.md,
+// `cmgp check PROBLEM.yaml PLAN.json`: re-verifies a plan against the rules of docs/plan-format.md,
 // independently of how it was made. One line per violation, then a summary line, on stdout;
 // exit 0 when valid, 2 when invalid, 1 on bad input.
 

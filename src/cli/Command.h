@@ -16,7 +16,7 @@
 
 namespace cmgp::cli {
 
-/// Exit codes of every subcommand (spec/cli.md).
+/// Exit codes of every subcommand (docs/cli.md).
 enum ExitCode : int { kSuccess = 0, kBadInput = 1, kNegativeAnswer = 2, kInternalError = 3 };
 
 /// A subcommand: its name, one-line synopsis, full help text and entry point.

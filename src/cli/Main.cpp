@@ -1,5 +1,5 @@
 // The cmgp executable: `cmgp <subcommand> [arguments]`. Errors are one line on stderr,
-// "cmgp: error: <file>: <field>: <what>", with the exit codes of spec/cli.md.
+// "cmgp: error: <file>: <field>: <what>", with the exit codes of docs/cli.md.
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,5 +1,5 @@
 // The cmgp executable end to end: `contacts`, `modes` and `plan` answers, exit codes and the
-// one-line error format of spec/cli.md, determinism across processes, and that every plan
+// one-line error format of docs/cli.md, determinism across processes, and that every plan
 // `cmgp plan` writes passes `cmgp check`.
 
 #include <gtest/gtest.h>

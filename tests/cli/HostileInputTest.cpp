@@ -1,7 +1,7 @@
 // Hostile input through the cmgp executable:
 // - every malformed plan file given to `cmgp check` exits 1 with exactly ONE line on stderr,
 //   "cmgp: error: <plan file>: <field>: <what>", naming the field, and nothing on stdout
-//   (spec/cli.md, spec/plan-format.md; the reader's contract is io/PlanReader.h);
+//   (docs/cli.md, docs/plan-format.md; the reader's contract is io/PlanReader.h);
 // - extreme but valid problems (a 2 mm and a 2 km scene, mu = 0, 2000 obstacles, identical pieces,
 //   collinear vertices, sliver polygons) are either handled (`contacts` answers with finite numbers,
 //   `plan` writes a plan that `cmgp check` accepts) or rejected with one line naming the file; never

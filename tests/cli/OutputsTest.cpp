@@ -1,4 +1,4 @@
-// Where cmgp writes (spec/cli.md, issue 18): output names are checked before any work (an empty
+// Where cmgp writes (docs/cli.md, issue 18): output names are checked before any work (an empty
 // name, two outputs naming one file), only regular files and new paths are replaced atomically
 // (devices, pipes and /dev/stdout are written straight through, symbolic links are followed and stay
 // links), a standard output that cannot be written is exit 1 with one line, a write cut short by a

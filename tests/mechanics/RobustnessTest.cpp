@@ -27,6 +27,7 @@
 #include "cmgp/mechanics/ForwardIntegrator.h"
 #include "cmgp/mechanics/ManipulationModel.h"
 #include "cmgp/mechanics/ModeQp.h"
+#include "cmgp/common/PlanTolerances.h"
 #include "cmgp/modes/ModeEnumeration.h"
 #include "support/TestUtilities.h"
 
@@ -34,8 +35,6 @@ namespace cmgp {
 namespace {
 
 constexpr unsigned kSeed = 20210530;
-constexpr double kPlanMaxPenetration = 2e-3;  // spec/plan-format.md rule 2 [m]
-constexpr double kPlanMaxStep = 0.25;         // spec/plan-format.md rule 5 [m + rad]
 constexpr double kMaxGap = 5e-3;              // largest gap of a generated near-contact pose [m]
 constexpr int kPosesPerProblem = 400;         // near-contact poses per reference problem
 constexpr int kModesPerPose = 4;              // mode QPs per pose (random modes of its contacts)
@@ -364,7 +363,7 @@ TEST_P(ReferenceProblemRobustness, EnumerationQpAndIntegrationKeepTheirInvariant
             ASSERT_TRUE(pose.vector().allFinite());
             const double depth = detector.penetrationDepth(pose);
             tally.maxPenetration = std::max(tally.maxPenetration, depth);
-            EXPECT_LE(depth, kPlanMaxPenetration) << "state " << s << " from " << X.vector().transpose();
+            EXPECT_LE(depth, ObjectTolerances::forArea(problem.objectOutline.area()).penetration) << "state " << s << " from " << X.vector().transpose();
             for (const Contact& finger : fingers) {
                 const double clearance = detector.fingerClearance(pose.transformPoint(finger.point), problem.fingerRadius);
                 tally.maxFingerPenetration = std::max(tally.maxFingerPenetration, -clearance);
@@ -376,7 +375,7 @@ TEST_P(ReferenceProblemRobustness, EnumerationQpAndIntegrationKeepTheirInvariant
     const ForwardIntegratorParameters& p = integrator->parameters();
     EXPECT_LE(tally.maxPenetration, p.backoffWindow + 1e-9);
     EXPECT_LE(tally.maxFingerPenetration, p.fingerTolerance + 1e-9);
-    EXPECT_LE(tally.maxStep, std::min(p.maxStepL1, kPlanMaxStep) + 1e-9);
+    EXPECT_LE(tally.maxStep, std::min(p.maxStepL1, kPlanMaxStepLength) + 1e-9);
     // Enough of everything was exercised for the properties to mean something.
     EXPECT_GT(tally.poses, static_cast<std::size_t>(kPosesPerProblem / 2));
     EXPECT_GT(tally.contacts, tally.poses / 2);

@@ -120,7 +120,7 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
             if (control->kind != Kind::kMove) continue;
             const auto steps = static_cast<std::size_t>(path->getControlDuration(i) + 0.5);
             const std::vector<double> fingers = fingerCoordinates(space, from);
-            const IntegrationResult result = model.leaseIntegrator()->integrate(
+            const IntegrationResult result = model.leaseIntegrator()->replay(
                 ManipulationStateSpace::pose(from), fingerContactsOf(model, fingers), control->move, steps);
             for (std::size_t k = 0; k < result.path.size(); ++k) {
                 const IntegrationState& state = result.path[k];

@@ -614,6 +614,26 @@ IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const std::ve
     return result;
 }
 
+IntegrationResult ForwardIntegrator::replay(const Pose2& start, const std::vector<Contact>& fingers_O,
+                                            const MoveCommand& command, std::size_t steps) {
+    IntegrationResult result;
+    result.command = command;
+    result.stop = IntegrationStop::kStepLimit;
+    Pose2 X = start;
+    while (result.path.size() < steps) {
+        StepResult next = step(X, fingers_O, command);
+        if (!next.moved) {
+            result.stop = next.stop;
+            break;
+        }
+        result.path.push_back(std::move(next.from));
+        X = next.next;
+    }
+    std::optional<IntegrationState> rest = restState(X, fingers_O);
+    result.path.push_back(rest ? std::move(*rest) : unsupportedState(X, fingers_O.size()));
+    return result;
+}
+
 IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const ContactMode& mode,
                                                const std::vector<Contact>& fingers_O, const Pose2& target,
                                                std::size_t maxSteps, const std::function<bool()>& terminate,

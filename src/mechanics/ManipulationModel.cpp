@@ -46,8 +46,8 @@ std::vector<std::pair<double, double>> allowedArcsOf(const Problem& problem) {
     return allowed;
 }
 
-// The defaults' shares of eps_pen: the detector tolerates half of it, and a back-off onto a new
-// contact ends within a twentieth of it.
+// The defaults' shares of eps_pen: the detector and the finger disks tolerate half of it, and a
+// back-off onto a new contact ends within a twentieth of it.
 constexpr double kPenetrationShare = 0.5;
 constexpr double kBackoffShare = 0.05;
 
@@ -58,6 +58,8 @@ PhysicsParameters PhysicsParameters::forProblem(const Problem& problem) {
     PhysicsParameters parameters;
     parameters.contacts.maxPenetration = std::min(parameters.contacts.maxPenetration, kPenetrationShare * penetration);
     parameters.integrator.backoffWindow = std::min(parameters.integrator.backoffWindow, kBackoffShare * penetration);
+    parameters.integrator.fingerTolerance =
+        std::min(parameters.integrator.fingerTolerance, kPenetrationShare * penetration);
     return parameters;
 }
 

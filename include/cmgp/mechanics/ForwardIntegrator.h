@@ -260,6 +260,21 @@ public:
                                 const std::function<bool()>& terminate = {}, const EdgeStops& stops = {});
 
     /**
+     * \brief A recorded edge, exactly: `steps` steps of `command` from `start` (an edge of any
+     * planner's tree, which OMPL's step-wise propagation produced or integrate() returned), with no
+     * stop of its own, ending with the rest state at the last pose, or unsupportedState() there
+     * when nothing holds the object (a stock planner's edge may end anywhere).
+     * @param[in] start object pose X_WO
+     * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
+     * @param[in] command the mode and target of the edge
+     * @param[in] steps the number of steps of the edge
+     * @return the command and the path: one state per step taken (fewer only if a step holds)
+     * @throws cmgp::Exception as step()
+     */
+    IntegrationResult replay(const Pose2& start, const std::vector<Contact>& fingers_O, const MoveCommand& command,
+                             std::size_t steps);
+
+    /**
      * \brief The object at rest at a pose: static equilibrium with the fingers and the touching
      * environment contacts sticking (ModeQp::staticEquilibrium()), as plan rules 4 and 5 require.
      * @param[in] X_WO object pose in the world

@@ -30,11 +30,11 @@ struct PhysicsParameters {
     ModeEnumerationParameters enumeration;
 
     /**
-     * \brief The defaults for a problem: the tolerated penetration and the back-off window scale
+     * \brief The defaults for a problem: the tolerated penetrations and the back-off window scale
      * with the object where its eps_pen (plan rule 2) is below the fixed defaults.
      * @param[in] problem a validated problem
-     * @return maxPenetration = min(1e-3, eps_pen / 2), backoffWindow = min(1e-4, eps_pen / 20) [m],
-     * everything else at its default
+     * @return maxPenetration and fingerTolerance = min(1e-3, eps_pen / 2), backoffWindow =
+     * min(1e-4, eps_pen / 20) [m], everything else at its default
      */
     static PhysicsParameters forProblem(const Problem& problem);
 };

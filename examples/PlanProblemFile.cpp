@@ -36,9 +36,9 @@ int main(int argc, char** argv) {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         const double timeLimit = argc > 3 ? std::stod(argv[3]) : kDefaultTimeLimitSeconds;  // wall time
 
-        // The problem's own `planner:` block overrides the defaults (as `cmgp plan` does).
+        // ManipulationSetup applies the problem's own `planner:` block over the defaults (as `cmgp plan` does).
         const cmgp::Problem problem = cmgp::loadProblem(argv[1]);
-        cmgp::ManipulationSetup setup(problem, cmgp::ManipulationSetup::problemSettings(problem), "ContactModeRRT");
+        cmgp::ManipulationSetup setup(problem, {}, "ContactModeRRT");
         setup.setup();
 
         // ManipulationSetup is a control::SimpleSetup: solve() runs the planner on its problem definition.

@@ -12,6 +12,7 @@
 
 #include "cmgp/common/Exception.h"
 #include "cmgp/mechanics/StabilityMargin.h"
+#include "cmgp/planners/CheckedParam.h"
 #include "cmgp/planners/PathStatistics.h"
 #include "cmgp/spaces/ManipulationGoal.h"
 
@@ -59,15 +60,22 @@ ContactModeRRT::ContactModeRRT(const ompl::control::SpaceInformationPtr& si, con
     : ompl::base::Planner(si, name) {
     specs_.approximateSolutions = true;
     specs_.directed = true;
-    declareParam<double>("goal_bias", this, &ContactModeRRT::setGoalBias, &ContactModeRRT::getGoalBias, "0.:.05:1.");
-    declareParam<double>("rotation_weight", this, &ContactModeRRT::setRotationWeight,
-                         &ContactModeRRT::getRotationWeight, "0.01:0.01:10.");
-    declareParam<unsigned int>("relocation_attempts", this, &ContactModeRRT::setRelocationAttempts,
-                               &ContactModeRRT::getRelocationAttempts, "0:1:100");
-    declareParam<double>("stability_margin_threshold", this, &ContactModeRRT::setStabilityMarginThreshold,
-                         &ContactModeRRT::getStabilityMarginThreshold, "-1.:0.01:100.");
-    declareParam<double>("duplicate_distance", this, &ContactModeRRT::setDuplicateDistance,
-                         &ContactModeRRT::getDuplicateDistance, "0.:0.0001:0.1");
+    // Checked parameters: params().setParam() returns false with a warning for a rejected value.
+    declareCheckedParam<double>(
+        params(), "goal_bias", [this](double value) { setGoalBias(value); }, [this] { return getGoalBias(); },
+        "0.:.05:1.");
+    declareCheckedParam<double>(
+        params(), "rotation_weight", [this](double value) { setRotationWeight(value); },
+        [this] { return getRotationWeight(); }, "0.01:0.01:10.");
+    declareCheckedParam<unsigned int>(
+        params(), "relocation_attempts", [this](unsigned int value) { setRelocationAttempts(value); },
+        [this] { return getRelocationAttempts(); }, "0:1:100");
+    declareCheckedParam<double>(
+        params(), "stability_margin_threshold", [this](double value) { setStabilityMarginThreshold(value); },
+        [this] { return getStabilityMarginThreshold(); }, "-1.:0.01:100.");
+    declareCheckedParam<double>(
+        params(), "duplicate_distance", [this](double value) { setDuplicateDistance(value); },
+        [this] { return getDuplicateDistance(); }, "0.:0.0001:0.1");
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("tree nodes INTEGER", [this] { return std::to_string(treeNodes_.load()); });
     addPlannerProgressProperty("relocations INTEGER", [this] { return std::to_string(relocations_.load()); });

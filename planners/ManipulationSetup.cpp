@@ -14,7 +14,9 @@
 #include <map>
 
 #include "cmgp/common/Exception.h"
+#include "cmgp/planners/CheckedParam.h"
 #include "cmgp/planners/ContactModeRRT.h"
+#include "cmgp/planners/ModeGuidedControlSampler.h"
 #include "cmgp/spaces/ManipulationGoal.h"
 #include "cmgp/spaces/ManipulationValidityChecker.h"
 #include "cmgp/spaces/QuasistaticPropagator.h"
@@ -76,14 +78,65 @@ ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::control:
     if (name == "SST") return std::make_shared<ompl::control::SST>(si);
     if (name == "EST") return std::make_shared<ompl::control::EST>(si);
     if (name == "PDST") return std::make_shared<ompl::control::PDST>(si);
+    if (name == "ModeGuidedRRT") return std::make_shared<ModeGuidedRRT>(si);
     return nullptr;
+}
+
+// Declares every physics parameter, read-only, on `space`'s ParamSet: every SpaceInformation
+// includes it, also after SpaceInformation::setup() rebuilds its own set, so Benchmark logs them.
+void declarePhysicsParameters(ManipulationStateSpace& space) {
+    PhysicsParameters physics = space.model().parameters();
+    for (const PhysicsField& field : physicsFields()) {
+        const std::string name = field.name;
+        const std::string value = formatValue(field.field(physics));
+        declareCheckedParam<std::string>(
+            space.params(), name,
+            [name](const std::string&) {
+                throw Exception(name + ": physics parameters are fixed when the ManipulationSetup is built");
+            },
+            [value] { return value; });
+    }
+}
+
+// The state space of a setup: the model with the physics of `settings`, its parameters declared.
+std::shared_ptr<ManipulationStateSpace> makeStateSpace(const Problem& problem,
+                                                       const std::vector<ParameterSetting>& settings) {
+    auto space = std::make_shared<ManipulationStateSpace>(
+        std::make_shared<const ManipulationModel>(problem, ManipulationSetup::physicsFrom(problem, settings)),
+        kStateRotationWeight, kFingerWeight);
+    declarePhysicsParameters(*space);
+    return space;
+}
+
+// The problem's `planner:` block, then `settings`.
+std::vector<ParameterSetting> withProblemSettings(const Problem& problem, const std::vector<ParameterSetting>& settings) {
+    std::vector<ParameterSetting> all = ManipulationSetup::problemSettings(problem);
+    all.insert(all.end(), settings.begin(), settings.end());
+    return all;
+}
+
+// Applies `setting` to a parameter `planner` declares, strictly: a rejected value throws.
+void applyPlannerSetting(ompl::base::Planner& planner, const ParameterSetting& setting) {
+    CMGP_THROW_UNLESS(planner.params().hasParam(setting.key),
+                      setting.origin << ": " << planner.getName() << " has no parameter \"" << setting.key << "\"");
+    const ompl::base::GenericParamPtr param = planner.params().getParam(setting.key);
+    if (auto* strict = dynamic_cast<StrictParam*>(param.get())) {
+        try {
+            strict->setValueOrThrow(setting.value);
+        } catch (const std::exception& error) {
+            throw Exception(setting.origin + ": " + error.what());
+        }
+        return;
+    }
+    CMGP_THROW_UNLESS(param->setValue(setting.value),
+                      setting.origin << ": \"" << setting.value << "\" is not a valid value");
 }
 
 }  // namespace
 
 const std::vector<std::string>& ManipulationSetup::plannerNames() {
-    static const std::vector<std::string> names = {"ContactModeRRT", "ContactModeTree", "RRT", "KPIECE1", "SST",
-                                                   "EST", "PDST"};
+    static const std::vector<std::string> names = {"ContactModeRRT", "ContactModeTree", "RRT",          "KPIECE1",
+                                                   "SST",            "EST",             "PDST",         "ModeGuidedRRT"};
     return names;
 }
 
@@ -120,12 +173,20 @@ std::vector<ParameterSetting> ManipulationSetup::problemSettings(const Problem& 
     return settings;
 }
 
+void ManipulationSetup::checkPlannerName(const std::string& name) {
+    const std::vector<std::string>& names = plannerNames();
+    if (std::find(names.begin(), names.end(), name) != names.end()) return;
+    std::string known;
+    for (const std::string& k : names) known += (known.empty() ? "" : ", ") + k;
+    throw Exception("unknown planner \"" + name + "\" (known: " + known + ")");
+}
+
 ManipulationSetup::ManipulationSetup(Problem problem, const std::vector<ParameterSetting>& settings,
                                      const std::string& plannerName)
-    : ompl::control::SimpleSetup(std::make_shared<ContactModeControlSpace>(std::make_shared<ManipulationStateSpace>(
-          std::make_shared<const ManipulationModel>(problem, physicsFrom(problem, settings)), kStateRotationWeight,
-          kFingerWeight))),
+    : ompl::control::SimpleSetup(std::make_shared<ContactModeControlSpace>(
+          makeStateSpace(problem, withProblemSettings(problem, settings)))),
       plannerName_(plannerName) {
+    checkPlannerName(plannerName);
     auto controlSpace = std::static_pointer_cast<ContactModeControlSpace>(getControlSpace());
     manipulationSpace_ = std::static_pointer_cast<ManipulationStateSpace>(getStateSpace());
     model_ = manipulationSpace_->modelPointer();
@@ -136,7 +197,6 @@ ManipulationSetup::ManipulationSetup(Problem problem, const std::vector<Paramete
     si->setMinMaxControlDuration(kMinControlSteps, kMaxControlSteps);
     setStatePropagator(std::make_shared<QuasistaticPropagator>(si));
     setStateValidityChecker(std::make_shared<ManipulationValidityChecker>(si));
-    declarePhysicsParameters();
 
     ompl::base::ScopedState<> start(manipulationSpace_);
     ManipulationStateSpace::setPose(start.get(), p.start);
@@ -149,46 +209,18 @@ ManipulationSetup::ManipulationSetup(Problem problem, const std::vector<Paramete
     setGoal(std::make_shared<ManipulationGoal>(si, p.goal));
 
     ompl::base::PlannerPtr planner = makePlanner(plannerName, si);
-    if (!planner) {
-        std::string known;
-        for (const std::string& name : plannerNames()) known += (known.empty() ? "" : ", ") + name;
-        throw Exception("--planner: unknown planner \"" + plannerName + "\" (known: " + known + ")");
-    }
     const auto physics = physicsParameterNames();
-    for (const ParameterSetting& setting : settings) {
-        if (std::find(physics.begin(), physics.end(), setting.key) != physics.end()) continue;
-        CMGP_THROW_UNLESS(planner->params().hasParam(setting.key),
-                          setting.origin << ": " << plannerName << " has no parameter \"" << setting.key << "\"");
-        bool accepted = false;
-        try {
-            accepted = planner->params().setParam(setting.key, setting.value);
-        } catch (const std::exception& error) {
-            throw Exception(setting.origin + ": " + error.what());
+    for (const ParameterSetting& setting : withProblemSettings(p, settings)) {
+        if (std::find(physics.begin(), physics.end(), setting.key) == physics.end()) {
+            applyPlannerSetting(*planner, setting);
         }
-        CMGP_THROW_UNLESS(accepted, setting.origin << ": \"" << setting.value << "\" is not a valid value");
     }
     setPlanner(planner);
 }
 
 ompl::base::PlannerPtr ManipulationSetup::allocatePlanner(const std::string& name) const {
-    ompl::base::PlannerPtr planner = makePlanner(name, getSpaceInformation());
-    CMGP_THROW_UNLESS(planner != nullptr, "unknown planner \"" << name << "\"");
-    return planner;
-}
-
-void ManipulationSetup::declarePhysicsParameters() {
-    ompl::base::ParamSet& params = getSpaceInformation()->params();
-    auto physics = std::make_shared<PhysicsParameters>(model_->parameters());
-    for (const PhysicsField& field : physicsFields()) {
-        const std::string name = field.name;
-        auto accessor = field.field;
-        params.declareParam<std::string>(
-            name,
-            [name](const std::string&) {
-                throw Exception(name + ": physics parameters are fixed when the ManipulationSetup is built");
-            },
-            [physics, accessor] { return formatValue(accessor(*physics)); });
-    }
+    checkPlannerName(name);
+    return makePlanner(name, getSpaceInformation());
 }
 
 std::vector<std::pair<std::string, std::string>> ManipulationSetup::parameterValues() const {

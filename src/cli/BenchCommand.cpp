@@ -36,7 +36,6 @@
 #include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/planners/GeometricBaseline.h"
 #include "cmgp/planners/ManipulationSetup.h"
-#include "cmgp/planners/ModeGuidedControlSampler.h"
 #include "cmgp/planners/PathStatistics.h"
 #include "cmgp/planners/PlanBuilder.h"
 
@@ -83,25 +82,17 @@ Shard parseShard(const std::string& text) {
     return Shard{k - 1, n};
 }
 
-/// Stock control::RRT with the mode-guided directed control sampler (not a ManipulationSetup planner).
-const char* const kModeGuidedRRT = "ModeGuidedRRT";
 /// Stock geometric::RRT with the physics validity checker and motion validator (a geometric setup).
 const char* const kGeometricRRT = "GeometricRRT";
 
-/// The planners `--planners` accepts: ManipulationSetup's, ModeGuidedRRT and GeometricRRT.
+/// The planners `--planners` accepts: ManipulationSetup's and GeometricRRT.
 std::vector<std::string> benchPlannerNames() {
     std::vector<std::string> names = ManipulationSetup::plannerNames();
-    names.emplace_back(kModeGuidedRRT);
     names.emplace_back(kGeometricRRT);
     return names;
 }
 
 bool isGeometric(const std::string& name) { return name == kGeometricRRT; }
-
-ompl::base::PlannerPtr allocateControlPlanner(const ManipulationSetup& setup, const std::string& name) {
-    if (name == kModeGuidedRRT) return std::make_shared<ModeGuidedRRT>(setup.getSpaceInformation());
-    return setup.allocatePlanner(name);
-}
 
 std::vector<std::string> parsePlanners(const std::string& text) {
     const std::vector<std::string> known = benchPlannerNames();
@@ -372,7 +363,7 @@ public:
                         recordControlRun(setup_, *p, nextRunIndex(), run);
                     });
             }
-            planner = allocateControlPlanner(setup_, plannerName);
+            planner = setup_.allocatePlanner(plannerName);
             benchmark = control_.get();
         }
         applyProblemSettings(problem, *planner);
@@ -452,8 +443,7 @@ int runBench(const std::vector<std::string>& arguments) {
                              " (the logs are named after the problems)");
         }
         fileOfName[problem.name] = file;
-        const std::vector<ParameterSetting> settings = ManipulationSetup::problemSettings(problem);
-        setups.push_back(std::make_unique<ManipulationSetup>(std::move(problem), settings));
+        setups.push_back(std::make_unique<ManipulationSetup>(std::move(problem)));
     }
     const bool severalProblems = setups.size() > 1;
     std::vector<OutputFile> logs;

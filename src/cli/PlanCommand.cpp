@@ -120,6 +120,15 @@ ompl::base::PlannerTerminationCondition terminationCondition(const PlanLimits& l
     return ptc;
 }
 
+// Refuses an unknown --planner NAME before the problem is set up.
+void checkPlannerOption(const std::string& name) {
+    try {
+        ManipulationSetup::checkPlannerName(name);
+    } catch (const Exception& error) {
+        throw UsageError(std::string("--planner: ") + error.what());
+    }
+}
+
 PlanPlannerInfo plannerInfo(const ManipulationSetup& setup, const ompl::control::PlannerData& data) {
     const auto* modePlanner = dynamic_cast<const ContactModeRRT*>(setup.getPlanner().get());
     PlanPlannerInfo info;
@@ -183,10 +192,12 @@ int runPlan(const std::vector<std::string>& arguments) {
     checkOutputFiles(outputFiles(parser), {{"the problem file", problemPath}});
 
     Problem problem = loadProblem(problemPath);
-    std::vector<ParameterSetting> settings = ManipulationSetup::problemSettings(problem);
-    for (ParameterSetting& setting : commandLineSettings(parser.values("--set"))) settings.push_back(setting);
     const std::string plannerName = parser.value("--planner").value_or("ContactModeRRT");
-    ManipulationSetup setup(problem, settings, plannerName);
+    checkPlannerOption(plannerName);
+    const std::vector<ParameterSetting> commandLine = commandLineSettings(parser.values("--set"));
+    ManipulationSetup setup(problem, commandLine, plannerName);
+    std::vector<ParameterSetting> settings = ManipulationSetup::problemSettings(problem);
+    settings.insert(settings.end(), commandLine.begin(), commandLine.end());
     checkSettingValues(setup.getPlanner()->params(), settings);
     setup.setup();
 
@@ -229,8 +240,9 @@ const CommandRegistration registration({
     "                      another limit)\n"
     "  --max-nodes N       stop when the tree has N nodes (ContactModeRRT, ContactModeTree)\n"
     "  --max-iterations N  stop after N iterations (deterministic with --seed)\n"
-    "  --planner NAME      ContactModeRRT (default), ContactModeTree, or OMPL's control RRT, KPIECE1, SST,\n"
-    "                      EST, PDST (random contact modes, no mode guidance)\n"
+    "  --planner NAME      ContactModeRRT (default), ContactModeTree, OMPL's control RRT, KPIECE1, SST,\n"
+    "                      EST, PDST (random contact modes, no mode guidance), or ModeGuidedRRT (OMPL's\n"
+    "                      control RRT steering by contact modes)\n"
     "  --set KEY=VALUE     overrides a planner or physics parameter (after the problem's planner: block)\n"
     "  --svg, --html       also write the SVG figure / the animated HTML viewer of the plan\n"
     "  --quiet             no progress or summary lines on standard error\n"

@@ -87,6 +87,7 @@ TEST(CmgpCli, BadUsageIsOneErrorLineAndExitOne) {
         {"frobnicate", "cmgp: error: frobnicate: unknown subcommand"},
         {"plan " + p + " --set goal_bais=0.1", "cmgp: error: --set goal_bais: ContactModeRRT has no parameter"},
         {"plan " + p + " --set goal_bias", "cmgp: error: --set: expected KEY=VALUE"},
+        {"plan " + p + " --set goal_bias=2", "cmgp: error: --set goal_bias: goal_bias: must be in [0, 1], got 2"},
         {"plan " + p + " --planner Nope", "cmgp: error: --planner: unknown planner \"Nope\""},
         {"plan " + p + " --out " + p, "refusing to overwrite an input"},
         {"plan " + p + " --seed 0", "cmgp: error: --seed: \"0\" is not an integer in [1, 18446744073709551615]"},
@@ -127,6 +128,15 @@ TEST(CmgpPlan, SolvesProblem01DeterministicallyAndThePlanPassesCheck) {
     EXPECT_EQ(json.at("steps").front().at("event"), "start");
     const auto check = runCmgp("check " + problem + " " + quoted(dir + "/a.json"));
     EXPECT_EQ(check.exitCode, 0) << check.out << check.err;
+}
+
+TEST(CmgpPlan, PlansWithModeGuidedRRTByName) {
+    const std::string dir = test::makeTempDir();
+    const auto r = runCmgp("plan " + quoted(problemPath("01_move_and_pivot_block")) +
+                           " --planner ModeGuidedRRT --seed 1 --time-limit 0.5 --quiet --out " + quoted(dir + "/p.json"));
+    ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 2) << r.err;
+    const auto json = nlohmann::json::parse(test::readFile(dir + "/p.json"));
+    EXPECT_EQ(json.at("planner").at("name"), "ModeGuidedRRT");
 }
 
 TEST(CmgpPlan, UnsolvedRunsWriteAPartialPlanAndExitTwo) {

@@ -182,7 +182,7 @@ TEST(ContactModeRRT, SetupParametersRouteToPlannerAndPhysics) {
                            "--set goal_bais: ContactModeRRT has no parameter \"goal_bais\"");
     CMGP_EXPECT_THROW_WITH(ManipulationSetup(problem, {{"contact_band", "0.5", "p.yaml: planner.contact_band"}}),
                            "p.yaml: planner.contact_band: must be in");
-    CMGP_EXPECT_THROW_WITH(ManipulationSetup(problem, {}, "RRTStar"), "--planner: unknown planner \"RRTStar\"");
+    CMGP_EXPECT_THROW_WITH(ManipulationSetup(problem, {}, "RRTStar"), "unknown planner \"RRTStar\" (known: ");
 }
 
 TEST(ContactModeRRT, HonoursATerminationFiredFromAnotherThread) {

@@ -37,7 +37,7 @@ TEST_P(PlannedReferenceProblem, SolutionsReplayExactlyAndPassTheChecker) {
     const Problem problem = loadProblem(GetParam());
     int solved = 0;
     for (int run = 0; run < kRunsPerProblem; ++run) {
-        ManipulationSetup setup(problem, ManipulationSetup::problemSettings(problem));
+        ManipulationSetup setup(problem);
         setup.setup();
         const auto& planner = dynamic_cast<const ContactModeRRT&>(*setup.getPlanner());
         setup.solve(ompl::base::PlannerTerminationCondition(

@@ -32,27 +32,35 @@ struct ParameterSetting {
  *
  * Physics parameters (contact_band, max_penetration, step_size, friction_margin, velocity_margin,
  * force_regularization) are fixed when the setup is built, because the planner, the propagator and
- * the plan checker must agree on them; they are also declared (read-only) on the
- * SpaceInformation's ParamSet so that OMPL's Benchmark logs them. Every other setting is a
- * parameter of the planner, by the name it declares to OMPL.
+ * the plan checker must agree on them; they are also declared (read-only: setParam() returns false
+ * with a warning) on the state space's ParamSet, which every SpaceInformation includes before and
+ * after its setup(), so that OMPL's Benchmark logs them. Every other setting is a parameter of the
+ * planner, by the name it declares to OMPL.
  */
 class ManipulationSetup : public ompl::control::SimpleSetup {
 public:
-    /// \brief The planners `plannerName` accepts: ContactModeRRT, ContactModeTree and OMPL's control
-    /// RRT, KPIECE1, SST, EST and PDST (random contact modes, no mode guidance).
+    /// \brief The planners `plannerName` accepts: ContactModeRRT, ContactModeTree, OMPL's control
+    /// RRT, KPIECE1, SST, EST and PDST (random contact modes, no mode guidance) and ModeGuidedRRT
+    /// (OMPL's control RRT steering by contact modes).
     /// @return the names, in that order
     static const std::vector<std::string>& plannerNames();
+
+    /// \brief Refuses a name that is not one of plannerNames().
+    /// @param[in] name a planner name
+    /// @throws cmgp::Exception "unknown planner "<name>" (known: ContactModeRRT, ...)"
+    static void checkPlannerName(const std::string& name);
 
     /**
      * \brief Builds the model, the spaces (propagation step size 1, control durations 1 to 20
      * steps), the propagator, the validity checker, the start (the problem's pose and initial
-     * fingers), the goal and the planner. The problem's own `planner:` block is applied only when
-     * passed in `settings` (see problemSettings()).
+     * fingers), the goal and the planner. The problem's own `planner:` block (problemSettings()) is
+     * applied first, then `settings`.
      * @param[in] problem a loaded problem
-     * @param[in] settings parameter overrides, applied in order (later ones win)
+     * @param[in] settings parameter overrides, applied in order after the problem's block (later
+     *            ones win)
      * @param[in] plannerName one of plannerNames()
-     * @throws cmgp::Exception "<origin>: <what>" for an unknown key or a bad value, or an unknown
-     *         planner; also if ManipulationModel rejects the problem
+     * @throws cmgp::Exception "<origin>: <what>" for an unknown key or a bad value; checkPlannerName()'s
+     *         message for an unknown planner; also if ManipulationModel rejects the problem
      */
     explicit ManipulationSetup(Problem problem, const std::vector<ParameterSetting>& settings = {},
                                const std::string& plannerName = "ContactModeRRT");
@@ -104,8 +112,6 @@ public:
     static std::vector<ParameterSetting> problemSettings(const Problem& problem);
 
 private:
-    void declarePhysicsParameters();
-
     std::shared_ptr<const ManipulationModel> model_;
     std::shared_ptr<ManipulationStateSpace> manipulationSpace_;
     std::string plannerName_;

@@ -53,6 +53,7 @@ file(GLOB CMGP_CLI_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/cli/*.cp
 add_executable(cmgp ${CMGP_CLI_SOURCES})
 set_target_properties(cmgp PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
 target_link_libraries(cmgp PRIVATE cmgp::ompl nlohmann_json::nlohmann_json cmgp_warnings)
+target_compile_definitions(cmgp PRIVATE CMGP_VERSION="${PROJECT_VERSION}")
 
 if(CMGP_BUILD_TESTS)
   enable_testing()

@@ -161,6 +161,16 @@ void applyProblemSettings(const Problem& problem, ompl::base::Planner& planner) 
 
 std::string booleanValue(bool value) { return value ? "1" : "0"; }
 
+/// The log with omplVersion() on its "OMPL version" line where Benchmark wrote OMPL_VERSION,
+/// which Debian's OMPL leaves empty (ompl_benchmark_statistics reads it into experiments.version).
+std::string withOmplVersion(std::string log) {
+    const std::string emptyVersionLine = "OMPL version \n";
+    if (log.compare(0, emptyVersionLine.size(), emptyVersionLine) == 0) {
+        log.replace(0, emptyVersionLine.size(), "OMPL version " + omplVersion() + "\n");
+    }
+    return log;
+}
+
 /**
  * A Benchmark that runs one planner per benchmark() call (each with its own memory baseline and its
  * own number of runs, as a shard needs) and merges the calls into one experiment, one log.
@@ -207,7 +217,7 @@ public:
         exp_ = merged_;
         std::ostringstream out;
         saveResultsToStream(out);
-        return out.str();
+        return withOmplVersion(out.str());
     }
 
 private:
@@ -315,10 +325,6 @@ std::string summary(const ompl::tools::Benchmark::PlannerExperiment& experiment)
 
 std::string worldName(WorldType type) { return type == WorldType::kPlanar ? "planar" : "vertical"; }
 
-std::string omplVersion() {
-    return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
-           std::to_string(OMPL_PATCH_VERSION);
-}
 /// The experiment parameters of a problem's logs (names are SQL identifiers once spaces are dropped).
 void addExperimentParameters(ompl::tools::Benchmark& benchmark, const Problem& problem, const Shard& shard) {
     benchmark.addExperimentParameter("problem", "VARCHAR", problem.name);
@@ -488,6 +494,7 @@ int runBench(const std::vector<std::string>& arguments) {
 
 const CommandRegistration registration({
     "bench",
+    "benchmarks planners on problems with OMPL's Benchmark and writes OMPL benchmark logs",
     "[PROBLEM.yaml...] [--runs N] [--time-limit S] [--planners A,B,...] [--log FILE.log]\n"
     "          [--shard K/N] [--seed N] [--quiet]",
     "Benchmarks planners on problems with OMPL's Benchmark and writes OMPL benchmark logs; turn them\n"

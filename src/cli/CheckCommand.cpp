@@ -45,7 +45,8 @@ int runCheck(const std::vector<std::string>& arguments) {
     return report.valid() ? kSuccess : kNegativeAnswer;
 }
 
-const CommandRegistration kCheckRegistration{Command{"check", "PROBLEM.yaml PLAN.json", kCheckHelp, &runCheck}};
+const CommandRegistration kCheckRegistration{Command{"check", "re-verifies a plan from scratch: one line per broken rule and a summary",
+                                                      "PROBLEM.yaml PLAN.json", kCheckHelp, &runCheck}};
 
 }  // namespace
 

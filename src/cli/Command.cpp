@@ -10,6 +10,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <ompl/config.h>
+
 #include "cmgp/common/Exception.h"
 #include "cmgp/io/AtomicFile.h"
 
@@ -25,6 +27,11 @@ std::map<std::string, Command>& registry() {
 const std::map<std::string, Command>& commands() { return registry(); }
 
 CommandRegistration::CommandRegistration(Command command) { registry()[command.name] = std::move(command); }
+
+std::string omplVersion() {
+    return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+           std::to_string(OMPL_PATCH_VERSION);
+}
 
 ArgumentParser::ArgumentParser(std::vector<std::string> valueOptions, std::vector<std::string> flagOptions,
                                std::vector<std::string> repeatableOptions)

@@ -19,9 +19,10 @@ namespace cmgp::cli {
 /// Exit codes of every subcommand (spec/cli.md).
 enum ExitCode : int { kSuccess = 0, kBadInput = 1, kNegativeAnswer = 2, kInternalError = 3 };
 
-/// A subcommand: its name, one-line synopsis, full help text and entry point.
+/// A subcommand: its name, one-line description, synopsis, full help text and entry point.
 struct Command {
     std::string name;
+    std::string summary;   ///< what it does, one line for the top-level help
     std::string synopsis;  ///< e.g. "PROBLEM.yaml --pose X,Y,THETA"
     std::string help;      ///< what it does and its options
     int (*run)(const std::vector<std::string>& arguments){nullptr};
@@ -86,6 +87,9 @@ inline constexpr double kUnlimitedTimeSeconds = 1e9;
 /// Parses a time limit in seconds (a number > 0) for `option`; limits above kUnlimitedTimeSeconds
 /// are clamped to it. @throws UsageError
 double parseTimeLimit(const std::string& text, const std::string& option);
+
+/// The version of the OMPL cmgp was built with, "major.minor.patch" (Debian's OMPL_VERSION is empty).
+std::string omplVersion();
 
 /// Writes `text` to standard output and flushes it. @throws cmgp::Exception "standard output: cannot
 /// write: <reason>" when the stream fails (a full disk, a closed descriptor, a reader that went away)

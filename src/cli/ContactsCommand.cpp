@@ -64,6 +64,7 @@ int runModes(const std::vector<std::string>& arguments) {
 
 const CommandRegistration contactsRegistration({
     "contacts",
+    "prints the object-environment contacts at a pose, as JSON",
     "PROBLEM.yaml --pose X,Y,THETA",
     "Prints, as JSON, every object-environment contact within the contact band (the problem's\n"
     "planner.contact_band, default 0.01 m) at the object pose X,Y,THETA (metres, radians):\n"
@@ -74,6 +75,7 @@ const CommandRegistration contactsRegistration({
 
 const CommandRegistration modesRegistration({
     "modes",
+    "prints the contacts at a pose and every kinematically feasible contact mode, as JSON",
     "PROBLEM.yaml --pose X,Y,THETA",
     "Prints, as JSON, the contacts at the pose (as `cmgp contacts`) and every kinematically feasible\n"
     "contact mode of them, one state per contact in contact order:\n"

@@ -4,9 +4,11 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <iomanip>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -17,13 +19,26 @@
 
 namespace {
 
+// Spaces between the longest subcommand name and the descriptions of the top-level help.
+constexpr std::size_t kHelpColumnGap = 2;
+
+// One line per subcommand: its name and what it does.
 void printUsage(std::ostream& out) {
-    out << "usage: cmgp <subcommand> [arguments]   (cmgp <subcommand> --help for details)\n\n"
+    out << "usage: cmgp <subcommand> [arguments]   (cmgp <subcommand> --help for details)\n"
+           "       cmgp --version\n\n"
            "Contact-mode guided quasistatic manipulation planning in 2D (Cheng et al., ICRA 2021).\n\n"
            "subcommands:\n";
+    std::size_t width = 0;
+    for (const auto& [name, command] : cmgp::cli::commands()) width = std::max(width, name.size());
     for (const auto& [name, command] : cmgp::cli::commands()) {
-        out << "  cmgp " << name << " " << command.synopsis << "\n";
+        out << "  " << std::left << std::setw(static_cast<int>(width + kHelpColumnGap)) << name << command.summary
+            << "\n";
     }
+}
+
+// "cmgp 0.1.0 (OMPL 1.5.2)".
+void printVersion(std::ostream& out) {
+    out << "cmgp " << CMGP_VERSION << " (OMPL " << cmgp::cli::omplVersion() << ")\n";
 }
 
 // Prints one error line on stderr, "cmgp: <kind>: <message>"; the message is made one line.
@@ -93,6 +108,10 @@ int main(int argc, char** argv) {
     if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h" || arguments[0] == "help") {
         printUsage(arguments.empty() ? std::cerr : std::cout);
         return checkStandardOutput(arguments.empty() ? kBadInput : kSuccess);
+    }
+    if (arguments[0] == "--version") {
+        printVersion(std::cout);
+        return checkStandardOutput(kSuccess);
     }
     const auto it = commands().find(arguments[0]);
     if (it == commands().end()) {

@@ -231,6 +231,7 @@ int runPlan(const std::vector<std::string>& arguments) {
 
 const CommandRegistration registration({
     "plan",
+    "plans a problem and writes the plan, checked, with its verdict",
     "PROBLEM.yaml [--seed N] [--time-limit S] [--max-nodes N] [--max-iterations N] [--planner NAME]\n"
     "          [--set KEY=VALUE]... [--out PLAN.json] [--svg FILE.svg] [--html FILE.html] [--quiet]",
     "Plans the problem and writes the plan (cmgp-plan/1 JSON) to --out, or to standard output.\n"

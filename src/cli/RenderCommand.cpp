@@ -72,7 +72,8 @@ int runRender(const std::vector<std::string>& arguments) {
 }
 
 const CommandRegistration kRenderRegistration{
-    Command{"render", "PROBLEM.yaml [PLAN.json] --svg FILE.svg | --html FILE.html", kRenderHelp, &runRender}};
+    Command{"render", "draws the scene (and a plan) as an SVG figure or an animated HTML viewer",
+            "PROBLEM.yaml [PLAN.json] --svg FILE.svg | --html FILE.html", kRenderHelp, &runRender}};
 
 }  // namespace
 

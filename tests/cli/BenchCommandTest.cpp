@@ -70,6 +70,13 @@ TEST(BenchCommand, TinyBenchmarkGoesThroughOmplBenchmarkStatistics) {
     makeDatabase(quoted(log), database);
     EXPECT_EQ(query(database, "SELECT name, problem, world, fingers, obstacles, ompl_version, seed FROM experiments"),
               "move_and_pivot_block|move_and_pivot_block|vertical|2|1|1.5.2|7\n");
+    EXPECT_EQ(text.rfind("OMPL version 1.5.2\n", 0), 0u) << text.substr(0, 40);
+    // ompl_benchmark_statistics stores "<library> <version>" from the log's first line (was "OMPL version").
+    EXPECT_EQ(query(database, "SELECT version FROM experiments"), "OMPL 1.5.2\n");
+    // The physics parameters are among every planner's logged settings.
+    EXPECT_EQ(query(database, "SELECT count(*) FROM plannerConfigs WHERE settings LIKE '%contact_band%' AND "
+                              "settings LIKE '%step_size%'"),
+              "2\n");
     EXPECT_EQ(query(database, "SELECT p.name, count(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid "
                               "GROUP BY p.name ORDER BY p.name"),
               "control_ContactModeRRT|2\ncontrol_RRT|2\n");

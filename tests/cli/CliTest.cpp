@@ -110,6 +110,22 @@ TEST(CmgpCli, EverySubcommandHasHelp) {
     EXPECT_EQ(runCmgp("").exitCode, 1);
 }
 
+TEST(CmgpCli, TopLevelHelpDescribesEverySubcommandInOneLine) {
+    const auto r = runCmgp("--help");
+    ASSERT_EQ(r.exitCode, 0);
+    for (const char* command : {"plan", "check", "contacts", "modes", "render", "bench"}) {
+        EXPECT_TRUE(std::regex_search(r.out, std::regex(std::string("\n  ") + command + " +[a-z][^\n]{10,}\n")))
+            << command << "\n" << r.out;
+    }
+}
+
+TEST(CmgpCli, VersionNamesCmgpAndOmpl) {
+    const auto r = runCmgp("--version");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(std::regex_match(r.out, std::regex("cmgp [0-9]+\\.[0-9]+\\.[0-9]+ \\(OMPL 1\\.5\\.2\\)\n"))) << r.out;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
 TEST(CmgpPlan, SolvesProblem01DeterministicallyAndThePlanPassesCheck) {
     const std::string dir = test::makeTempDir();
     const std::string problem = quoted(problemPath("01_move_and_pivot_block"));

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "cmgp/common/Exception.h"
 #include "cmgp/mechanics/StabilityMargin.h"
@@ -47,6 +48,22 @@ private:
     std::chrono::steady_clock::time_point start_;
 };
 
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The entry of ContactModeRRT::parameterRanges() named `name` (every setter's own).
+const ContactModeRRT::ParameterRange& parameterRange(const std::string& name) {
+    for (const ContactModeRRT::ParameterRange& parameter : ContactModeRRT::parameterRanges()) {
+        if (name == parameter.name) return parameter;
+    }
+    throw Exception("ContactModeRRT has no parameter \"" + name + "\"");
+}
+
+// Throws "<name>: must be in <range>, got <value>" unless the parameter's range holds `value`.
+void requireInRange(const std::string& name, double value) {
+    const NumericRange& range = parameterRange(name).range;
+    CMGP_THROW_UNLESS(range.contains(value), name << ": must be in " << range.text() << ", got " << value);
+}
+
 /// |V|_W with W = diag(1, 1, l^2) (the mode QP's and the integrator's metric).
 double weightedNorm(const Twist2& V, double l) { return std::hypot(V.x(), V.y(), l * V.z()); }
 
@@ -56,6 +73,17 @@ double weightedDot(const Twist2& a, const Twist2& b, double l) {
 
 }  // namespace
 
+const std::vector<ContactModeRRT::ParameterRange>& ContactModeRRT::parameterRanges() {
+    static const std::vector<ParameterRange> ranges = {
+        {"goal_bias", {0.0, 1.0}, "0.:.05:1."},
+        {"rotation_weight", {0.0, kInfinity, /*lowOpen=*/true}, "0.01:0.01:10."},
+        {"relocation_attempts", {0.0, static_cast<double>(std::numeric_limits<unsigned int>::max())}, "0:1:100"},
+        {"stability_margin_threshold", {-kInfinity, kInfinity}, "-1.:0.01:100."},
+        {"duplicate_distance", {0.0, kInfinity}, "0.:0.0001:0.1"},
+    };
+    return ranges;
+}
+
 ContactModeRRT::ContactModeRRT(const ompl::control::SpaceInformationPtr& si, const std::string& name)
     : ompl::base::Planner(si, name) {
     specs_.approximateSolutions = true;
@@ -63,19 +91,19 @@ ContactModeRRT::ContactModeRRT(const ompl::control::SpaceInformationPtr& si, con
     // Checked parameters: params().setParam() returns false with a warning for a rejected value.
     declareCheckedParam<double>(
         params(), "goal_bias", [this](double value) { setGoalBias(value); }, [this] { return getGoalBias(); },
-        "0.:.05:1.");
+        parameterRange("goal_bias").rangeSuggestion);
     declareCheckedParam<double>(
         params(), "rotation_weight", [this](double value) { setRotationWeight(value); },
-        [this] { return getRotationWeight(); }, "0.01:0.01:10.");
+        [this] { return getRotationWeight(); }, parameterRange("rotation_weight").rangeSuggestion);
     declareCheckedParam<unsigned int>(
         params(), "relocation_attempts", [this](unsigned int value) { setRelocationAttempts(value); },
-        [this] { return getRelocationAttempts(); }, "0:1:100");
+        [this] { return getRelocationAttempts(); }, parameterRange("relocation_attempts").rangeSuggestion);
     declareCheckedParam<double>(
         params(), "stability_margin_threshold", [this](double value) { setStabilityMarginThreshold(value); },
-        [this] { return getStabilityMarginThreshold(); }, "-1.:0.01:100.");
+        [this] { return getStabilityMarginThreshold(); }, parameterRange("stability_margin_threshold").rangeSuggestion);
     declareCheckedParam<double>(
         params(), "duplicate_distance", [this](double value) { setDuplicateDistance(value); },
-        [this] { return getDuplicateDistance(); }, "0.:0.0001:0.1");
+        [this] { return getDuplicateDistance(); }, parameterRange("duplicate_distance").rangeSuggestion);
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("tree nodes INTEGER", [this] { return std::to_string(treeNodes_.load()); });
     addPlannerProgressProperty("relocations INTEGER", [this] { return std::to_string(relocations_.load()); });
@@ -86,21 +114,27 @@ ContactModeRRT::ContactModeRRT(const ompl::control::SpaceInformationPtr& si, con
 ContactModeRRT::~ContactModeRRT() { freeMemory(); }
 
 void ContactModeRRT::setGoalBias(double goalBias) {
-    CMGP_THROW_UNLESS(goalBias >= 0.0 && goalBias <= 1.0, "goal_bias: must be in [0, 1], got " << goalBias);
+    requireInRange("goal_bias", goalBias);
     goalBias_ = goalBias;
 }
 
 void ContactModeRRT::setRotationWeight(double rotationWeight) {
-    CMGP_THROW_UNLESS(rotationWeight > 0.0, "rotation_weight: must be > 0, got " << rotationWeight);
+    requireInRange("rotation_weight", rotationWeight);
     rotationWeight_ = rotationWeight;
 }
 
-void ContactModeRRT::setRelocationAttempts(unsigned int attempts) { relocationAttempts_ = attempts; }
+void ContactModeRRT::setRelocationAttempts(unsigned int attempts) {
+    requireInRange("relocation_attempts", attempts);
+    relocationAttempts_ = attempts;
+}
 
-void ContactModeRRT::setStabilityMarginThreshold(double threshold) { stabilityMarginThreshold_ = threshold; }
+void ContactModeRRT::setStabilityMarginThreshold(double threshold) {
+    requireInRange("stability_margin_threshold", threshold);
+    stabilityMarginThreshold_ = threshold;
+}
 
 void ContactModeRRT::setDuplicateDistance(double distance) {
-    CMGP_THROW_UNLESS(distance >= 0.0, "duplicate_distance: must be >= 0, got " << distance);
+    requireInRange("duplicate_distance", distance);
     duplicateDistance_ = distance;
 }
 

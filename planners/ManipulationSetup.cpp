@@ -36,19 +36,19 @@ constexpr unsigned int kMaxControlSteps = 20;
 struct PhysicsField {
     const char* name;
     std::function<double&(PhysicsParameters&)> field;
-    double low;   // inclusive
-    double high;  // inclusive
+    NumericRange range;
 };
 
 const std::vector<PhysicsField>& physicsFields() {
     static const std::vector<PhysicsField> fields = {
-        {"contact_band", [](PhysicsParameters& p) -> double& { return p.contacts.contactBand; }, 1e-6, 1e-2},
-        {"max_penetration", [](PhysicsParameters& p) -> double& { return p.contacts.maxPenetration; }, 1e-7, 1.9e-3},
-        {"step_size", [](PhysicsParameters& p) -> double& { return p.integrator.stepLength; }, 1e-3, 1.0},
-        {"friction_margin", [](PhysicsParameters& p) -> double& { return p.modeQp.frictionMargin; }, 0.0, 0.5},
-        {"velocity_margin", [](PhysicsParameters& p) -> double& { return p.modeQp.velocityMargin; }, 0.0, 0.1},
-        {"force_regularization", [](PhysicsParameters& p) -> double& { return p.modeQp.forceRegularization; }, 1e-9,
-         1e-1},
+        {"contact_band", [](PhysicsParameters& p) -> double& { return p.contacts.contactBand; }, {1e-6, 1e-2}},
+        {"max_penetration", [](PhysicsParameters& p) -> double& { return p.contacts.maxPenetration; },
+         {1e-7, 1.9e-3}},
+        {"step_size", [](PhysicsParameters& p) -> double& { return p.integrator.stepLength; }, {1e-3, 1.0}},
+        {"friction_margin", [](PhysicsParameters& p) -> double& { return p.modeQp.frictionMargin; }, {0.0, 0.5}},
+        {"velocity_margin", [](PhysicsParameters& p) -> double& { return p.modeQp.velocityMargin; }, {0.0, 0.1}},
+        {"force_regularization", [](PhysicsParameters& p) -> double& { return p.modeQp.forceRegularization; },
+         {1e-9, 1e-1}},
     };
     return fields;
 }
@@ -149,6 +149,12 @@ const std::vector<std::string>& ManipulationSetup::physicsParameterNames() {
     return names;
 }
 
+std::vector<std::pair<std::string, NumericRange>> ManipulationSetup::physicsParameterRanges() {
+    std::vector<std::pair<std::string, NumericRange>> ranges;
+    for (const PhysicsField& field : physicsFields()) ranges.emplace_back(field.name, field.range);
+    return ranges;
+}
+
 PhysicsParameters ManipulationSetup::physicsFrom(const Problem& problem,
                                                  const std::vector<ParameterSetting>& settings) {
     PhysicsParameters parameters = PhysicsParameters::forProblem(problem);
@@ -156,9 +162,8 @@ PhysicsParameters ManipulationSetup::physicsFrom(const Problem& problem,
         for (const PhysicsField& field : physicsFields()) {
             if (setting.key != field.name) continue;
             const double value = parseValue(setting);
-            CMGP_THROW_UNLESS(value >= field.low && value <= field.high,
-                              setting.origin << ": must be in [" << field.low << ", " << field.high << "], got "
-                                             << setting.value);
+            CMGP_THROW_UNLESS(field.range.contains(value),
+                              setting.origin << ": must be in " << field.range.text() << ", got " << setting.value);
             field.field(parameters) = value;
         }
     }

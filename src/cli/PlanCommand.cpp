@@ -229,6 +229,23 @@ int runPlan(const std::vector<std::string>& arguments) {
     return plan.solved && plan.verdict->valid() ? kSuccess : kNegativeAnswer;
 }
 
+// Width of the key column in the --set list of the help.
+constexpr int kSetKeyColumn = 28;
+
+// The --set keys with the values they accept, from the tables the setters and physicsFrom() check.
+std::string setKeysHelp() {
+    std::ostringstream out;
+    out << "--set keys of ContactModeRRT and ContactModeTree (OMPL's planners declare their own):\n";
+    for (const ContactModeRRT::ParameterRange& parameter : ContactModeRRT::parameterRanges()) {
+        out << "  " << std::left << std::setw(kSetKeyColumn) << parameter.name << parameter.range.text() << "\n";
+    }
+    out << "physics keys, for every planner:\n";
+    for (const auto& [name, range] : ManipulationSetup::physicsParameterRanges()) {
+        out << "  " << std::left << std::setw(kSetKeyColumn) << name << range.text() << "\n";
+    }
+    return out.str();
+}
+
 const CommandRegistration registration({
     "plan",
     "plans a problem and writes the plan, checked, with its verdict",
@@ -250,7 +267,8 @@ const CommandRegistration registration({
     "Every plan is checked with the rules of `cmgp check` and written with its verdict: \"valid\" and\n"
     "\"violations\" (one {\"step\", \"rule\", \"what\"} per broken rule); the summary line names the first.\n"
     "Exit status: 0 solved and valid, 1 bad input, 2 not solved within the limits (the best partial\n"
-    "plan is still written, with \"solved\": false) or a plan that fails the check, 3 internal error.\n",
+    "plan is still written, with \"solved\": false) or a plan that fails the check, 3 internal error.\n" +
+        setKeysHelp(),
     runPlan,
 });
 

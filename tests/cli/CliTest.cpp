@@ -119,6 +119,17 @@ TEST(CmgpCli, TopLevelHelpDescribesEverySubcommandInOneLine) {
     }
 }
 
+TEST(CmgpCli, PlanHelpListsTheSetKeysWithTheirRanges) {
+    const auto r = runCmgp("plan --help");
+    ASSERT_EQ(r.exitCode, 0);
+    for (const char* line : {"goal_bias +\\[0, 1\\]", "rotation_weight +\\(0, inf\\)",
+                             "relocation_attempts +\\[0, 4294967295\\]", "duplicate_distance +\\[0, inf\\)",
+                             "stability_margin_threshold +\\(-inf, inf\\)", "contact_band +\\[1e-06, 0.01\\]",
+                             "max_penetration +\\[1e-07, 0.0019\\]", "force_regularization +\\[1e-09, 0.1\\]"}) {
+        EXPECT_TRUE(std::regex_search(r.out, std::regex(std::string("\n  ") + line + "\n"))) << line << "\n" << r.out;
+    }
+}
+
 TEST(CmgpCli, VersionNamesCmgpAndOmpl) {
     const auto r = runCmgp("--version");
     EXPECT_EQ(r.exitCode, 0) << r.err;

@@ -119,6 +119,23 @@ TEST(ManipulationSetup, SetParamReturnsFalseWithAWarningForRejectedValues) {
     }
 }
 
+TEST(ManipulationSetup, ContactModeRRTDeclaresExactlyTheParametersOfItsRangeTable) {
+    ManipulationSetup setup(problem01());
+    std::map<std::string, std::string> declared;
+    setup.getPlanner()->params().getParams(declared);
+    std::map<std::string, std::string> tabled;
+    for (const ContactModeRRT::ParameterRange& parameter : ContactModeRRT::parameterRanges()) {
+        tabled[parameter.name] = declared.count(parameter.name) > 0 ? declared.at(parameter.name) : "missing";
+        EXPECT_EQ(setup.getPlanner()->params()[parameter.name].getRangeSuggestion(), parameter.rangeSuggestion);
+    }
+    EXPECT_EQ(tabled, declared);
+    // The setters reject what the table excludes, and setParam reports it.
+    EXPECT_FALSE(setup.getPlanner()->params().setParam("rotation_weight", "0"));
+    EXPECT_FALSE(setup.getPlanner()->params().setParam("duplicate_distance", "-0.001"));
+    EXPECT_FALSE(setup.getPlanner()->params().setParam("stability_margin_threshold", "inf"));
+    EXPECT_TRUE(setup.getPlanner()->params().setParam("stability_margin_threshold", "-1"));
+}
+
 TEST(ManipulationSetup, SettingsAreStillAppliedStrictly) {
     CMGP_EXPECT_THROW_WITH(ManipulationSetup(problem01(), {{"goal_bias", "2", "--set goal_bias"}}),
                            "--set goal_bias: goal_bias: must be in [0, 1], got 2");

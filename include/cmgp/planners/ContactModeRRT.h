@@ -15,6 +15,7 @@
 #include <optional>
 #include <vector>
 
+#include "cmgp/common/NumericRange.h"
 #include "cmgp/modes/ModeEnumeration.h"
 #include "cmgp/qp/ActiveSetQpSolver.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"
@@ -72,6 +73,17 @@ struct ContactModePlannerStatistics {
  */
 class ContactModeRRT : public ompl::base::Planner {
 public:
+    /// \brief A parameter ContactModeRRT declares to OMPL and the values its setter accepts.
+    struct ParameterRange {
+        const char* name;             ///< e.g. "goal_bias"
+        NumericRange range;           ///< what the setter accepts; anything else throws
+        const char* rangeSuggestion;  ///< OMPL's "low:step:high" suggestion for tuning tools
+    };
+    /// \brief Every parameter declared to OMPL with its accepted range (the table the setters check).
+    /// @return goal_bias, rotation_weight, relocation_attempts, stability_margin_threshold,
+    /// duplicate_distance
+    static const std::vector<ParameterRange>& parameterRanges();
+
     /**
      * \brief A planner on `si`; the spaces are checked by setup().
      * @param[in] si control space information over a ManipulationStateSpace and ContactModeControlSpace
@@ -108,7 +120,7 @@ public:
 
     /// \brief Sets `goal_bias`: the probability of drawing the goal as the target.
     /// @param[in] goalBias probability in [0, 1]
-    /// @throws cmgp::Exception if goalBias is outside [0, 1]
+    /// @throws cmgp::Exception if goalBias is outside [0, 1] (parameterRanges())
     void setGoalBias(double goalBias);
     /// \brief `goal_bias`.
     /// @return the probability of drawing the goal as the target
@@ -116,7 +128,7 @@ public:
     /// \brief Sets `rotation_weight`: w_r of the nearest-neighbour metric |dp| + w_r |dtheta|.
     /// @param[in] rotationWeight w_r [m/rad], > 0; read by the nearest-neighbour metric at every
     /// query, so change it only on an empty tree
-    /// @throws cmgp::Exception if rotationWeight <= 0
+    /// @throws cmgp::Exception if rotationWeight <= 0 (parameterRanges())
     void setRotationWeight(double rotationWeight);
     /// \brief `rotation_weight`.
     /// @return w_r [m/rad]
@@ -131,6 +143,7 @@ public:
     /// \brief Sets `stability_margin_threshold`: the minimum geometric stability margin of an edge's
     /// mode and fingers.
     /// @param[in] threshold margin [N, scaled wrench units]; negative = no filter
+    /// @throws cmgp::Exception if threshold is not finite (parameterRanges())
     void setStabilityMarginThreshold(double threshold);
     /// \brief `stability_margin_threshold`.
     /// @return the minimum margin [N]; negative = no filter
@@ -138,7 +151,7 @@ public:
     /// \brief Sets `duplicate_distance`: a new node closer than this (eq. 8 metric) to a node with
     /// the same fingers is a duplicate and not added.
     /// @param[in] distance [m], >= 0
-    /// @throws cmgp::Exception if distance < 0
+    /// @throws cmgp::Exception if distance < 0 (parameterRanges())
     void setDuplicateDistance(double distance);
     /// \brief `duplicate_distance`.
     /// @return the duplicate distance [m]

@@ -11,8 +11,10 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "cmgp/common/NumericRange.h"
 #include "cmgp/io/Problem.h"
 #include "cmgp/mechanics/ManipulationModel.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"
@@ -93,6 +95,10 @@ public:
     /// @return contact_band, max_penetration, step_size, friction_margin, velocity_margin,
     /// force_regularization
     static const std::vector<std::string>& physicsParameterNames();
+
+    /// \brief The physics parameters with the values physicsFrom() accepts (its own table).
+    /// @return (name, range) pairs in physicsParameterNames() order
+    static std::vector<std::pair<std::string, NumericRange>> physicsParameterRanges();
 
     /**
      * \brief The physics parameters among `settings`; other keys are ignored.

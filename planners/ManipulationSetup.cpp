@@ -135,8 +135,8 @@ void applyPlannerSetting(ompl::base::Planner& planner, const ParameterSetting& s
 }  // namespace
 
 const std::vector<std::string>& ManipulationSetup::plannerNames() {
-    static const std::vector<std::string> names = {"ContactModeRRT", "ContactModeTree", "RRT",          "KPIECE1",
-                                                   "SST",            "EST",             "PDST",         "ModeGuidedRRT"};
+    static const std::vector<std::string> names = {"ContactModeRRT", "ContactModeTree", "RRT", "KPIECE1",
+                                                   "SST", "EST", "PDST", "ModeGuidedRRT"};
     return names;
 }
 
@@ -215,7 +215,7 @@ ManipulationSetup::ManipulationSetup(Problem problem, const std::vector<Paramete
 
     ompl::base::PlannerPtr planner = makePlanner(plannerName, si);
     const auto physics = physicsParameterNames();
-    for (const ParameterSetting& setting : withProblemSettings(p, settings)) {
+    for (const ParameterSetting& setting : withProblemSettings(problem, settings)) {
         if (std::find(physics.begin(), physics.end(), setting.key) == physics.end()) {
             applyPlannerSetting(*planner, setting);
         }

@@ -36,7 +36,6 @@
 #include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/planners/GeometricBaseline.h"
 #include "cmgp/planners/ManipulationSetup.h"
-#include "cmgp/planners/ModeGuidedControlSampler.h"
 #include "cmgp/planners/PathStatistics.h"
 #include "cmgp/planners/PlanBuilder.h"
 
@@ -83,25 +82,17 @@ Shard parseShard(const std::string& text) {
     return Shard{k - 1, n};
 }
 
-/// Stock control::RRT with the mode-guided directed control sampler (not a ManipulationSetup planner).
-const char* const kModeGuidedRRT = "ModeGuidedRRT";
 /// Stock geometric::RRT with the physics validity checker and motion validator (a geometric setup).
 const char* const kGeometricRRT = "GeometricRRT";
 
-/// The planners `--planners` accepts: ManipulationSetup's, ModeGuidedRRT and GeometricRRT.
+/// The planners `--planners` accepts: ManipulationSetup's and GeometricRRT.
 std::vector<std::string> benchPlannerNames() {
     std::vector<std::string> names = ManipulationSetup::plannerNames();
-    names.emplace_back(kModeGuidedRRT);
     names.emplace_back(kGeometricRRT);
     return names;
 }
 
 bool isGeometric(const std::string& name) { return name == kGeometricRRT; }
-
-ompl::base::PlannerPtr allocateControlPlanner(const ManipulationSetup& setup, const std::string& name) {
-    if (name == kModeGuidedRRT) return std::make_shared<ModeGuidedRRT>(setup.getSpaceInformation());
-    return setup.allocatePlanner(name);
-}
 
 std::vector<std::string> parsePlanners(const std::string& text) {
     const std::vector<std::string> known = benchPlannerNames();
@@ -170,6 +161,16 @@ void applyProblemSettings(const Problem& problem, ompl::base::Planner& planner) 
 
 std::string booleanValue(bool value) { return value ? "1" : "0"; }
 
+/// The log with omplVersion() on its "OMPL version" line where Benchmark wrote OMPL_VERSION,
+/// which Debian's OMPL leaves empty (ompl_benchmark_statistics reads it into experiments.version).
+std::string withOmplVersion(std::string log) {
+    const std::string emptyVersionLine = "OMPL version \n";
+    if (log.compare(0, emptyVersionLine.size(), emptyVersionLine) == 0) {
+        log.replace(0, emptyVersionLine.size(), "OMPL version " + omplVersion() + "\n");
+    }
+    return log;
+}
+
 /**
  * A Benchmark that runs one planner per benchmark() call (each with its own memory baseline and its
  * own number of runs, as a shard needs) and merges the calls into one experiment, one log.
@@ -216,7 +217,7 @@ public:
         exp_ = merged_;
         std::ostringstream out;
         saveResultsToStream(out);
-        return out.str();
+        return withOmplVersion(out.str());
     }
 
 private:
@@ -324,10 +325,6 @@ std::string summary(const ompl::tools::Benchmark::PlannerExperiment& experiment)
 
 std::string worldName(WorldType type) { return type == WorldType::kPlanar ? "planar" : "vertical"; }
 
-std::string omplVersion() {
-    return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
-           std::to_string(OMPL_PATCH_VERSION);
-}
 /// The experiment parameters of a problem's logs (names are SQL identifiers once spaces are dropped).
 void addExperimentParameters(ompl::tools::Benchmark& benchmark, const Problem& problem, const Shard& shard) {
     benchmark.addExperimentParameter("problem", "VARCHAR", problem.name);
@@ -372,7 +369,7 @@ public:
                         recordControlRun(setup_, *p, nextRunIndex(), run);
                     });
             }
-            planner = allocateControlPlanner(setup_, plannerName);
+            planner = setup_.allocatePlanner(plannerName);
             benchmark = control_.get();
         }
         applyProblemSettings(problem, *planner);
@@ -452,8 +449,7 @@ int runBench(const std::vector<std::string>& arguments) {
                              " (the logs are named after the problems)");
         }
         fileOfName[problem.name] = file;
-        const std::vector<ParameterSetting> settings = ManipulationSetup::problemSettings(problem);
-        setups.push_back(std::make_unique<ManipulationSetup>(std::move(problem), settings));
+        setups.push_back(std::make_unique<ManipulationSetup>(std::move(problem)));
     }
     const bool severalProblems = setups.size() > 1;
     std::vector<OutputFile> logs;
@@ -498,6 +494,7 @@ int runBench(const std::vector<std::string>& arguments) {
 
 const CommandRegistration registration({
     "bench",
+    "benchmarks planners on problems with OMPL's Benchmark and writes OMPL benchmark logs",
     "[PROBLEM.yaml...] [--runs N] [--time-limit S] [--planners A,B,...] [--log FILE.log]\n"
     "          [--shard K/N] [--seed N] [--quiet]",
     "Benchmarks planners on problems with OMPL's Benchmark and writes OMPL benchmark logs; turn them\n"

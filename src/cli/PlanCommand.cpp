@@ -120,6 +120,15 @@ ompl::base::PlannerTerminationCondition terminationCondition(const PlanLimits& l
     return ptc;
 }
 
+// Refuses an unknown --planner NAME before the problem is set up.
+void checkPlannerOption(const std::string& name) {
+    try {
+        ManipulationSetup::checkPlannerName(name);
+    } catch (const Exception& error) {
+        throw UsageError(std::string("--planner: ") + error.what());
+    }
+}
+
 PlanPlannerInfo plannerInfo(const ManipulationSetup& setup, const ompl::control::PlannerData& data) {
     const auto* modePlanner = dynamic_cast<const ContactModeRRT*>(setup.getPlanner().get());
     PlanPlannerInfo info;
@@ -183,10 +192,12 @@ int runPlan(const std::vector<std::string>& arguments) {
     checkOutputFiles(outputFiles(parser), {{"the problem file", problemPath}});
 
     Problem problem = loadProblem(problemPath);
-    std::vector<ParameterSetting> settings = ManipulationSetup::problemSettings(problem);
-    for (ParameterSetting& setting : commandLineSettings(parser.values("--set"))) settings.push_back(setting);
     const std::string plannerName = parser.value("--planner").value_or("ContactModeRRT");
-    ManipulationSetup setup(problem, settings, plannerName);
+    checkPlannerOption(plannerName);
+    const std::vector<ParameterSetting> commandLine = commandLineSettings(parser.values("--set"));
+    ManipulationSetup setup(problem, commandLine, plannerName);
+    std::vector<ParameterSetting> settings = ManipulationSetup::problemSettings(problem);
+    settings.insert(settings.end(), commandLine.begin(), commandLine.end());
     checkSettingValues(setup.getPlanner()->params(), settings);
     setup.setup();
 
@@ -218,8 +229,26 @@ int runPlan(const std::vector<std::string>& arguments) {
     return plan.solved && plan.verdict->valid() ? kSuccess : kNegativeAnswer;
 }
 
+// Width of the key column in the --set list of the help.
+constexpr int kSetKeyColumn = 28;
+
+// The --set keys with the values they accept, from the tables the setters and physicsFrom() check.
+std::string setKeysHelp() {
+    std::ostringstream out;
+    out << "--set keys of ContactModeRRT and ContactModeTree (OMPL's planners declare their own):\n";
+    for (const ContactModeRRT::ParameterRange& parameter : ContactModeRRT::parameterRanges()) {
+        out << "  " << std::left << std::setw(kSetKeyColumn) << parameter.name << parameter.range.text() << "\n";
+    }
+    out << "physics keys, for every planner:\n";
+    for (const auto& [name, range] : ManipulationSetup::physicsParameterRanges()) {
+        out << "  " << std::left << std::setw(kSetKeyColumn) << name << range.text() << "\n";
+    }
+    return out.str();
+}
+
 const CommandRegistration registration({
     "plan",
+    "plans a problem and writes the plan, checked, with its verdict",
     "PROBLEM.yaml [--seed N] [--time-limit S] [--max-nodes N] [--max-iterations N] [--planner NAME]\n"
     "          [--set KEY=VALUE]... [--out PLAN.json] [--svg FILE.svg] [--html FILE.html] [--quiet]",
     "Plans the problem and writes the plan (cmgp-plan/1 JSON) to --out, or to standard output.\n"
@@ -229,15 +258,17 @@ const CommandRegistration registration({
     "                      another limit)\n"
     "  --max-nodes N       stop when the tree has N nodes (ContactModeRRT, ContactModeTree)\n"
     "  --max-iterations N  stop after N iterations (deterministic with --seed)\n"
-    "  --planner NAME      ContactModeRRT (default), ContactModeTree, or OMPL's control RRT, KPIECE1, SST,\n"
-    "                      EST, PDST (random contact modes, no mode guidance)\n"
+    "  --planner NAME      ContactModeRRT (default), ContactModeTree, OMPL's control RRT, KPIECE1, SST,\n"
+    "                      EST, PDST (random contact modes, no mode guidance), or ModeGuidedRRT (OMPL's\n"
+    "                      control RRT steering by contact modes)\n"
     "  --set KEY=VALUE     overrides a planner or physics parameter (after the problem's planner: block)\n"
     "  --svg, --html       also write the SVG figure / the animated HTML viewer of the plan\n"
     "  --quiet             no progress or summary lines on standard error\n"
     "Every plan is checked with the rules of `cmgp check` and written with its verdict: \"valid\" and\n"
     "\"violations\" (one {\"step\", \"rule\", \"what\"} per broken rule); the summary line names the first.\n"
     "Exit status: 0 solved and valid, 1 bad input, 2 not solved within the limits (the best partial\n"
-    "plan is still written, with \"solved\": false) or a plan that fails the check, 3 internal error.\n",
+    "plan is still written, with \"solved\": false) or a plan that fails the check, 3 internal error.\n" +
+        setKeysHelp(),
     runPlan,
 });
 

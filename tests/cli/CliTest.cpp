@@ -87,6 +87,7 @@ TEST(CmgpCli, BadUsageIsOneErrorLineAndExitOne) {
         {"frobnicate", "cmgp: error: frobnicate: unknown subcommand"},
         {"plan " + p + " --set goal_bais=0.1", "cmgp: error: --set goal_bais: ContactModeRRT has no parameter"},
         {"plan " + p + " --set goal_bias", "cmgp: error: --set: expected KEY=VALUE"},
+        {"plan " + p + " --set goal_bias=2", "cmgp: error: --set goal_bias: goal_bias: must be in [0, 1], got 2"},
         {"plan " + p + " --planner Nope", "cmgp: error: --planner: unknown planner \"Nope\""},
         {"plan " + p + " --out " + p, "refusing to overwrite an input"},
         {"plan " + p + " --seed 0", "cmgp: error: --seed: \"0\" is not an integer in [1, 18446744073709551615]"},
@@ -109,6 +110,33 @@ TEST(CmgpCli, EverySubcommandHasHelp) {
     EXPECT_EQ(runCmgp("").exitCode, 1);
 }
 
+TEST(CmgpCli, TopLevelHelpDescribesEverySubcommandInOneLine) {
+    const auto r = runCmgp("--help");
+    ASSERT_EQ(r.exitCode, 0);
+    for (const char* command : {"plan", "check", "contacts", "modes", "render", "bench"}) {
+        EXPECT_TRUE(std::regex_search(r.out, std::regex(std::string("\n  ") + command + " +[a-z][^\n]{10,}\n")))
+            << command << "\n" << r.out;
+    }
+}
+
+TEST(CmgpCli, PlanHelpListsTheSetKeysWithTheirRanges) {
+    const auto r = runCmgp("plan --help");
+    ASSERT_EQ(r.exitCode, 0);
+    for (const char* line : {"goal_bias +\\[0, 1\\]", "rotation_weight +\\(0, inf\\)",
+                             "relocation_attempts +\\[0, 4294967295\\]", "duplicate_distance +\\[0, inf\\)",
+                             "stability_margin_threshold +\\(-inf, inf\\)", "contact_band +\\[1e-06, 0.01\\]",
+                             "max_penetration +\\[1e-07, 0.0019\\]", "force_regularization +\\[1e-09, 0.1\\]"}) {
+        EXPECT_TRUE(std::regex_search(r.out, std::regex(std::string("\n  ") + line + "\n"))) << line << "\n" << r.out;
+    }
+}
+
+TEST(CmgpCli, VersionNamesCmgpAndOmpl) {
+    const auto r = runCmgp("--version");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(std::regex_match(r.out, std::regex("cmgp [0-9]+\\.[0-9]+\\.[0-9]+ \\(OMPL 1\\.5\\.2\\)\n"))) << r.out;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
 TEST(CmgpPlan, SolvesProblem01DeterministicallyAndThePlanPassesCheck) {
     const std::string dir = test::makeTempDir();
     const std::string problem = quoted(problemPath("01_move_and_pivot_block"));
@@ -127,6 +155,15 @@ TEST(CmgpPlan, SolvesProblem01DeterministicallyAndThePlanPassesCheck) {
     EXPECT_EQ(json.at("steps").front().at("event"), "start");
     const auto check = runCmgp("check " + problem + " " + quoted(dir + "/a.json"));
     EXPECT_EQ(check.exitCode, 0) << check.out << check.err;
+}
+
+TEST(CmgpPlan, PlansWithModeGuidedRRTByName) {
+    const std::string dir = test::makeTempDir();
+    const auto r = runCmgp("plan " + quoted(problemPath("01_move_and_pivot_block")) +
+                           " --planner ModeGuidedRRT --seed 1 --time-limit 0.5 --quiet --out " + quoted(dir + "/p.json"));
+    ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 2) << r.err;
+    const auto json = nlohmann::json::parse(test::readFile(dir + "/p.json"));
+    EXPECT_EQ(json.at("planner").at("name"), "ModeGuidedRRT");
 }
 
 TEST(CmgpPlan, UnsolvedRunsWriteAPartialPlanAndExitTwo) {

@@ -49,7 +49,7 @@ public:
 
     /// \brief Refuses a name that is not one of plannerNames().
     /// @param[in] name a planner name
-    /// @throws cmgp::Exception "unknown planner "<name>" (known: ContactModeRRT, ...)"
+    /// @throws cmgp::Exception `unknown planner "NAME" (known: ContactModeRRT, ...)`
     static void checkPlannerName(const std::string& name);
 
     /**

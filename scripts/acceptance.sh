@@ -26,15 +26,23 @@ PY
 done | tee "$out/runs.txt"
 python3 - "$out/runs.txt" <<'PY'
 import re, statistics, sys
+# The paper's success criterion: solved within this many tree nodes (1000 for problem 6).
+budgets = {"inhand_t_shape": 1000}
+default_budget = 200
 runs = {}
 for line in open(sys.argv[1]):
     m = re.match(r"(\S+) seed=\d+ exit=\d+ solved=(\d) time=([\d.]+) nodes=(\d+) steps=\d+ \| (\S+)", line)
     if m:
-        runs.setdefault(m[1], []).append((int(m[2]), float(m[3]), int(m[4]), m[5] == "valid:"))
+        gap = re.search(r"largest gap under force ([\d.e+-]+) mm", line)
+        runs.setdefault(m[1], []).append((int(m[2]), float(m[3]), int(m[4]), m[5] == "valid:",
+                                          float(gap[1]) if gap else 0.0))
 for name, r in sorted(runs.items()):
     solved = [x for x in r if x[0]]
     times = [x[1] for x in solved] or [float("nan")]
     nodes = [x[2] for x in solved] or [float("nan")]
+    budget = budgets.get(re.sub(r"^\d+_", "", name), default_budget)
+    within = sum(1 for x in solved if x[2] <= budget)
     print(f"{name}: solved {len(solved)}/{len(r)}, valid {sum(x[3] for x in r)}/{len(r)}, "
-          f"median time {statistics.median(times):.3f} s, max {max(times):.3f} s, median nodes {statistics.median(nodes)}")
+          f"median time {statistics.median(times):.3f} s, max {max(times):.3f} s, median nodes {statistics.median(nodes)}, "
+          f"within {budget} nodes {within}/{len(r)}, largest gap under force {max(x[4] for x in r):.3f} mm")
 PY

@@ -20,8 +20,6 @@ namespace {
 
 // Mode of a newly created file before the umask is applied (the same as fopen's).
 constexpr mode_t kNewFileMode = 0666;
-// Bytes read per read() call.
-constexpr std::size_t kReadChunk = 1 << 16;
 // How many temporary names to try before giving up (another writer may hold one).
 constexpr int kMaxTemporaryAttempts = 100;
 // Symbolic links followed from an output path to its target, as the kernel's own limit (ELOOP).
@@ -37,10 +35,6 @@ std::string errnoText(int error) { return std::strerror(error); }
 
 [[noreturn]] void throwWriteError(const std::string& path, const std::string& reason) {
     throw Exception(path + ": cannot write: " + reason);
-}
-
-[[noreturn]] void throwReadError(const std::string& path, const std::string& reason) {
-    throw Exception(path + ": cannot read: " + reason);
 }
 
 // The directory part of `path` ("." when there is none), for fsync after the rename.
@@ -231,28 +225,6 @@ void unlinkPendingTemporaries() noexcept {
     for (TemporarySlot& slot : temporarySlots) {
         if (slot.state.load() == kPending) ::unlink(slot.path.data());
     }
-}
-
-std::string readTextFile(const std::string& path) {
-    if (path.empty()) throwReadError(path, "empty file name");
-    FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-    if (file.get() < 0) throwReadError(path, errnoText(errno));
-    struct stat status {};
-    if (::fstat(file.get(), &status) != 0) throwReadError(path, errnoText(errno));
-    if (S_ISDIR(status.st_mode)) throwReadError(path, errnoText(EISDIR));
-
-    std::string text;
-    char buffer[kReadChunk];
-    while (true) {
-        const ssize_t count = ::read(file.get(), buffer, sizeof buffer);
-        if (count < 0) {
-            if (errno == EINTR) continue;
-            throwReadError(path, errnoText(errno));
-        }
-        if (count == 0) break;
-        text.append(buffer, static_cast<std::size_t>(count));
-    }
-    return text;
 }
 
 }  // namespace cmgp

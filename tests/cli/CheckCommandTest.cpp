@@ -136,21 +136,7 @@ TEST(CheckCommand, ProblemWhoseStartIsNotAtRestIsBadInput) {
     // A unit block on a 30 degree slope with mu = 0.3 < tan 30 deg and no finger: it would slide
     // away, so the problem is rejected before any plan is read (plan-format.md rule 5).
     const std::string dir = test::makeTempDir();
-    const std::string problem = test::writeFile(dir, "slope.yaml", R"(format: cmgp-problem/1
-name: slope
-world: {type: vertical, gravity: [0.0, -10.0]}
-object:
-  pieces:
-    - [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]
-  mass: 1.0
-environment:
-  - {name: slope, box: {center: [0.5, -0.8660254037844386], size: [20.0, 2.0], angle: 0.5235987755982988}}
-friction: {environment: 0.3, manipulator: 0.8}
-fingers: {count: 1, radius: 0.1}
-start: [-0.25, 0.4330127018922193, 0.5235987755982988]
-goal: {pose: [-0.25, 0.4330127018922193, 0.5235987755982988], tolerance: [0.1, 0.1, 0.1]}
-bounds: [[-5.0, 5.0], [-5.0, 5.0], [-3.2, 3.2]]
-)");
+    const std::string problem = test::writeFile(dir, "slope.yaml", test::blockOnSlopeProblem("0.3"));
     const std::string plan = test::writeFile(dir, "plan.json", pushPlanJson(0.05, "slope"));
     const test::CommandResult result = test::runCmgp(arguments(problem, plan));
     EXPECT_EQ(result.exitCode, 1) << result.out << result.err;

@@ -35,7 +35,7 @@ TEST(AtomicFile, WritesNewFileWithExactBytes) {
     const std::string path = dir + "/out.json";
     const std::string contents = std::string("line 1\nline 2\0with nul\n", 23) + std::string(200000, 'x');
     writeFileAtomically(path, contents);
-    EXPECT_EQ(readTextFile(path), contents);
+    EXPECT_EQ(test::readFile(path), contents);
     EXPECT_EQ(entries(dir), std::vector<std::string>{"out.json"});
 }
 
@@ -43,9 +43,9 @@ TEST(AtomicFile, ReplacesExistingFile) {
     const std::string dir = test::makeTempDir();
     const std::string path = test::writeFile(dir, "plan.json", std::string(1000, 'o'));
     writeFileAtomically(path, "new");
-    EXPECT_EQ(readTextFile(path), "new");
+    EXPECT_EQ(test::readFile(path), "new");
     writeFileAtomically(path, "");
-    EXPECT_EQ(readTextFile(path), "");
+    EXPECT_EQ(test::readFile(path), "");
     EXPECT_EQ(entries(dir), std::vector<std::string>{"plan.json"});
 }
 
@@ -76,33 +76,14 @@ TEST(AtomicFile, FailedRenameRemovesTemporaryAndKeepsTarget) {
     test::writeFile(target, "keep.txt", "kept");
     CMGP_EXPECT_THROW_WITH(writeFileAtomically(target, "x"), target + ": cannot write: ");
     EXPECT_EQ(entries(dir), std::vector<std::string>{"target"});
-    EXPECT_EQ(readTextFile(target + "/keep.txt"), "kept");
+    EXPECT_EQ(test::readFile(target + "/keep.txt"), "kept");
 }
 
 TEST(AtomicFile, EmptyPathThrows) {
     CMGP_EXPECT_THROW_WITH(writeFileAtomically("", "x"), ": cannot write: empty file name");
-    CMGP_EXPECT_THROW_WITH(readTextFile(""), ": cannot read: empty file name");
-}
-
-TEST(AtomicFile, ReadMissingFileThrows) {
-    const std::string path = test::makeTempDir() + "/absent.yaml";
-    CMGP_EXPECT_THROW_WITH(readTextFile(path), path + ": cannot read: No such file or directory");
-}
-
-TEST(AtomicFile, ReadDirectoryThrows) {
-    const std::string dir = test::makeTempDir();
-    CMGP_EXPECT_THROW_WITH(readTextFile(dir), dir + ": cannot read: Is a directory");
-}
-
-TEST(AtomicFile, ReadThroughNonDirectoryThrows) {
-    // A path whose parent is a regular file cannot be opened (ENOTDIR), whoever runs the test.
-    const std::string file = test::writeFile(test::makeTempDir(), "plain.txt", "x");
-    const std::string path = file + "/child";
-    CMGP_EXPECT_THROW_WITH(readTextFile(path), path + ": cannot read: Not a directory");
 }
 
 TEST(AtomicFile, ErrorsAreCmgpExceptions) {
-    EXPECT_THROW(readTextFile(test::makeTempDir() + "/absent"), Exception);
     EXPECT_THROW(writeFileAtomically(test::makeTempDir() + "/a/b", "x"), Exception);
 }
 
@@ -117,8 +98,8 @@ TEST(AtomicFile, SymbolicLinksAreFollowedAndStayLinks) {
     writeFileAtomically(dir + "/dangling.json", "created");
     EXPECT_TRUE(fs::is_symlink(dir + "/link.json"));
     EXPECT_TRUE(fs::is_symlink(dir + "/dangling.json"));
-    EXPECT_EQ(readTextFile(target), "replaced");
-    EXPECT_EQ(readTextFile(dir + "/new.json"), "created");
+    EXPECT_EQ(test::readFile(target), "replaced");
+    EXPECT_EQ(test::readFile(dir + "/new.json"), "created");
     EXPECT_EQ(entries(dir), (std::vector<std::string>{"dangling.json", "link.json", "new.json", "target.json"}));
 }
 
@@ -171,7 +152,7 @@ TEST(AtomicFile, SignalPathRemovesThePendingTemporary) {
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), kHandlerRan);
     EXPECT_EQ(entries(dir), std::vector<std::string>{"plan.json"});
-    EXPECT_EQ(readTextFile(path), "previous");
+    EXPECT_EQ(test::readFile(path), "previous");
 }
 
 }  // namespace

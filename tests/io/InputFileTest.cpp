@@ -48,6 +48,9 @@ TEST(InputFile, MissingFilesAndDirectoriesAreReadErrors) {
     CMGP_EXPECT_THROW_WITH(readInputFile(dir + "/absent", kSmallLimit), dir + "/absent: cannot read: No such file");
     CMGP_EXPECT_THROW_WITH(readInputFile(dir, kSmallLimit), dir + ": cannot read: Is a directory");
     CMGP_EXPECT_THROW_WITH(readInputFile("", kSmallLimit), ": cannot read: empty file name");
+    // A path whose parent is a regular file cannot be opened (ENOTDIR), whoever runs the test.
+    const std::string child = test::writeFile(dir, "plain.txt", "x") + "/child";
+    CMGP_EXPECT_THROW_WITH(readInputFile(child, kSmallLimit), child + ": cannot read: Not a directory");
 }
 
 TEST(InputFile, TheLimitDefaultsTo256MiBAndTheEnvironmentOverridesIt) {

@@ -597,22 +597,7 @@ TEST(PlanCheckerRevised, FingerNearACornerPushingWithTheNeighbouringFaceConeIsRe
 
 TEST(PlanCheckerRevised, BlockOnASteepSlopeWithoutFingersIsNotAtRest) {
     // A unit block on a 30 degree slope: tan 30 deg = 0.577 > mu = 0.3, so it slides away.
-    Problem problem = parseProblem(R"(format: cmgp-problem/1
-name: slope
-world: {type: vertical, gravity: [0.0, -10.0]}
-object:
-  pieces:
-    - [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]
-  mass: 1.0
-environment:
-  - {name: slope, box: {center: [0.5, -0.8660254037844386], size: [20.0, 2.0], angle: 0.5235987755982988}}
-friction: {environment: 0.7, manipulator: 0.8}
-fingers: {count: 1, radius: 0.1}
-start: [-0.25, 0.4330127018922193, 0.5235987755982988]
-goal: {pose: [-0.25, 0.4330127018922193, 0.5235987755982988], tolerance: [0.1, 0.1, 0.1]}
-bounds: [[-5.0, 5.0], [-5.0, 5.0], [-3.2, 3.2]]
-)",
-                                   "slope.yaml");
+    Problem problem = parseProblem(test::blockOnSlopeProblem("0.7"), "slope.yaml");
     const Plan plan = makePlan(problem, {makeStep(problem.start, {std::nullopt}, PlanEvent::kStart)}, true);
     EXPECT_TRUE(checkPlan(problem, plan).valid()) << describe(checkPlan(problem, plan));
     problem.muEnvironment = 0.3;  // the loader rejects this problem; the checker must too

@@ -269,28 +269,10 @@ TEST(ProblemLoader, SmallStartPenetrationIsTolerated) {
 
 // A unit block resting on a 30 degree slope (the top face of a tilted box, normal (-1/2, sqrt(3)/2)
 // through the origin: the block's centre is 0.5 m above it), no fingers touching, friction `mu`.
-std::string blockOnSlope(const std::string& mu) {
-    return R"(format: cmgp-problem/1
-name: slope
-world: {type: vertical, gravity: [0.0, -10.0]}
-object:
-  pieces:
-    - [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]
-  mass: 1.0
-environment:
-  - {name: slope, box: {center: [0.5, -0.8660254037844386], size: [20.0, 2.0], angle: 0.5235987755982988}}
-friction: {environment: )" + mu + R"(, manipulator: 0.8}
-fingers: {count: 1, radius: 0.1}
-start: [-0.25, 0.4330127018922193, 0.5235987755982988]
-goal: {pose: [-0.25, 0.4330127018922193, 0.5235987755982988], tolerance: [0.1, 0.1, 0.1]}
-bounds: [[-5.0, 5.0], [-5.0, 5.0], [-3.2, 3.2]]
-)";
-}
-
 TEST(ProblemLoader, StartThatIsNotAtRestIsRejected) {
     // tan 30 deg = 0.577: friction 0.3 lets the block slide down, 0.7 holds it (plan-format.md rule 5).
-    EXPECT_NO_THROW(parseProblem(blockOnSlope("0.7"), "p.yaml"));
-    CMGP_EXPECT_THROW_WITH(parseProblem(blockOnSlope("0.3"), "p.yaml"),
+    EXPECT_NO_THROW(parseProblem(test::blockOnSlopeProblem("0.7"), "p.yaml"));
+    CMGP_EXPECT_THROW_WITH(parseProblem(test::blockOnSlopeProblem("0.3"), "p.yaml"),
                            "p.yaml: start: the object is not at rest at the start pose: 0 finger(s) and 2 environment "
                            "pair(s) within the gap limit of 1 mm leave 2.3");
 }

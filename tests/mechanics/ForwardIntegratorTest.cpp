@@ -143,9 +143,13 @@ void expectHonestLabels(const Problem& problem, const ContactDetector& detector,
         EXPECT_LE(state.contacts_W[i].distance, tolerances.gap) << "contact " << i;
         EXPECT_LE(detector.followPair(pair, next).distance, tolerances.gap) << "contact " << i;
         const double slip = detector.pairSlip(pair, state.pose, next);
-        if (label == ContactState::kFixed) EXPECT_LE(std::abs(slip), tolerances.slip) << "contact " << i;
-        if (label == ContactState::kRightSlide) EXPECT_GE(slip, -tolerances.slip) << "contact " << i;
-        if (label == ContactState::kLeftSlide) EXPECT_LE(slip, tolerances.slip) << "contact " << i;
+        if (label == ContactState::kFixed) {
+            EXPECT_LE(std::abs(slip), tolerances.slip) << "contact " << i;
+        } else if (label == ContactState::kRightSlide) {
+            EXPECT_GE(slip, -tolerances.slip) << "contact " << i;
+        } else {
+            EXPECT_LE(slip, tolerances.slip) << "contact " << i;
+        }
     }
 }
 

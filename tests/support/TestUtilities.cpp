@@ -27,6 +27,25 @@ namespace cmgp::test {
 
 std::string problemPath(const std::string& stem) { return std::string(CMGP_PROBLEMS_DIR) + "/" + stem + ".yaml"; }
 
+std::string blockOnSlopeProblem(const std::string& mu) {
+    return R"(format: cmgp-problem/1
+name: slope
+world: {type: vertical, gravity: [0.0, -10.0]}
+object:
+  pieces:
+    - [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]
+  mass: 1.0
+environment:
+  - {name: slope, box: {center: [0.5, -0.8660254037844386], size: [20.0, 2.0], angle: 0.5235987755982988}}
+friction: {environment: )" +
+           mu + R"(, manipulator: 0.8}
+fingers: {count: 1, radius: 0.1}
+start: [-0.25, 0.4330127018922193, 0.5235987755982988]
+goal: {pose: [-0.25, 0.4330127018922193, 0.5235987755982988], tolerance: [0.1, 0.1, 0.1]}
+bounds: [[-5.0, 5.0], [-5.0, 5.0], [-3.2, 3.2]]
+)";
+}
+
 std::vector<std::string> referenceProblemPaths() {
     std::vector<std::string> paths;
     for (const auto& entry : std::filesystem::directory_iterator(CMGP_PROBLEMS_DIR)) {

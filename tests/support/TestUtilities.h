@@ -21,6 +21,10 @@ std::string problemPath(const std::string& stem);
 /// All seven reference problem files, sorted.
 std::vector<std::string> referenceProblemPaths();
 
+/// A problem file's text: a unit block resting on a 30 degree slope with friction `mu` against it
+/// and no finger holding it (tan 30 deg = 0.577: mu = 0.3 lets it slide away, 0.7 holds it).
+std::string blockOnSlopeProblem(const std::string& mu);
+
 /// A fresh, empty, per-test temporary directory (removed at exit).
 std::string makeTempDir();
 

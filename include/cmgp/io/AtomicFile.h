@@ -2,7 +2,7 @@
 
 /**
  * \file
- * \brief Whole-file text I/O: atomic replacement on write, clear errors on read.
+ * \brief Writing whole files: atomic replacement, clear errors (reading is io/InputFile.h).
  */
 
 #include <string>
@@ -44,14 +44,5 @@ std::string writeTarget(const std::string& path);
  * behind and the destination as it was.
  */
 void unlinkPendingTemporaries() noexcept;
-
-/**
- * \brief Reads a whole file into a string (bytes unchanged).
- * @param[in] path file to read
- * @return the file's contents
- * @throws cmgp::Exception "<path>: cannot read: <reason>" when the file is missing, is a
- *         directory, or cannot be read
- */
-std::string readTextFile(const std::string& path);
 
 }  // namespace cmgp

@@ -43,19 +43,7 @@ namespace fs = std::filesystem;
 // A cmgp run still going after this long is hung (the runs below take seconds).
 constexpr int kHangSeconds = 300;
 // Runs cmgp under timeout(1); exitCode is -1 when it died from a signal, 124 when it hung.
-test::CommandResult runCmgpBounded(const std::string& arguments) {
-    const std::string dir = test::makeTempDir();
-    const std::string command = "timeout -k 5 " + std::to_string(kHangSeconds) + " '" + CMGP_EXECUTABLE + "' " +
-                                arguments + " >'" + dir + "/out' 2>'" + dir + "/err' </dev/null";
-    const int status = std::system(command.c_str());
-    test::CommandResult result;
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    // timeout(1) exits 124 when the command hung and reports a signal of the child as 128 + signal.
-    if (result.exitCode > 128) result.exitCode = -1;
-    result.out = test::readFile(dir + "/out");
-    result.err = test::readFile(dir + "/err");
-    return result;
-}
+test::CommandResult runCmgpBounded(const std::string& arguments) { return test::runCmgpBounded(arguments, kHangSeconds); }
 
 std::string quoted(const std::string& path) { return "'" + path + "'"; }
 

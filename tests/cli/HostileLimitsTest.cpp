@@ -24,17 +24,9 @@ constexpr const char* kSmallLimit = "1048576";
 // Runs cmgp under timeout(1), with CMGP_MAX_INPUT_BYTES set to `limit` (unset when empty);
 // exitCode is -1 when it died from a signal, 124 when it hung.
 test::CommandResult runBounded(const std::string& arguments, const std::string& limit = kSmallLimit) {
-    const std::string dir = test::makeTempDir();
-    const std::string environment = limit.empty() ? "env -u CMGP_MAX_INPUT_BYTES " : "env CMGP_MAX_INPUT_BYTES='" + limit + "' ";
-    const std::string command = environment + "timeout -k 5 " + std::to_string(kHangSeconds) + " '" + CMGP_EXECUTABLE +
-                                "' " + arguments + " >'" + dir + "/out' 2>'" + dir + "/err' </dev/null";
-    const int status = std::system(command.c_str());
-    test::CommandResult result;
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    if (result.exitCode > 128) result.exitCode = -1;
-    result.out = test::readFile(dir + "/out");
-    result.err = test::readFile(dir + "/err");
-    return result;
+    const std::string environment =
+        limit.empty() ? "env -u CMGP_MAX_INPUT_BYTES " : "env CMGP_MAX_INPUT_BYTES='" + limit + "' ";
+    return test::runCmgpBounded(arguments, kHangSeconds, environment);
 }
 
 std::string quoted(const std::string& path) { return "'" + path + "'"; }

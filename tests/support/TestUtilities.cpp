@@ -104,4 +104,19 @@ CommandResult runCmgp(const std::string& arguments) {
     return result;
 }
 
+CommandResult runCmgpBounded(const std::string& arguments, int hangSeconds, const std::string& environment) {
+    const std::string dir = makeTempDir();
+    const std::string command = environment + "timeout -k 5 " + std::to_string(hangSeconds) + " '" +
+                                CMGP_EXECUTABLE + "' " + arguments + " >'" + dir + "/out' 2>'" + dir +
+                                "/err' </dev/null";
+    const int status = std::system(command.c_str());
+    CommandResult result;
+    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    // timeout(1) exits 124 when the command hung and reports a signal of the child as 128 + signal.
+    if (result.exitCode > 128) result.exitCode = -1;
+    result.out = readFile(dir + "/out");
+    result.err = readFile(dir + "/err");
+    return result;
+}
+
 }  // namespace cmgp::test

@@ -44,6 +44,11 @@ struct CommandResult {
 /// Runs the built cmgp executable with the given argument string (shell-quoted by the caller).
 CommandResult runCmgp(const std::string& arguments);
 
+/// Runs `environment` cmgp `arguments` under timeout(1) (killed after `hangSeconds`), standard
+/// input closed; `environment` is a command prefix such as "env CMGP_MAX_INPUT_BYTES=1 " or empty.
+/// exitCode is -1 when cmgp died from a signal, 124 when it hung.
+CommandResult runCmgpBounded(const std::string& arguments, int hangSeconds, const std::string& environment = "");
+
 }  // namespace cmgp::test
 
 /// Expects `statement` to throw an exception derived from std::exception whose what() contains

@@ -4,7 +4,6 @@
 // or runs until memory or patience runs out.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <string>

@@ -480,17 +480,4 @@ ModeQpResult ModeQp::balancingForces(const Pose2& X_WO, const std::vector<Contac
     return result;
 }
 
-ContactMode realisedMode(const std::vector<Contact>& environment_O, const Twist2& V_O, double characteristicLength,
-                         double relativeTolerance, double absoluteTolerance) {
-    const double l = characteristicLength;
-    const double scale = std::sqrt(V_O.head<2>().squaredNorm() + l * l * V_O.z() * V_O.z());
-    std::vector<ContactState> states;
-    states.reserve(environment_O.size());
-    for (const Contact& contact : environment_O) {
-        const double tolerance = relativeTolerance * scale + std::max(0.0, -contact.distance) + absoluteTolerance * l;
-        states.push_back(contactStateOf(normalRow(contact).dot(V_O), tangentRow(contact).dot(V_O), tolerance));
-    }
-    return ContactMode(std::move(states));
-}
-
 }  // namespace cmgp

@@ -766,37 +766,6 @@ TEST(ModeQpBalancingForces, ChosenMotionAndModeWorkedExample) {
                            "2 states for 1");
 }
 
-// The mode a displacement realises, by the plan checker's rule. Floor corner p = (-1, -1/2),
-// n = (0, 1): a = (0, 1, -1), b = (1, 0, 1/2), l = 1. V = (0.1, 0, 0.01): v_n = -0.01 (pressing),
-// v_t = 0.105: right-slide; V = (-0.1, 0, 0): v_t = -0.1, left-slide; V = (0, 0.1, 0): v_n = 0.1,
-// separate; V = (0.05, 0, 0.1): v_n = -0.1, v_t = 0.1, right-slide; a pivot about the corner,
-// V = (-0.05, 0.1, 0.1) (v = -omega J p): v_n = v_t = 0, fixed.
-TEST(ModeQpRealisedMode, CheckerRuleWorkedExample) {
-    const std::vector<Contact> corner{kFloorLeft};
-    const auto mode = [&](const Twist2& V, double relative, double absolute) {
-        return realisedMode(corner, V, 1.0, relative, absolute).toString();
-    };
-    EXPECT_EQ(mode(Twist2(0.1, 0.0, 0.01), 1e-4, 1e-10), "r");
-    EXPECT_EQ(mode(Twist2(-0.1, 0.0, 0.0), 1e-4, 1e-10), "l");
-    EXPECT_EQ(mode(Twist2(0.0, 0.1, 0.0), 1e-4, 1e-10), "s");
-    EXPECT_EQ(mode(Twist2(0.05, 0.0, 0.1), 1e-4, 1e-10), "r");
-    EXPECT_EQ(mode(Twist2(-0.05, 0.1, 0.1), 1e-4, 1e-10), "f");
-    EXPECT_EQ(mode(Twist2::Zero(), 0.0, 0.0), "f");
-    // Tolerances: a slip of 5e-5 on a unit push is below 1e-4 |V|_W but above 1e-5 |V|_W; an absolute
-    // slip of 1e-12 is below a floor of 1e-10 l only.
-    EXPECT_EQ(mode(Twist2(5e-5, -1.0, 0.0), 1e-4, 0.0), "f");
-    EXPECT_EQ(mode(Twist2(5e-5, -1.0, 0.0), 1e-5, 0.0), "r");
-    EXPECT_EQ(mode(Twist2(1e-12, 0.0, 0.0), 0.0, 1e-10), "f");
-    EXPECT_EQ(mode(Twist2(-1e-12, 0.0, 0.0), 0.0, 0.0), "l");
-    // Closing a 1 mm penetration (d = -1e-3) lifts the contact by up to 1 mm and still contacts;
-    // 2 mm separates. The absolute tolerance scales with l: 2e-10 at l = 2.
-    const std::vector<Contact> pressed{makeContact(-1.0, -0.5, 0.0, 1.0, -1e-3)};
-    EXPECT_EQ(realisedMode(pressed, Twist2(0.0, 1e-3, 0.0), 1.0, 1e-4, 1e-10).toString(), "f");
-    EXPECT_EQ(realisedMode(pressed, Twist2(0.0, 2e-3, 0.0), 1.0, 1e-4, 1e-10).toString(), "s");
-    EXPECT_EQ(realisedMode(corner, Twist2(1.5e-10, 0.0, 0.0), 2.0, 0.0, 1e-10).toString(), "f");
-    EXPECT_EQ(realisedMode(corner, Twist2(2.5e-10, 0.0, 0.0), 2.0, 0.0, 1e-10).toString(), "r");
-}
-
 TEST(ModeQpInput, RejectsBadInput) {
     CMGP_EXPECT_THROW_WITH(ModeQp(verticalModel(0.0)), "characteristicLength");
     MechanicsModel planar = planarModel();

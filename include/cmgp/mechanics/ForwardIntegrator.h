@@ -150,8 +150,8 @@ public:
      * @throws cmgp::Exception if stepLength is not positive and finite, maxStepL1 is outside
      * (0, 0.25], reachedTolerance or fingerTolerance is negative or not finite, fixedPointRatio is
      * outside [0, 1), contactMatchDistance is not positive, contactMatchNormalDot is outside
-     * (-1, 1], backoffWindow is outside (0, detector maxPenetration), realisedModeTolerance or
-     * realisedModeFloor is negative or not finite, or ModeQp rejects the model or modeQpParameters
+     * (-1, 1], backoffWindow is outside (0, detector maxPenetration), or ModeQp rejects the model
+     * or modeQpParameters
      */
     ForwardIntegrator(const Problem& problem, const ContactDetector& detector,
                       ForwardIntegratorParameters parameters = {}, ModeQpParameters modeQpParameters = {});

@@ -172,28 +172,6 @@ private:
 };
 
 /**
- * \brief The contact mode a body displacement realises, by the rule of the plan checker
- * (io/PlanChecker.h) at tolerances of the caller's choosing: with v_n = a . V_O and v_t = b . V_O
- * (the rows of docs/mechanics.md 3, unit normal n and moment arms in m) and
- * tol = relativeTolerance |V_O|_W + max(0, -d) + absoluteTolerance l, a contact separates when
- * v_n > tol, else right-slides when v_t > tol, left-slides when v_t < -tol and sticks otherwise.
- * |V_O|_W = |(v_x, v_y, l omega)|; closing a penetration of depth -d in the motion still counts as
- * contacting.
- *
- * Worked example: a floor contact p = (-1, -1/2), n = (0, 1) (a = (0, 1, -1), b = (1, 0, 1/2)),
- * l = 1, V_O = (0.1, 0, 0.01) gives v_n = -0.01, v_t = 0.105: right-slide.
- * @param[in] environment_O contacts: points p_OC [m], unit normals n_O into the object, signed
- * distances d [m]
- * @param[in] V_O body displacement (v_x, v_y, omega) [m, m, rad]
- * @param[in] characteristicLength l [m]
- * @param[in] relativeTolerance tolerance relative to |V_O|_W (the checker uses 1e-3)
- * @param[in] absoluteTolerance tolerance times l (the checker uses 1e-9)
- * @return one state per contact, in the order of environment_O
- */
-ContactMode realisedMode(const std::vector<Contact>& environment_O, const Twist2& V_O, double characteristicLength,
-                         double relativeTolerance, double absoluteTolerance);
-
-/**
  * \brief The gravity wrench on the object.
  * @param[in] model gravity force m g (world frame) and centre of mass (object frame)
  * @param[in] X_WO object pose in the world

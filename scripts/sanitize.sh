@@ -5,7 +5,8 @@
 #         runs each one in two gtest shards, CMGP_JOBS at a time (all of tests/**/<Name>Test.cpp
 #         except the headless-browser test and PackageTest, which installs the tree and builds a
 #         consumer project with the system compiler; or the TEST executables named, e.g. ModeQpTest
-#         PlanCheckerTest); leak suppressions: scripts/lsan.supp, documented there
+#         PlanCheckerTest) without the longest planning runs (GTEST_FILTER below); leak
+#         suppressions: scripts/lsan.supp, documented there
 #   tsan  builds ConcurrencyTest with -fsanitize=thread and runs it (suppressions:
 #         scripts/tsan.supp, documented there)
 #   all   both (default)
@@ -51,6 +52,11 @@ run_asan() {
   mkdir -p "$logs"
   # Two shards per executable keep both cores busy to the end: the longest executable
   # (PlanBuilderTest, 10 plans per reference problem) would otherwise run alone for minutes.
+  # The longest planning runs are left to the Release suite, which runs them in full: ContactModeTree
+  # (instance /1 of the planner tests) relocating on every expansion, and the reference problems
+  # scaled ten times up, take minutes each under ASan + UBSan at -Og, and exercise no code the other
+  # planning tests do not.
+  export GTEST_FILTER='-Planners/ContactModePlannerTest.*/1:ReferenceProblems/ScaledReferenceProblem.*_large'
   export build logs GTEST_TOTAL_SHARDS=2
   for t in "${tests[@]}"; do printf '%s %s\n' "$t" 0 "$t" 1; done | xargs -P "$jobs" -n 2 bash -c \
     'if GTEST_SHARD_INDEX=$2 "$build/tests/$1" >"$logs/$1.$2.log" 2>&1; then echo "PASS $1 shard $2"

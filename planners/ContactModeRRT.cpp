@@ -1,5 +1,6 @@
 #include "cmgp/planners/ContactModeRRT.h"
 
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/PlannerData.h>
@@ -7,12 +8,10 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <limits>
 
 #include "cmgp/common/Exception.h"
-#include "cmgp/mechanics/StabilityMargin.h"
+#include "cmgp/common/ScopedTimer.h"
 #include "cmgp/planners/CheckedParam.h"
 #include "cmgp/planners/PathStatistics.h"
 #include "cmgp/spaces/ManipulationGoal.h"
@@ -23,30 +22,6 @@ namespace {
 
 using ControlType = ContactModeControlSpace::ControlType;
 using Kind = ContactModeControlSpace::Kind;
-
-constexpr double kPi = 3.14159265358979323846;
-// Draws of a collision-free outline point for one relocated finger before the attempt fails.
-constexpr int kPlacementDraws = 20;
-// Without a finger force limit the stability margin's generators get this many times the weight.
-constexpr double kUnlimitedForceFactor = 10.0;
-
-// Adds the wall time since construction to an atomic accumulator [s].
-class ScopedTimer {
-public:
-    explicit ScopedTimer(std::atomic<double>& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-    ~ScopedTimer() {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        double current = total_.load();
-        while (!total_.compare_exchange_weak(current, current + elapsed)) {
-        }
-    }
-    ScopedTimer(const ScopedTimer&) = delete;
-    ScopedTimer& operator=(const ScopedTimer&) = delete;
-
-private:
-    std::atomic<double>& total_;
-    std::chrono::steady_clock::time_point start_;
-};
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -62,13 +37,6 @@ const ContactModeRRT::ParameterRange& parameterRange(const std::string& name) {
 void requireInRange(const std::string& name, double value) {
     const NumericRange& range = parameterRange(name).range;
     CMGP_THROW_UNLESS(range.contains(value), name << ": must be in " << range.text() << ", got " << value);
-}
-
-/// |V|_W with W = diag(1, 1, l^2) (the mode QP's and the integrator's metric).
-double weightedNorm(const Twist2& V, double l) { return std::hypot(V.x(), V.y(), l * V.z()); }
-
-double weightedDot(const Twist2& a, const Twist2& b, double l) {
-    return a.x() * b.x() + a.y() * b.y() + l * l * a.z() * b.z();
 }
 
 }  // namespace
@@ -106,9 +74,9 @@ ContactModeRRT::ContactModeRRT(const ompl::control::SpaceInformationPtr& si, con
         [this] { return getDuplicateDistance(); }, parameterRange("duplicate_distance").rangeSuggestion);
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("tree nodes INTEGER", [this] { return std::to_string(treeNodes_.load()); });
-    addPlannerProgressProperty("relocations INTEGER", [this] { return std::to_string(relocations_.load()); });
+    addPlannerProgressProperty("relocations INTEGER", [this] { return std::to_string(relocations()); });
     addPlannerProgressProperty("integration steps INTEGER",
-                               [this] { return std::to_string(integrationSteps_.load()); });
+                               [this] { return std::to_string(integrationSteps()); });
 }
 
 ContactModeRRT::~ContactModeRRT() { freeMemory(); }
@@ -142,10 +110,11 @@ void ContactModeRRT::setup() {
     ompl::base::Planner::setup();
     space_ = dynamic_cast<const ManipulationStateSpace*>(si_->getStateSpace().get());
     CMGP_THROW_UNLESS(space_ != nullptr, getName() << ": the state space must be a ManipulationStateSpace");
-    const auto* siC = dynamic_cast<const ompl::control::SpaceInformation*>(si_.get());
-    CMGP_THROW_UNLESS(siC != nullptr &&
-                          dynamic_cast<const ContactModeControlSpace*>(siC->getControlSpace().get()) != nullptr,
+    siC_ = dynamic_cast<const ompl::control::SpaceInformation*>(si_.get());
+    CMGP_THROW_UNLESS(siC_ != nullptr &&
+                          dynamic_cast<const ContactModeControlSpace*>(siC_->getControlSpace().get()) != nullptr,
                       getName() << ": needs a control::SpaceInformation with a ContactModeControlSpace");
+    if (!extension_) extension_ = std::make_unique<ModeGuidedExtension>(si_.get());
     if (!nn_) nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
     nn_->setDistanceFunction([this](const Motion* a, const Motion* b) {
         return weightedDistance(a->pose, b->pose, rotationWeight_);
@@ -153,11 +122,9 @@ void ContactModeRRT::setup() {
 }
 
 void ContactModeRRT::freeMemory() {
-    const auto* siC = static_cast<const ompl::control::SpaceInformation*>(si_.get());
-    for (Motion* motion : motions_) {
+    for (const std::unique_ptr<Motion>& motion : motions_) {
         if (motion->state != nullptr) si_->freeState(motion->state);
-        if (motion->control != nullptr) siC->freeControl(motion->control);
-        delete motion;
+        if (motion->control != nullptr) siC_->freeControl(motion->control);
     }
     motions_.clear();
 }
@@ -166,37 +133,32 @@ void ContactModeRRT::clear() {
     ompl::base::Planner::clear();
     freeMemory();
     if (nn_) nn_->clear();
+    if (extension_) extension_->resetStatistics();
     goalQueue_.clear();
     solution_ = nullptr;
     approximation_ = nullptr;
     approximationDistance_ = 0.0;
     treeNodes_ = 0;
     iterations_ = 0;
-    relocations_ = 0;
-    integrationSteps_ = 0;
     modeEnumerations_ = 0;
-    integrations_ = 0;
     enumerationSeconds_ = 0.0;
-    integrationSeconds_ = 0.0;
-    relocationSeconds_ = 0.0;
     pathNodes_ = 0;
     pathContactModes_ = 0;
 }
 
-ContactModeRRT::Motion* ContactModeRRT::addMotion(Motion* parent, const ompl::base::State* state,
-                                                  const ompl::control::Control* control, unsigned int steps) {
-    const auto* siC = static_cast<const ompl::control::SpaceInformation*>(si_.get());
-    auto* motion = new Motion();
+ContactModeRRT::Motion* ContactModeRRT::addMotion(Motion* parent, const ompl::base::State* state, Kind kind,
+                                                  unsigned int steps) {
+    auto motion = std::make_unique<Motion>();
     motion->state = si_->cloneState(state);
-    if (control != nullptr) {
-        motion->control = siC->allocControl();
-        siC->copyControl(motion->control, control);
+    if (parent != nullptr) {
+        motion->control = siC_->allocControl();
+        motion->control->as<ControlType>()->kind = kind;
     }
     motion->steps = steps;
     motion->parent = parent;
     motion->pose = ManipulationStateSpace::pose(motion->state);
-    motions_.push_back(motion);
-    return motion;
+    motions_.push_back(std::move(motion));
+    return motions_.back().get();
 }
 
 bool ContactModeRRT::registerNode(Motion* motion) {
@@ -281,298 +243,74 @@ void ContactModeRRT::iterate(const ompl::base::PlannerTerminationCondition& ptc)
     growNode(nn_->nearest(&query), query.pose, false, ptc);
 }
 
-bool ContactModeRRT::passesStabilityFilter(const Motion& node, const ContactMode& mode,
-                                           const std::vector<Contact>& fingers_O) {
-    if (stabilityMarginThreshold_ < 0.0) return true;
-    const ManipulationModel& model = space_->model();
-    const MechanicsModel& mechanics = model.mechanics();
-    StabilityMarginInput input;
-    input.environment_O = toObjectFrame(*node.contacts_W, node.pose);
-    input.environmentMode = mode;
-    input.fingers_O = fingers_O;
-    input.muEnvironment = mechanics.muEnvironment;
-    input.muManipulator = mechanics.muManipulator;
-    input.maxForce = mechanics.fingerMaxNormalForce.value_or(kUnlimitedForceFactor * mechanics.forceScale);
-    if (mechanics.worldType == WorldType::kVertical) {
-        const Vector2 f_O = node.pose.inverseRotateVector(mechanics.gravityForce_W);
-        input.externalWrench_O << f_O, cross2(mechanics.centerOfMass_O, f_O);
-    }
-    input.characteristicLength = mechanics.characteristicLength;
-    return geometricStabilityMargin(input) >= stabilityMarginThreshold_;
-}
-
-IntegrationResult ContactModeRRT::integrate(const Pose2& start, const ContactMode& mode,
-                                            const ompl::base::State* fingers, const std::vector<Contact>& fingers_O,
-                                            const Pose2& target, const ompl::base::PlannerTerminationCondition& ptc) {
-    ScopedTimer timer(integrationSeconds_);
-    ++integrations_;
-    // An edge that passes through the goal region ends there (the authors' waypoint nodes get the
-    // goal test along every edge too); one that would take a finger out of its workspace ends before.
-    EdgeStops stops;
-    stops.admissible = space_->fingersInWorkspaces(fingers);
-    if (const auto* goal = dynamic_cast<const ManipulationGoal*>(pdef_->getGoal().get())) {
-        stops.goal = [goal](const Pose2& X_WO) { return goal->region().contains(X_WO); };
-    }
-    IntegrationResult result = space_->model().leaseIntegrator()->integrate(
-        start, mode, fingers_O, target, 0, [&ptc] { return ptc.eval(); }, stops);
-    integrationSteps_ += result.steps();
-    return result;
-}
-
 ContactModePlannerStatistics ContactModeRRT::statistics() const {
     ContactModePlannerStatistics stats;
     stats.modeEnumerations = modeEnumerations_.load();
-    stats.integrations = integrations_.load();
-    stats.integrationSteps = integrationSteps_.load();
-    stats.relocations = relocations_.load();
     stats.enumerationSeconds = enumerationSeconds_.load();
-    stats.integrationSeconds = integrationSeconds_.load();
-    stats.relocationSeconds = relocationSeconds_.load();
+    if (extension_) {
+        const ExtensionStatistics& extension = extension_->statistics();
+        stats.integrations = extension.integrations.load();
+        stats.integrationSteps = extension.integrationSteps.load();
+        stats.relocations = extension.relocations.load();
+        stats.integrationSeconds = extension.integrationSeconds.load();
+        stats.relocationSeconds = extension.relocationSeconds.load();
+    }
     return stats;
 }
 
-ContactModeRRT::Motion* ContactModeRRT::tryMove(Motion* node, Motion* moveParent, const ContactMode& mode,
-                                                const std::vector<Contact>& fingers_O, const Pose2& target,
-                                                const ompl::base::PlannerTerminationCondition& ptc) {
-    IntegrationResult result = integrate(node->pose, mode, moveParent->state, fingers_O, target, ptc);
-    if (result.steps() == 0) return nullptr;
-    ompl::base::State* state = si_->cloneState(moveParent->state);
-    ManipulationStateSpace::setPose(state, result.path.back().pose);
-    Motion* added = nullptr;
-    if (!isDuplicate(ManipulationStateSpace::pose(state), state)) added = addMoveEdge(moveParent, state, result);
-    si_->freeState(state);
-    return added;
+std::size_t ContactModeRRT::relocations() const { return extension_ ? extension_->statistics().relocations.load() : 0; }
+
+std::size_t ContactModeRRT::integrationSteps() const {
+    return extension_ ? extension_->statistics().integrationSteps.load() : 0;
 }
 
-ContactModeRRT::Motion* ContactModeRRT::addMoveEdge(Motion* parent, const ompl::base::State* reached,
-                                                    const IntegrationResult& result) {
-    const auto* siC = static_cast<const ompl::control::SpaceInformation*>(si_.get());
-    ompl::control::Control* control = siC->allocControl();
-    auto* move = control->as<ControlType>();
-    move->kind = Kind::kMove;
-    move->move = result.command;
-    const std::size_t steps = result.steps();
-    Motion* added = addMotion(parent, reached, control, static_cast<unsigned int>(steps));
+ContactModeRRT::Motion* ContactModeRRT::addEdge(Motion* node, const ExtensionEdge& edge) {
+    ompl::base::ScopedState<> reached(si_->getStateSpace());
+    reached = edge.fingers;
+    ManipulationStateSpace::setPose(reached.get(), edge.motion.path.back().pose);
+    if (isDuplicate(ManipulationStateSpace::pose(reached.get()), reached.get())) return nullptr;
+    Motion* parent = node;
+    if (edge.relocated) {
+        // The relocated state is the first half of the new node's edge, not a node itself.
+        parent = addMotion(node, edge.fingers, Kind::kRelocate, 1);
+        parent->intermediate = true;
+        auto* relocation = parent->control->as<ControlType>();
+        relocation->fingers.resize(space_->fingerCount());
+        for (unsigned int i = 0; i < space_->fingerCount(); ++i) {
+            relocation->fingers[i] = ManipulationStateSpace::finger(edge.fingers, i);
+        }
+    }
+    Motion* added = addMotion(parent, reached.get(), Kind::kMove, static_cast<unsigned int>(edge.motion.steps()));
+    added->control->as<ControlType>()->move = edge.motion.command;
     registerNode(added);
-    siC->freeControl(control);
     return added;
-}
-
-bool ContactModeRRT::relocateFingers(const Motion& node, int subset, const std::vector<Contact>& environment_O,
-                                     const std::vector<Contact>& kept, ompl::base::State* relocated) {
-    ScopedTimer timer(relocationSeconds_);
-    const ManipulationModel& model = space_->model();
-    if (subset != 0 && !model.leaseIntegrator()->modeQp().staticEquilibrium(node.pose, environment_O, kept).feasible()) {
-        return false;
-    }
-    const PerimeterStateSpace& perimeter = space_->perimeterSpace();
-    for (unsigned int i = 0; i < space_->fingerCount(); ++i) {
-        if ((subset & (1 << i)) == 0) continue;
-        bool placed = false;
-        for (int draw = 0; draw < kPlacementDraws && !placed; ++draw) {
-            const double s = perimeter.allowedArcCoordinate(rng_.uniformReal(0.0, perimeter.allowedLength()));
-            if (model.fingerPlacementValid(i, s, node.pose)) {
-                ManipulationStateSpace::setFinger(relocated, i, s);
-                placed = true;
-            }
-        }
-        if (!placed) return false;
-    }
-    return true;
-}
-
-bool ContactModeRRT::tryRelocations(Motion* node, const EnumeratedMode& mode, const Pose2& target,
-                                    const std::vector<Contact>& environment_O, const std::vector<Twist2>& directions,
-                                    bool allowKeepAll, const ompl::base::PlannerTerminationCondition& ptc) {
-    const ManipulationModel& model = space_->model();
-    const unsigned int n = space_->fingerCount();
-    const int allSubsets = (1 << n) - 1;
-    ompl::base::State* relocated = si_->allocState();
-    bool grown = false;
-    for (unsigned int attempt = 0; attempt < relocationAttempts_ && !grown && !ptc; ++attempt) {
-        // A random subset of fingers to relocate (non-empty unless keeping all is allowed).
-        const int subset = rng_.uniformInt(allowKeepAll ? 0 : 1, allSubsets);
-        si_->copyState(relocated, node->state);
-        std::vector<Contact> kept;
-        for (unsigned int i = 0; i < n; ++i) {
-            const double s = ManipulationStateSpace::finger(node->state, i);
-            if ((subset & (1 << i)) == 0 && PerimeterStateSpace::isOnObject(s)) kept.push_back(model.fingerContact(s));
-        }
-        if (!relocateFingers(*node, subset, environment_O, kept, relocated)) continue;
-        const std::vector<Contact> fingers_O = space_->fingerContacts(relocated);
-        if (fingers_O.empty()) continue;
-        // One mode QP (the integration's first step) rejects placements that cannot move the
-        // object before anything is integrated: most random placements cannot.
-        {
-            ScopedTimer timer(relocationSeconds_);
-            if (!fingersCanMove(*node, environment_O, mode.mode, relocated, fingers_O, directions)) continue;
-        }
-        if (!passesStabilityFilter(*node, mode.mode, fingers_O)) continue;
-        if (subset == 0) {
-            grown = tryMove(node, node, mode.mode, fingers_O, target, ptc) != nullptr;
-            continue;
-        }
-        ++relocations_;
-        IntegrationResult result = integrate(node->pose, mode.mode, relocated, fingers_O, target, ptc);
-        if (result.steps() == 0) continue;
-        ompl::base::State* reached = si_->cloneState(relocated);
-        ManipulationStateSpace::setPose(reached, result.path.back().pose);
-        if (!isDuplicate(ManipulationStateSpace::pose(reached), reached)) {
-            const auto* siC = static_cast<const ompl::control::SpaceInformation*>(si_.get());
-            ompl::control::Control* control = siC->allocControl();
-            auto* edge = control->as<ControlType>();
-            edge->kind = Kind::kRelocate;
-            for (unsigned int i = 0; i < n; ++i) edge->fingers[i] = ManipulationStateSpace::finger(relocated, i);
-            // The relocated state is the first half of the new node's edge, not a node itself.
-            Motion* relocation = addMotion(node, relocated, control, 1);
-            relocation->intermediate = true;
-            siC->freeControl(control);
-            addMoveEdge(relocation, reached, result);
-            grown = true;
-        }
-        si_->freeState(reached);
-    }
-    si_->freeState(relocated);
-    return grown;
-}
-
-std::vector<Twist2> ContactModeRRT::progressDirections(const Motion& node, const std::vector<Contact>& environment_O,
-                                                       const ContactMode& mode, const Pose2& target) {
-    // The desired displacement as the integrator commands it (turning the short way, or the long
-    // way round when that is blocked), in scaled coordinates u = (v_x, v_y, l omega).
-    const ManipulationModel& model = space_->model();
-    const double l = model.mechanics().characteristicLength;
-    const ForwardIntegratorParameters& integrator = model.parameters().integrator;
-    const Vector2 d = node.pose.inverseRotateVector(target.translation - node.pose.translation);
-    const double turn = wrapAngle(target.theta - node.pose.theta);
-    std::vector<Twist2> candidates{Twist2(d.x(), d.y(), turn)};
-    if (std::abs(turn) > integrator.reachedTolerance) {
-        candidates.emplace_back(d.x(), d.y(), turn + (turn > 0.0 ? -2.0 * kPi : 2.0 * kPi));
-    }
-    std::vector<Twist2> directions;
-    if (mode.empty()) {
-        for (const Twist2& V : candidates) {
-            if (weightedNorm(V, l) > 0.0) directions.push_back(V);
-        }
-        return directions;
-    }
-    // The mode's velocity cone: contacting rows a.u = 0, separating a.u >= 0, fixed b.u = 0,
-    // sliding +-b.u >= 0 (closed: the QP's strict margins only shrink it), over the touching contacts
-    // (a gap does not constrain the motion at first order). The projection P of u_d
-    // onto a closed convex cone C satisfies u.u_d <= u.P for every u in C, so P = 0 means that no
-    // twist of the mode, whatever forces the fingers add, makes progress toward the target.
-    const double forceGap = model.mechanics().forceGap;
-    const auto touching = [&](std::size_t k) { return environment_O[k].distance <= forceGap; };
-    int equalities = 0;
-    int inequalities = 0;
-    for (std::size_t k = 0; k < environment_O.size(); ++k) {
-        if (!touching(k)) continue;
-        const ContactState state = mode[k];
-        if (state == ContactState::kSeparate) {
-            ++inequalities;
-        } else {
-            ++equalities;
-            ++(state == ContactState::kFixed ? equalities : inequalities);
-        }
-    }
-    QpProblem& qp = kinematicQp_;
-    qp.H = MatrixX::Identity(3, 3);
-    qp.A_E.resize(equalities, 3);
-    qp.b_E = VectorX::Zero(equalities);
-    qp.A_I.resize(inequalities, 3);
-    qp.b_I = VectorX::Zero(inequalities);
-    int e = 0;
-    int i = 0;
-    for (std::size_t k = 0; k < environment_O.size(); ++k) {
-        if (!touching(k)) continue;
-        Vector3 a = normalRow(environment_O[k]);
-        Vector3 b = tangentRow(environment_O[k]);
-        a.z() /= l;
-        b.z() /= l;
-        switch (mode[k]) {
-            case ContactState::kSeparate:
-                qp.A_I.row(i++) = a.transpose();
-                break;
-            case ContactState::kFixed:
-                qp.A_E.row(e++) = a.transpose();
-                qp.A_E.row(e++) = b.transpose();
-                break;
-            case ContactState::kRightSlide:
-                qp.A_E.row(e++) = a.transpose();
-                qp.A_I.row(i++) = b.transpose();
-                break;
-            case ContactState::kLeftSlide:
-                qp.A_E.row(e++) = a.transpose();
-                qp.A_I.row(i++) = -b.transpose();
-                break;
-        }
-    }
-    for (const Twist2& V : candidates) {
-        const Vector3 u_d(V.x(), V.y(), l * V.z());
-        if (u_d.norm() == 0.0) continue;
-        qp.g = -u_d;
-        const QpResult& result = kinematicSolver_.solve(qp);
-        if (result.optimal() && result.x.norm() > integrator.fixedPointRatio * u_d.norm()) directions.push_back(V);
-    }
-    return directions;
-}
-
-bool ContactModeRRT::fingersCanMove(const Motion& node, const std::vector<Contact>& environment_O,
-                                    const ContactMode& mode, const ompl::base::State* fingers,
-                                    const std::vector<Contact>& fingers_O, const std::vector<Twist2>& directions) {
-    const ManipulationModel& model = space_->model();
-    const double l = model.mechanics().characteristicLength;
-    const ForwardIntegratorParameters& integrator = model.parameters().integrator;
-    const double h = integrator.stepLength * l;
-    ManipulationModel::IntegratorLease lease = model.leaseIntegrator();
-    for (const Twist2& direction : directions) {
-        const double norm = weightedNorm(direction, l);
-        const Twist2 V_d = norm > h ? Twist2(direction * (h / norm)) : direction;
-        const ModeQpResult result =
-            lease->modeQp().closestFeasibleVelocity(node.pose, environment_O, mode, fingers_O, V_d);
-        if (!result.feasible()) continue;
-        const double moved = weightedNorm(result.V_O, l);
-        const double wanted = weightedNorm(V_d, l);
-        if (moved <= integrator.fixedPointRatio * wanted ||
-            weightedDot(result.V_O, V_d, l) <= integrator.fixedPointRatio * moved * wanted) {
-            continue;
-        }
-        // The integrator holds a step that would push a finger disk into the environment.
-        const Pose2 next = exponential(node.pose, result.V_O);
-        bool clear = true;
-        for (unsigned int i = 0; i < space_->fingerCount() && clear; ++i) {
-            const double s = ManipulationStateSpace::finger(fingers, i);
-            clear = !PerimeterStateSpace::isOnObject(s) || model.fingerPlacementValid(i, s, next);
-        }
-        if (clear) return true;
-    }
-    return false;
 }
 
 bool ContactModeRRT::growNode(Motion* node, const Pose2& target, bool alwaysRelocate,
                               const ompl::base::PlannerTerminationCondition& ptc) {
     const std::vector<EnumeratedMode>& modes = modesOf(node);
-    const std::vector<Contact> fingers_O = space_->fingerContacts(node->state);
-    const std::vector<Contact> environment_O = toObjectFrame(*node->contacts_W, node->pose);
+    const ExtensionSource source = extension_->source(node->state, *node->contacts_W);
+    const auto terminate = [&ptc] { return ptc.eval(); };
+    const auto accept = [this, node](const ExtensionEdge& edge) { return addEdge(node, edge) != nullptr; };
     for (const EnumeratedMode& mode : modes) {
         if (ptc || solution_ != nullptr) break;
         // The kinematic pre-check of the authors' code: a mode that cannot move the object toward
         // the target with any forces is skipped before fingers are tried or relocated.
-        const std::vector<Twist2> directions = progressDirections(*node, environment_O, mode.mode, target);
+        const std::vector<Twist2> directions = extension_->progressDirections(source, mode.mode, target);
         if (directions.empty()) continue;
-        if (alwaysRelocate) {
-            tryRelocations(node, mode, target, environment_O, directions, true, ptc);
-            continue;
+        if (!alwaysRelocate) {
+            ExtensionEdge held;
+            held.fingers = node->state;
+            held.motion = extension_->extendHeld(source, mode.mode, target, terminate);
+            if (held.motion.steps() > 0 && accept(held)) continue;
         }
-        if (!fingers_O.empty() && passesStabilityFilter(*node, mode.mode, fingers_O) &&
-            tryMove(node, node, mode.mode, fingers_O, target, ptc) != nullptr) {
-            continue;
-        }
-        // CHANGE-MANIP-CONTACT: the fingers cannot move the object in this mode.
-        tryRelocations(node, mode, target, environment_O, directions, false, ptc);
+        // CHANGE-MANIP-CONTACT: the fingers cannot move the object in this mode (Algorithm 3:
+        // before every integration, keeping all fingers allowed).
+        extension_->extendRelocated(source, mode.mode, target, directions, alwaysRelocate, rng_, accept, terminate);
     }
     return solution_ == nullptr;
 }
+
 
 void ContactModeRRT::buildSolution(Motion* goalMotion, bool approximate, double distance) {
     std::vector<Motion*> chain;
@@ -590,8 +328,16 @@ void ContactModeRRT::buildSolution(Motion* goalMotion, bool approximate, double 
 ompl::base::PlannerStatus ContactModeRRT::solve(const ompl::base::PlannerTerminationCondition& ptc) {
     try {
         checkValidity();
+        extension_->settings() = {relocationAttempts_, stabilityMarginThreshold_};
+        // An edge that passes through the goal region ends there (the authors' waypoint nodes get
+        // the goal test along every edge too).
+        if (const auto* goal = dynamic_cast<const ManipulationGoal*>(pdef_->getGoal().get())) {
+            extension_->setGoal([goal](const Pose2& X_WO) { return goal->region().contains(X_WO); });
+        } else {
+            extension_->setGoal({});
+        }
         while (const ompl::base::State* start = pis_.nextStart()) {
-            Motion* root = addMotion(nullptr, start, nullptr, 0);
+            Motion* root = addMotion(nullptr, start, Kind::kHold, 0);
             registerNode(root);
         }
         if (motions_.empty()) {
@@ -617,7 +363,7 @@ ompl::base::PlannerStatus ContactModeRRT::solve(const ompl::base::PlannerTermina
 void ContactModeRRT::getPlannerData(ompl::base::PlannerData& data) const {
     ompl::base::Planner::getPlannerData(data);
     auto* controlData = dynamic_cast<ompl::control::PlannerData*>(&data);
-    for (const Motion* motion : motions_) {
+    for (const std::unique_ptr<Motion>& motion : motions_) {
         if (motion->parent == nullptr) {
             data.addStartVertex(ompl::base::PlannerDataVertex(motion->state));
             continue;
@@ -635,7 +381,7 @@ void ContactModeRRT::getPlannerData(ompl::base::PlannerData& data) const {
     data.properties["tree nodes INTEGER"] = std::to_string(treeNodes_.load());
     data.properties["path nodes INTEGER"] = std::to_string(pathNodes_.load());
     data.properties["path contact modes INTEGER"] = std::to_string(pathContactModes_.load());
-    data.properties["relocations INTEGER"] = std::to_string(relocations_.load());
+    data.properties["relocations INTEGER"] = std::to_string(relocations());
 }
 
 ContactModeTree::ContactModeTree(const ompl::control::SpaceInformationPtr& si) : ContactModeRRT(si, "ContactModeTree") {}
@@ -652,7 +398,7 @@ void ContactModeTree::iterate(const ompl::base::PlannerTerminationCondition& ptc
     const std::size_t nodes = motions_.size();
     for (std::size_t i = 0; i < nodes && !ptc; ++i) {
         if (motions_[i]->intermediate) continue;
-        if (!growNode(motions_[i], goalDraw ? goalTargetFor(*motions_[i]) : random, true, ptc)) return;
+        if (!growNode(motions_[i].get(), goalDraw ? goalTargetFor(*motions_[i]) : random, true, ptc)) return;
     }
 }
 

@@ -20,7 +20,11 @@ ModeGuidedControlSampler::ModeGuidedControlSampler(const ompl::control::SpaceInf
       space_(dynamic_cast<const ManipulationStateSpace*>(si->getStateSpace().get())),
       relocationAttempts_(relocationAttempts) {
     CMGP_THROW_UNLESS(space_ != nullptr, "ModeGuidedControlSampler: the state space must be a ManipulationStateSpace");
+    extension_ = std::make_unique<ModeGuidedExtension>(si);
+    relocated_ = si->allocState();
 }
+
+ModeGuidedControlSampler::~ModeGuidedControlSampler() { siC_->freeState(relocated_); }
 
 unsigned int ModeGuidedControlSampler::sampleTo(ompl::control::Control* control, const ompl::base::State* source,
                                                 ompl::base::State* dest) {
@@ -58,13 +62,9 @@ unsigned int ModeGuidedControlSampler::bestMove(ompl::control::Control* control,
     auto* best = control->as<ControlType>();
     unsigned int bestSteps = 0;
     double bestDistance = std::numeric_limits<double>::infinity();
-    ManipulationModel::IntegratorLease integrator = model.leaseIntegrator();
-    EdgeStops stops;
-    stops.admissible = space_->fingersInWorkspaces(source);
     for (const EnumeratedMode& mode : modes) {
-        const MoveCommand command = integrator->moveCommand(start, mode.mode, target);
-        IntegrationResult result =
-            integrator->integrate(start, fingers_O, command, siC_->getMaxControlDuration(), {}, stops);
+        const MoveCommand command = model.leaseIntegrator()->moveCommand(start, mode.mode, target);
+        IntegrationResult result = extension_->integrate(start, command, source, siC_->getMaxControlDuration(), {});
         if (result.steps() == 0) continue;
         siC_->copyState(reached, source);
         ManipulationStateSpace::setPose(reached, result.path.back().pose);
@@ -83,39 +83,20 @@ unsigned int ModeGuidedControlSampler::bestMove(ompl::control::Control* control,
 
 bool ModeGuidedControlSampler::relocate(ompl::control::Control* control, const ompl::base::State* source) {
     const ManipulationModel& model = space_->model();
-    const PerimeterStateSpace& perimeter = space_->perimeterSpace();
     const unsigned int n = space_->fingerCount();
     const int allSubsets = (1 << n) - 1;
     const Pose2 pose = ManipulationStateSpace::pose(source);
     const std::vector<Contact> environment_O = toObjectFrame(model.contacts(pose), pose);
-    auto* c = control->as<ControlType>();
     for (unsigned int attempt = 0; attempt < relocationAttempts_; ++attempt) {
-        const int subset = rng_.uniformInt(1, allSubsets);
-        std::vector<Contact> kept;
-        std::vector<double> fingers(n);
-        for (unsigned int i = 0; i < n; ++i) {
-            fingers[i] = ManipulationStateSpace::finger(source, i);
-            if ((subset & (1 << i)) == 0 && PerimeterStateSpace::isOnObject(fingers[i])) {
-                kept.push_back(model.fingerContact(fingers[i]));
-            }
+        siC_->copyState(relocated_, source);
+        if (!extension_->relocateFingers(pose, environment_O, rng_.uniformInt(1, allSubsets), relocated_, rng_)) {
+            continue;
         }
-        if (!model.leaseIntegrator()->modeQp().staticEquilibrium(pose, environment_O, kept).feasible()) continue;
-        bool placed = true;
-        for (unsigned int i = 0; i < n && placed; ++i) {
-            if ((subset & (1 << i)) == 0) continue;
-            placed = false;
-            for (unsigned int draw = 0; draw < kPlacementDraws && !placed; ++draw) {
-                const double s = perimeter.allowedArcCoordinate(rng_.uniformReal(0.0, perimeter.allowedLength()));
-                if (model.fingerPlacementValid(i, s, pose)) {
-                    fingers[i] = s;
-                    placed = true;
-                }
-            }
-        }
-        if (!placed) continue;
+        auto* c = control->as<ControlType>();
         c->kind = Kind::kRelocate;
         c->move = MoveCommand{};
-        c->fingers = fingers;
+        c->fingers.resize(n);
+        for (unsigned int i = 0; i < n; ++i) c->fingers[i] = ManipulationStateSpace::finger(relocated_, i);
         return true;
     }
     return false;

@@ -8,12 +8,12 @@
 #include <utility>
 
 #include "cmgp/common/Exception.h"
+#include "cmgp/common/Types.h"
 
 namespace cmgp {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // OMPL's SO(2) range is [-pi, pi) (its satisfiesBounds asserts it), not wrapAngle's (-pi, pi].
 double so2Angle(double theta) {

@@ -20,6 +20,7 @@
 #pragma GCC diagnostic pop
 
 #include "cmgp/common/Exception.h"
+#include "cmgp/common/Types.h"
 #include "internal/BoxIndex.h"
 
 namespace cmgp {
@@ -33,7 +34,6 @@ using BoostPoint = bg::model::d2::point_xy<double>;
 using BoostPolygon = bg::model::polygon<BoostPoint, /*ClockWise=*/false, /*Closed=*/true>;
 using BoostMultiPolygon = bg::model::multi_polygon<BoostPolygon>;
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Relative tolerance of the convexity test: a turn whose cross product is above
 // -kConvexityTolerance * (edge length product) counts as collinear, not as a right turn.

@@ -8,6 +8,7 @@
 #include <optional>
 #include <utility>
 
+#include "cmgp/common/Types.h"
 #include "cmgp/geometry/Contact.h"
 #include "cmgp/geometry/ContactDetector.h"
 #include "cmgp/geometry/Polygon.h"
@@ -407,7 +408,6 @@ public:
 
 private:
     static constexpr int kOctagonDirections = 4;
-    static constexpr double kPi = 3.14159265358979323846;
 
     static std::vector<Polygon> environmentPolygons(const Problem& problem) {
         std::vector<Polygon> polygons;

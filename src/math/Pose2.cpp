@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "cmgp/common/Types.h"
+
 namespace cmgp {
 
 namespace {
@@ -10,7 +12,6 @@ namespace {
 // (error O(phi^4), far below double precision at this threshold).
 constexpr double kSmallAngle = 1e-5;
 
-constexpr double kPi = 3.14159265358979323846;
 
 // V(phi) = (1/phi) [[sin phi, -(1 - cos phi)], [1 - cos phi, sin phi]].
 Matrix2 leftJacobian(double phi) {

@@ -7,12 +7,12 @@
 
 #include "cmgp/common/Exception.h"
 #include "cmgp/common/PlanTolerances.h"
+#include "cmgp/common/Types.h"
 
 namespace cmgp {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // The share of the plan rules' eps_slip a sticking contact may slip in one step (and a sliding one
 // backwards): the rest is the margin that keeps its label honest when a plan is rounded.

@@ -8,11 +8,11 @@
 #include <utility>
 
 #include "cmgp/common/Exception.h"
+#include "cmgp/common/Types.h"
 
 namespace cmgp {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// Contacts closer than this in point [m] and in normal are one contact (docs/mechanics.md 4.5).
 constexpr double kDuplicatePointTolerance = 1e-4;
 constexpr double kDuplicateNormalTolerance = 1e-4;

@@ -38,6 +38,9 @@ using Twist2 = Eigen::Vector3d;
 /// Planar wrench (f_x [N], f_y [N], tau [N m]) about the object origin, in the object frame.
 using Wrench2 = Eigen::Vector3d;
 
+/// pi [rad]; angles are wrapped to [-pi, pi) (wrapAngle() in cmgp/math/Pose2.h, OMPL's SO(2) range).
+constexpr double kPi = 3.14159265358979323846;
+
 /**
  * \brief The 2D cross product.
  * @param[in] a first vector

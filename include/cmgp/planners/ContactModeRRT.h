@@ -17,7 +17,7 @@
 
 #include "cmgp/common/NumericRange.h"
 #include "cmgp/modes/ModeEnumeration.h"
-#include "cmgp/qp/ActiveSetQpSolver.h"
+#include "cmgp/planners/ModeGuidedExtension.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 
@@ -168,10 +168,10 @@ public:
     /// object, whose fingers were placed and whose first step moves the object (safe to read while
     /// solve() runs).
     /// @return relocations
-    std::size_t relocations() const { return relocations_.load(); }
+    std::size_t relocations() const;
     /// \brief The number of integration steps taken (safe to read while solve() runs).
     /// @return integration steps
-    std::size_t integrationSteps() const { return integrationSteps_.load(); }
+    std::size_t integrationSteps() const;
     /// \brief The number of nodes on the last solution path (exact or approximate).
     /// @return path nodes, including the start; 0 before a solution
     std::size_t pathNodes() const { return pathNodes_.load(); }
@@ -224,48 +224,21 @@ protected:
     /// the pose of one sample of another goal
     Pose2 goalTargetFor(const Motion& node) const;
 
-    std::vector<Motion*> motions_;  ///< every node, in insertion order
+    std::vector<std::unique_ptr<Motion>> motions_;  ///< every node, in insertion order
     std::atomic<std::size_t> iterations_{0};  ///< iterations since the last clear()
     ompl::RNG rng_;                 ///< the planner's random numbers (seeded through ompl::RNG)
     const ManipulationStateSpace* space_{nullptr};  ///< the state space, set by setup()
 
 private:
-    Motion* addMotion(Motion* parent, const ompl::base::State* state, const ompl::control::Control* control,
+    /// A node reached from `parent` (null: a start) by an edge of `kind` lasting `steps`; the
+    /// caller fills the rest of its control.
+    Motion* addMotion(Motion* parent, const ompl::base::State* state, ContactModeControlSpace::Kind kind,
                       unsigned int steps);
     const std::vector<EnumeratedMode>& modesOf(Motion* node);
     bool isDuplicate(const Pose2& pose, const ompl::base::State* state) const;
-    /// The twists toward `target` whose mode at the node's contacts could be `mode`: the desired
-    /// displacement for the short and the long turn, each kept only if the mode's velocity cone
-    /// (its kinematic rows alone) contains a twist that makes progress toward it. Empty: no finger
-    /// placement can move the object toward the target in this mode.
-    std::vector<Twist2> progressDirections(const Motion& node, const std::vector<Contact>& environment_O,
-                                           const ContactMode& mode, const Pose2& target);
-    /// Whether the mode QP with the fingers of `fingers` (`fingers_O` their contacts) moves the
-    /// object at the node toward one of `directions` without a finger disk hitting the environment:
-    /// the first step of an integration, without integrating.
-    bool fingersCanMove(const Motion& node, const std::vector<Contact>& environment_O, const ContactMode& mode,
-                        const ompl::base::State* fingers, const std::vector<Contact>& fingers_O,
-                        const std::vector<Twist2>& directions);
-    /// FORWARD-INTEGRATE with the statistics recorded: the fingers of `fingers` (`fingers_O` their
-    /// contacts) held, the edge cut where it enters the goal region or a finger leaves its workspace.
-    IntegrationResult integrate(const Pose2& start, const ContactMode& mode, const ompl::base::State* fingers,
-                                const std::vector<Contact>& fingers_O, const Pose2& target,
-                                const ompl::base::PlannerTerminationCondition& ptc);
-    /// Adds the node `reached` at the end of `result`'s move from `parent`. @return the node
-    Motion* addMoveEdge(Motion* parent, const ompl::base::State* reached, const IntegrationResult& result);
-    /// Integrates `mode` from `node` with `fingers_O`; adds the move node. @return the node, or null
-    Motion* tryMove(Motion* node, Motion* moveParent, const ContactMode& mode, const std::vector<Contact>& fingers_O,
-                    const Pose2& target, const ompl::base::PlannerTerminationCondition& ptc);
-    /// CHANGE-MANIP-CONTACT's sampling: if the kept fingers and the environment hold the node in
-    /// static equilibrium, draws collision-free outline points for the fingers in `subset` into
-    /// `relocated`. @return false when equilibrium fails or a finger finds no valid point
-    bool relocateFingers(const Motion& node, int subset, const std::vector<Contact>& environment_O,
-                         const std::vector<Contact>& kept, ompl::base::State* relocated);
-    bool tryRelocations(Motion* node, const EnumeratedMode& mode, const Pose2& target,
-                        const std::vector<Contact>& environment_O, const std::vector<Twist2>& directions,
-                        bool allowKeepAll, const ompl::base::PlannerTerminationCondition& ptc);
-    bool passesStabilityFilter(const Motion& node, const ContactMode& mode,
-                               const std::vector<Contact>& fingers_O);
+    /// Adds the extension's edge from `node` (a relocation into an intermediate state, then the
+    /// move) unless its end duplicates a node. @return the node reached, or null
+    Motion* addEdge(Motion* node, const ExtensionEdge& edge);
     /// Records a node: goal test, goal queue. @return true when it satisfies the goal
     bool registerNode(Motion* motion);
     void freeMemory();
@@ -277,8 +250,8 @@ private:
     double stabilityMarginThreshold_{-1.0};
     double duplicateDistance_{1e-2};
 
-    ActiveSetQpSolver kinematicSolver_;  ///< progressDirections()' projection (workspace reused)
-    QpProblem kinematicQp_;
+    const ompl::control::SpaceInformation* siC_{nullptr};  ///< si_ as control space information (setup())
+    std::unique_ptr<ModeGuidedExtension> extension_;  ///< the extension step (setup())
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     std::multimap<double, Motion*> goalQueue_;  ///< not yet goal-expanded nodes by goal distance
@@ -287,13 +260,8 @@ private:
     double approximationDistance_{0.0};
 
     std::atomic<std::size_t> treeNodes_{0};
-    std::atomic<std::size_t> relocations_{0};
-    std::atomic<std::size_t> integrationSteps_{0};
     std::atomic<std::size_t> modeEnumerations_{0};
-    std::atomic<std::size_t> integrations_{0};
     std::atomic<double> enumerationSeconds_{0.0};
-    std::atomic<double> integrationSeconds_{0.0};
-    std::atomic<double> relocationSeconds_{0.0};
     std::atomic<std::size_t> pathNodes_{0};
     std::atomic<std::size_t> pathContactModes_{0};
 };

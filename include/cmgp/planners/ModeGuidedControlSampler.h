@@ -11,6 +11,9 @@
 #include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <memory>
+
+#include "cmgp/planners/ModeGuidedExtension.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 
@@ -33,7 +36,6 @@ public:
     /// \brief Subsets tried per relocation.
     static constexpr unsigned int kDefaultRelocationAttempts = 8;
     /// \brief Draws per finger for a collision-free point on the allowed outline.
-    static constexpr unsigned int kPlacementDraws = 20;
 
     /**
      * \brief A sampler on `si`.
@@ -44,6 +46,9 @@ public:
      */
     explicit ModeGuidedControlSampler(const ompl::control::SpaceInformation* si,
                                       unsigned int relocationAttempts = kDefaultRelocationAttempts);
+    ~ModeGuidedControlSampler() override;
+    ModeGuidedControlSampler(const ModeGuidedControlSampler&) = delete;
+    ModeGuidedControlSampler& operator=(const ModeGuidedControlSampler&) = delete;
 
     /**
      * \brief Writes the best control toward `dest` and the state it reaches into `dest`.
@@ -74,6 +79,8 @@ private:
     const ompl::control::SpaceInformation* siC_;
     const ManipulationStateSpace* space_;
     unsigned int relocationAttempts_;
+    std::unique_ptr<ModeGuidedExtension> extension_;  ///< FORWARD-INTEGRATE and CHANGE-MANIP-CONTACT
+    ompl::base::State* relocated_;  ///< scratch: the fingers of a relocation under way
     ompl::RNG rng_;
 };
 

@@ -7,6 +7,7 @@
 #include <ompl/control/planners/sst/SST.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -15,6 +16,7 @@
 
 #include "cmgp/common/Exception.h"
 #include "cmgp/planners/CheckedParam.h"
+#include "cmgp/planners/ContactModePathSimplifier.h"
 #include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/planners/ModeGuidedControlSampler.h"
 #include "cmgp/spaces/ManipulationGoal.h"
@@ -236,6 +238,23 @@ std::vector<std::pair<std::string, std::string>> ManipulationSetup::parameterVal
     PhysicsParameters physics = model_->parameters();
     for (const PhysicsField& field : physicsFields()) values[field.name] = formatValue(field.field(physics));
     return {values.begin(), values.end()};
+}
+
+std::optional<PlanSimplification> ManipulationSetup::simplifySolution(double maxSeconds,
+                                                                     const PlanObjective& objective) {
+    if (!haveExactSolutionPath()) return std::nullopt;
+    const auto started = std::chrono::steady_clock::now();
+    ContactModePathSimplifier simplifier(getSpaceInformation(), getGoal(), objective);
+    if (const auto* planner = dynamic_cast<const ContactModeRRT*>(getPlanner().get())) {
+        simplifier.extensionSettings() = {planner->getRelocationAttempts(), planner->getStabilityMarginThreshold()};
+    }
+    const ContactModePathSimplifier::Report report =
+        simplifier.simplify(getSolutionPath(), ompl::base::timedPlannerTerminationCondition(maxSeconds));
+    PlanSimplification simplification;
+    simplification.before = report.before;
+    simplification.after = report.after;
+    simplification.timeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return simplification;
 }
 
 }  // namespace cmgp

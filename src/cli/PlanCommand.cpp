@@ -30,6 +30,7 @@
 #include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/planners/ManipulationSetup.h"
 #include "cmgp/planners/PlanBuilder.h"
+#include "cmgp/planners/PlanObjective.h"
 #include "cmgp/render/HtmlRenderer.h"
 #include "cmgp/render/SvgRenderer.h"
 
@@ -38,6 +39,7 @@ namespace cmgp::cli {
 namespace {
 
 constexpr double kDefaultTimeLimit = 30.0;        // [s]
+constexpr double kDefaultSimplifyTime = 1.0;      // [s] the path simplifier's budget
 constexpr auto kProgressPeriod = std::chrono::seconds(1);
 
 // Prints "cmgp: planning ...: 3 s, 120 nodes" to stderr every second until stopped.
@@ -84,6 +86,7 @@ struct PlanLimits {
     double timeLimit{kDefaultTimeLimit};          // [s], clamped to kUnlimitedTimeSeconds
     std::optional<std::uint64_t> maxNodes;
     std::optional<std::uint64_t> maxIterations;
+    double simplifyTime{kDefaultSimplifyTime};     // [s]; 0: the path is not simplified
 };
 
 PlanLimits parseLimits(const ArgumentParser& parser) {
@@ -95,6 +98,11 @@ PlanLimits parseLimits(const ArgumentParser& parser) {
     }
     if (const auto text = parser.value("--max-iterations")) {
         limits.maxIterations = parseInteger(*text, "--max-iterations", 1, kMaxCount);
+    }
+    if (const auto text = parser.value("--simplify-time")) {
+        const double seconds = parseNumber(*text, "--simplify-time");
+        if (!(seconds >= 0.0)) throw UsageError("--simplify-time: must be >= 0 seconds, got " + *text);
+        limits.simplifyTime = std::min(seconds, kUnlimitedTimeSeconds);
     }
     return limits;
 }
@@ -118,6 +126,16 @@ ompl::base::PlannerTerminationCondition terminationCondition(const PlanLimits& l
                      [modePlanner, maxIterations] { return modePlanner->iterations() >= *maxIterations; }));
     }
     return ptc;
+}
+
+// The --objective NAME, "weighted" by default.
+PlanObjective parseObjective(const ArgumentParser& parser) {
+    const std::string name = parser.value("--objective").value_or("weighted");
+    try {
+        return PlanObjective::named(name);
+    } catch (const Exception& error) {
+        throw UsageError(std::string("--objective: ") + error.what());
+    }
 }
 
 // Refuses an unknown --planner NAME before the problem is set up.
@@ -149,12 +167,23 @@ std::string verdictSummary(const PlanVerdict& verdict) {
            formatViolation({first.step, first.rule, first.what});
 }
 
+// "simplified in 0.02 s: relocations 6 -> 1, mode switches 12 -> 3, length 7.3 -> 4.1".
+std::string simplificationSummary(const PlanSimplification& simplification) {
+    std::ostringstream text;
+    text << std::setprecision(3) << "simplified in " << simplification.timeSeconds
+         << " s: relocations " << simplification.before.relocations << " -> " << simplification.after.relocations
+         << ", mode switches " << simplification.before.modeSwitches << " -> " << simplification.after.modeSwitches
+         << ", length " << simplification.before.length << " -> " << simplification.after.length;
+    return text.str();
+}
+
 void printSummary(const Plan& plan, const std::string& problemName) {
     std::ostringstream line;
     line << "cmgp: " << (plan.solved ? "solved " : "not solved ") << problemName << " with " << plan.planner.name
          << " in " << std::setprecision(3) << plan.planner.timeSeconds << " s (seed " << plan.planner.seed << ", "
-         << plan.planner.treeNodes << " tree nodes, " << plan.steps.size() << " steps); the plan is "
-         << verdictSummary(*plan.verdict);
+         << plan.planner.treeNodes << " tree nodes, " << plan.steps.size() << " steps";
+    if (plan.planner.simplification) line << "; " << simplificationSummary(*plan.planner.simplification);
+    line << "); the plan is " << verdictSummary(*plan.verdict);
     std::cerr << singleLine(line.str()) << "\n";
 }
 
@@ -178,8 +207,8 @@ void writeOutputs(const ArgumentParser& parser, const Problem& problem, const Pl
 }
 
 int runPlan(const std::vector<std::string>& arguments) {
-    ArgumentParser parser({"--seed", "--time-limit", "--max-nodes", "--max-iterations", "--planner", "--out", "--svg",
-                           "--html"},
+    ArgumentParser parser({"--seed", "--time-limit", "--max-nodes", "--max-iterations", "--simplify-time",
+                           "--objective", "--planner", "--out", "--svg", "--html"},
                           {"--quiet"}, {"--set"});
     parser.parse(arguments, 1, 1);
     const std::string problemPath = parser.positional()[0];
@@ -189,6 +218,7 @@ int runPlan(const std::vector<std::string>& arguments) {
     const bool quiet = parser.flag("--quiet");
     ompl::msg::setLogLevel(quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN);
     const PlanLimits limits = parseLimits(parser);
+    const PlanObjective objective = parseObjective(parser);
     checkOutputFiles(outputFiles(parser), {{"the problem file", problemPath}});
 
     Problem problem = loadProblem(problemPath);
@@ -219,10 +249,11 @@ int runPlan(const std::vector<std::string>& arguments) {
 
     ompl::control::PlannerData data(setup.getSpaceInformation());
     setup.getPlannerData(data);
+    PlanPlannerInfo info = plannerInfo(setup, data);
+    if (limits.simplifyTime > 0.0) info.simplification = setup.simplifySolution(limits.simplifyTime, objective);
     const bool havePath = setup.haveSolutionPath();
     const Plan plan = checkedPlan(
-        problem, buildPlan(*setup.manipulationSpace(), havePath ? &setup.getSolutionPath() : nullptr,
-                           plannerInfo(setup, data)));
+        problem, buildPlan(*setup.manipulationSpace(), havePath ? &setup.getSolutionPath() : nullptr, info));
     writeOutputs(parser, problem, plan, planningTree(data));
 
     if (!quiet) printSummary(plan, problem.name);
@@ -249,7 +280,8 @@ std::string setKeysHelp() {
 const CommandRegistration registration({
     "plan",
     "plans a problem and writes the plan, checked, with its verdict",
-    "PROBLEM.yaml [--seed N] [--time-limit S] [--max-nodes N] [--max-iterations N] [--planner NAME]\n"
+    "PROBLEM.yaml [--seed N] [--time-limit S] [--max-nodes N] [--max-iterations N] [--simplify-time S]\n"
+    "          [--objective NAME] [--planner NAME]\n"
     "          [--set KEY=VALUE]... [--out PLAN.json] [--svg FILE.svg] [--html FILE.html] [--quiet]",
     "Plans the problem and writes the plan (cmgp-plan/1 JSON) to --out, or to standard output.\n"
     "  --seed N            seed of OMPL's random number generator, in [1, 2^64 - 1] (default: random,\n"
@@ -258,6 +290,11 @@ const CommandRegistration registration({
     "                      another limit)\n"
     "  --max-nodes N       stop when the tree has N nodes (ContactModeRRT, ContactModeTree)\n"
     "  --max-iterations N  stop after N iterations (deterministic with --seed)\n"
+    "  --simplify-time S   budget of the path simplifier in seconds (default 1; 0: the planner's own\n"
+    "                      path); it shortcuts with the planner's extension step and stops earlier when\n"
+    "                      no shortcut helps\n"
+    "  --objective NAME    the plan cost the simplifier lowers: weighted (default: length / l +\n"
+    "                      relocations + mode switches), length, relocations or mode-switches\n"
     "  --planner NAME      ContactModeRRT (default), ContactModeTree, OMPL's control RRT, KPIECE1, SST,\n"
     "                      EST, PDST (random contact modes, no mode guidance), or ModeGuidedRRT (OMPL's\n"
     "                      control RRT steering by contact modes)\n"

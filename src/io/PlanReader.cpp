@@ -315,8 +315,26 @@ ContactState contactMode(const JsonReader& reader, const Json& value, const std:
                 "unknown mode \"" + clipForMessage(name) + "\" (expected \"fixed\", \"left-slide\", \"right-slide\" or \"separate\")");
 }
 
+PlanQuality readQuality(const JsonReader& reader, const Json& value, const std::string& path) {
+    reader.object(value, path, {"relocations", "mode_switches", "length"});
+    PlanQuality quality;
+    quality.relocations = reader.count(reader.required(value, path, "relocations"), join(path, "relocations"));
+    quality.modeSwitches = reader.count(reader.required(value, path, "mode_switches"), join(path, "mode_switches"));
+    quality.length = reader.nonNegative(reader.required(value, path, "length"), join(path, "length"));
+    return quality;
+}
+
+PlanSimplification readSimplification(const JsonReader& reader, const Json& value, const std::string& path) {
+    reader.object(value, path, {"time_s", "before", "after"});
+    PlanSimplification simplification;
+    simplification.timeSeconds = reader.nonNegative(reader.required(value, path, "time_s"), join(path, "time_s"));
+    simplification.before = readQuality(reader, reader.required(value, path, "before"), join(path, "before"));
+    simplification.after = readQuality(reader, reader.required(value, path, "after"), join(path, "after"));
+    return simplification;
+}
+
 PlanPlannerInfo readPlanner(const JsonReader& reader, const Json& value, const std::string& path) {
-    reader.object(value, path, {"name", "seed", "time_s", "tree_nodes", "parameters"});
+    reader.object(value, path, {"name", "seed", "time_s", "tree_nodes", "parameters", "simplification"});
     PlanPlannerInfo planner;
     planner.name = reader.string(reader.required(value, path, "name"), join(path, "name"));
     planner.seed = reader.count(reader.required(value, path, "seed"), join(path, "seed"));
@@ -328,6 +346,10 @@ PlanPlannerInfo readPlanner(const JsonReader& reader, const Json& value, const s
         reader.fail(parametersPath, "expected an object of strings, got " + describe(parameters));
     for (const auto& item : parameters.items()) {
         planner.parameters.emplace_back(item.key(), reader.string(item.value(), join(parametersPath, item.key())));
+    }
+    const auto simplification = value.find("simplification");
+    if (simplification != value.end()) {
+        planner.simplification = readSimplification(reader, *simplification, join(path, "simplification"));
     }
     return planner;
 }

@@ -38,6 +38,14 @@ Json optionalVector2(const std::optional<Vector2>& v, const std::string& path) {
     return v ? vector2(*v, path) : Json(nullptr);
 }
 
+Json qualityJson(const PlanQuality& quality, const std::string& path) {
+    Json out = Json::object();
+    out["relocations"] = quality.relocations;
+    out["mode_switches"] = quality.modeSwitches;
+    out["length"] = finite(quality.length, path + ".length");
+    return out;
+}
+
 Json stepJson(const PlanStep& step, const std::string& path) {
     Json json = Json::object();
     const std::string posePath = path + ".pose";
@@ -110,6 +118,13 @@ std::string planToJson(const Plan& plan) {
     planner["time_s"] = finite(plan.planner.timeSeconds, "planner.time_s");
     planner["tree_nodes"] = plan.planner.treeNodes;
     planner["parameters"] = std::move(parameters);
+    if (const std::optional<PlanSimplification>& simplification = plan.planner.simplification) {
+        Json report = Json::object();
+        report["time_s"] = finite(simplification->timeSeconds, "planner.simplification.time_s");
+        report["before"] = qualityJson(simplification->before, "planner.simplification.before");
+        report["after"] = qualityJson(simplification->after, "planner.simplification.after");
+        planner["simplification"] = std::move(report);
+    }
 
     // One key per line at the top, one step per line: small files that still diff well.
     std::string out = "{\n";

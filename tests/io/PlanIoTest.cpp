@@ -116,7 +116,7 @@ TEST(PlanIo, OutputMatchesThePlanFormat) {
     Plan plan;
     plan.problemName = "move_and_pivot_block";
     plan.solved = true;
-    plan.planner = {"ContactModeRRT", 7, 0.012, 23, {{"goal_bias", "0.25"}}};
+    plan.planner = {"ContactModeRRT", 7, 0.012, 23, {{"goal_bias", "0.25"}}, std::nullopt};
     PlanStep step;
     step.pose = Pose2(2.0, 1.0, 0.0);
     step.fingers = {Vector2(-1.0, 0.3), Vector2(1.0, 0.4)};

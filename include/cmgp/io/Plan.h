@@ -49,6 +49,26 @@ struct PlanStep {
     PlanEvent event{PlanEvent::kMove};     ///< how this step was reached from the previous one
 };
 
+/**
+ * \brief What a plan costs a robot to execute: finger relocations (each a regrasp, with a risk of
+ * dropping the object), switches of the environment contact mode (each a controller switch) and the
+ * path length.
+ */
+struct PlanQuality {
+    std::size_t relocations{0};   ///< steps whose event is "relocate"
+    /// consecutive "move" steps whose environment contact modes differ: the labels of the
+    /// contacts that are not separating, in order, compared as lists
+    std::size_t modeSwitches{0};
+    double length{0.0};           ///< sum over steps of |dx| + |dy| + |dtheta| [m, m, rad]
+};
+
+/// \brief What the path simplifier did to a plan: the quality before and after, and its time.
+struct PlanSimplification {
+    double timeSeconds{0.0};  ///< wall time of the simplification [s]
+    PlanQuality before;       ///< the planner's own path
+    PlanQuality after;        ///< the path written
+};
+
 /// \brief What the planner reports about itself (the plan's `planner` object).
 struct PlanPlannerInfo {
     std::string name;            ///< planner name, e.g. "ContactModeRRT"
@@ -56,6 +76,7 @@ struct PlanPlannerInfo {
     double timeSeconds{0.0};     ///< planning wall time [s]
     unsigned long treeNodes{0};  ///< number of nodes in the planner's tree
     std::vector<std::pair<std::string, std::string>> parameters;  ///< sorted by name
+    std::optional<PlanSimplification> simplification;  ///< when the path was simplified
 };
 
 /// \brief One broken validity rule, as a plan file records it (`{"step": k, "rule": ..., "what": ...}`).
@@ -83,5 +104,12 @@ struct Plan {
     /// file: a reader leaves it empty, so only a check made by this program fills it.
     std::optional<PlanVerdict> verdict;
 };
+
+/**
+ * \brief The quality of a plan's steps.
+ * @param[in] plan a plan
+ * @return its relocations, mode switches and length
+ */
+PlanQuality planQuality(const Plan& plan);
 
 }  // namespace cmgp

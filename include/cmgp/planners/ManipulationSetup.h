@@ -10,6 +10,7 @@
 #include <ompl/control/SimpleSetup.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "cmgp/common/NumericRange.h"
 #include "cmgp/io/Problem.h"
 #include "cmgp/mechanics/ManipulationModel.h"
+#include "cmgp/planners/PlanObjective.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 
@@ -116,6 +118,17 @@ public:
     /// @param[in] problem a loaded problem
     /// @return one setting per entry, in file order, with origin "<file>: planner.<key>"
     static std::vector<ParameterSetting> problemSettings(const Problem& problem);
+
+    /**
+     * \brief Simplifies the exact solution path in place with a ContactModePathSimplifier (what
+     * SimpleSetup::simplifySolution() is for geometric paths), with the planner's relocation
+     * attempts and stability filter when it is a ContactModeRRT. Nothing happens without an exact
+     * solution.
+     * @param[in] maxSeconds time budget [s]; the simplifier also stops when no shortcut helps
+     * @param[in] objective the plan cost to lower
+     * @return before and after with the time taken, or nothing without an exact solution
+     */
+    std::optional<PlanSimplification> simplifySolution(double maxSeconds, const PlanObjective& objective = {});
 
 private:
     std::shared_ptr<const ManipulationModel> model_;

@@ -1,0 +1,261 @@
+#include "cmgp/planners/ContactModePathSimplifier.h"
+
+#include <cmath>
+#include <utility>
+
+#include "cmgp/common/Exception.h"
+#include "cmgp/io/PlanChecker.h"
+#include "cmgp/planners/PlanBuilder.h"
+#include "cmgp/spaces/ContactModeControlSpace.h"
+#include "cmgp/spaces/ManipulationGoal.h"
+
+namespace cmgp {
+
+namespace {
+
+using ControlType = ContactModeControlSpace::ControlType;
+using Kind = ContactModeControlSpace::Kind;
+
+// A shortcut toward an intermediate node counts as arriving when it ends within this many object
+// lengths l of it (|dp| + l |dtheta|): the rest of the path is integrated again from there, so
+// this only spares re-integrations that would start far from where the path went on.
+constexpr double kNodeReachTolerance = 0.05;
+// Costs and lengths closer than this are equal (a shortcut must lower the cost by more).
+constexpr double kCostTolerance = 1e-9;
+
+std::vector<double> fingersOf(const ManipulationStateSpace& space, const ompl::base::State* state) {
+    std::vector<double> fingers(space.fingerCount());
+    for (unsigned int i = 0; i < space.fingerCount(); ++i) fingers[i] = ManipulationStateSpace::finger(state, i);
+    return fingers;
+}
+
+void setFingers(ompl::base::State* state, const std::vector<double>& fingers) {
+    for (unsigned int i = 0; i < fingers.size(); ++i) ManipulationStateSpace::setFinger(state, i, fingers[i]);
+}
+
+}  // namespace
+
+ContactModePathSimplifier::ContactModePathSimplifier(ompl::control::SpaceInformationPtr si, ompl::base::GoalPtr goal,
+                                                     PlanObjective objective)
+    : si_(std::move(si)),
+      space_(dynamic_cast<const ManipulationStateSpace*>(si_->getStateSpace().get())),
+      goal_(std::move(goal)),
+      objective_(objective),
+      extension_(si_.get()) {
+    CMGP_THROW_UNLESS(space_ != nullptr, "ContactModePathSimplifier: the state space must be a ManipulationStateSpace");
+    scratch_ = si_->allocState();
+    source_ = si_->allocState();
+    extension_.setGoal([this](const Pose2& X_WO) { return inGoal(X_WO); });
+}
+
+ContactModePathSimplifier::~ContactModePathSimplifier() {
+    si_->freeState(scratch_);
+    si_->freeState(source_);
+}
+
+bool ContactModePathSimplifier::inGoal(const Pose2& X_WO) const {
+    if (const auto* goal = dynamic_cast<const ManipulationGoal*>(goal_.get())) return goal->region().contains(X_WO);
+    ManipulationStateSpace::setPose(scratch_, X_WO);
+    return goal_->isSatisfied(scratch_);
+}
+
+Pose2 ContactModePathSimplifier::goalTarget(const Pose2& from, const Pose2& pathEnd) const {
+    const auto* goal = dynamic_cast<const ManipulationGoal*>(goal_.get());
+    if (goal == nullptr) return pathEnd;
+    const GoalRegion& region = goal->region();
+    Pose2 target = region.pose;
+    if (!region.tolerance[0]) target.translation.x() = from.x();
+    if (!region.tolerance[1]) target.translation.y() = from.y();
+    if (!region.tolerance[2]) target.theta = from.theta;
+    return target;
+}
+
+double ContactModePathSimplifier::costOf(const PlanQuality& quality) const {
+    return objective_.cost(quality, space_->model().mechanics().characteristicLength);
+}
+
+PlanQuality ContactModePathSimplifier::quality(const ompl::control::PathControl& path) const {
+    return planQuality(buildPlan(*space_, &path, {}));
+}
+
+std::vector<ContactModePathSimplifier::Hop> ContactModePathSimplifier::hopsOf(
+    const ompl::control::PathControl& path) const {
+    std::vector<Hop> hops;
+    std::vector<double> fingers = fingersOf(*space_, path.getState(0));
+    bool relocationPending = false;
+    for (std::size_t i = 0; i < path.getControlCount(); ++i) {
+        const auto* control = path.getControl(i)->as<ControlType>();
+        if (control->kind == Kind::kRelocate) {
+            fingers = control->fingers;
+            relocationPending = true;
+        } else if (control->kind == Kind::kMove) {
+            const auto steps = static_cast<std::size_t>(std::llround(path.getControlDuration(i)));
+            hops.push_back(Hop{fingers, control->move, steps, ManipulationStateSpace::pose(path.getState(i + 1))});
+            relocationPending = false;
+        }
+    }
+    if (relocationPending) {
+        Hop relocation;
+        relocation.fingers = fingers;
+        relocation.end = ManipulationStateSpace::pose(path.getState(path.getStateCount() - 1));
+        hops.push_back(std::move(relocation));
+    }
+    return hops;
+}
+
+std::unique_ptr<ompl::control::PathControl> ContactModePathSimplifier::pathOf(const ompl::base::State* start,
+                                                                             const std::vector<Hop>& hops) const {
+    auto path = std::make_unique<ompl::control::PathControl>(si_);
+    path->append(start);
+    ompl::control::Control* control = si_->allocControl();
+    auto* c = control->as<ControlType>();
+    si_->copyState(scratch_, start);
+    std::vector<double> fingers = fingersOf(*space_, start);
+    for (const Hop& hop : hops) {
+        if (hop.fingers != fingers) {
+            c->kind = Kind::kRelocate;
+            c->move = MoveCommand{};
+            c->fingers = hop.fingers;
+            setFingers(scratch_, hop.fingers);
+            path->append(scratch_, control, 1.0);
+            fingers = hop.fingers;
+        }
+        if (hop.steps == 0) continue;
+        c->kind = Kind::kMove;
+        c->move = hop.command;
+        c->fingers.clear();
+        ManipulationStateSpace::setPose(scratch_, hop.end);
+        path->append(scratch_, control, static_cast<double>(hop.steps));
+    }
+    si_->freeControl(control);
+    return path;
+}
+
+bool ContactModePathSimplifier::relocationHolds(const Pose2& pose, const std::vector<double>& from,
+                                                const std::vector<double>& to) const {
+    const ManipulationModel& model = space_->model();
+    std::vector<Contact> kept;
+    for (unsigned int i = 0; i < to.size(); ++i) {
+        if (to[i] == from[i]) {
+            if (PerimeterStateSpace::isOnObject(to[i])) kept.push_back(model.fingerContact(to[i]));
+        } else if (PerimeterStateSpace::isOnObject(to[i]) && !model.fingerPlacementValid(i, to[i], pose)) {
+            return false;
+        }
+    }
+    return model.leaseIntegrator()->restState(pose, kept).has_value();
+}
+
+bool ContactModePathSimplifier::finishFrom(std::vector<Hop>& hops, const std::vector<Hop>& rest,
+                                           const std::function<bool()>& terminate) {
+    Pose2 pose = hops.back().end;
+    std::vector<double> fingers = hops.back().fingers;
+    for (const Hop& hop : rest) {
+        if (inGoal(pose)) return true;
+        if (hop.fingers != fingers && !relocationHolds(pose, fingers, hop.fingers)) return false;
+        fingers = hop.fingers;
+        if (hop.steps == 0) {
+            Hop relocation;
+            relocation.fingers = fingers;
+            relocation.end = pose;
+            hops.push_back(std::move(relocation));
+            continue;
+        }
+        setFingers(source_, fingers);
+        const IntegrationResult motion = extension_.integrate(pose, hop.command, source_, 0, terminate);
+        if (motion.steps() == 0) return false;
+        pose = motion.path.back().pose;
+        hops.push_back(Hop{fingers, hop.command, motion.steps(), pose});
+    }
+    return inGoal(pose);
+}
+
+bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vector<Hop>& hops, std::size_t i,
+                                        std::size_t j, double& cost, PlanQuality& quality,
+                                        const ompl::base::PlannerTerminationCondition& ptc) {
+    const ManipulationModel& model = space_->model();
+    const double l = model.mechanics().characteristicLength;
+    const Pose2 from = i == 0 ? ManipulationStateSpace::pose(start) : hops[i - 1].end;
+    const bool toGoal = j == hops.size();
+    const Pose2 target = toGoal ? goalTarget(from, hops.back().end) : hops[j - 1].end;
+    si_->copyState(source_, start);
+    ManipulationStateSpace::setPose(source_, from);
+    if (i > 0) setFingers(source_, hops[i - 1].fingers);
+    const std::vector<Contact> contacts_W = model.contacts(from);
+    const ExtensionSource source = extension_.source(source_, contacts_W);
+    const std::vector<Hop> rest(hops.begin() + static_cast<std::ptrdiff_t>(j), hops.end());
+    const auto terminate = [&ptc] { return ptc.eval(); };
+
+    const auto replaces = [&](const ExtensionEdge& edge) {
+        const Pose2 end = edge.motion.path.back().pose;
+        if (!toGoal && weightedDistance(end, target, l) > kNodeReachTolerance * l) return false;
+        std::vector<Hop> candidate(hops.begin(), hops.begin() + static_cast<std::ptrdiff_t>(i));
+        candidate.push_back(Hop{fingersOf(*space_, edge.fingers), edge.motion.command, edge.motion.steps(), end});
+        if (!finishFrom(candidate, rest, terminate)) return false;
+        const PlanQuality candidateQuality = this->quality(*pathOf(start, candidate));
+        const double candidateCost = costOf(candidateQuality);
+        if (candidateCost >= cost - kCostTolerance || candidateQuality.length > quality.length + kCostTolerance) {
+            return false;
+        }
+        hops = std::move(candidate);
+        cost = candidateCost;
+        quality = candidateQuality;
+        return true;
+    };
+
+    for (const EnumeratedMode& mode : model.modes(contacts_W, from)) {
+        if (ptc) return false;
+        const std::vector<Twist2> directions = extension_.progressDirections(source, mode.mode, target);
+        if (directions.empty()) continue;
+        ExtensionEdge held;
+        held.fingers = source_;
+        held.motion = extension_.extendHeld(source, mode.mode, target, terminate);
+        if (held.motion.steps() > 0 && replaces(held)) return true;
+        if (extension_.extendRelocated(source, mode.mode, target, directions, false, rng_, replaces, terminate)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+ContactModePathSimplifier::Report ContactModePathSimplifier::simplify(
+    ompl::control::PathControl& path, const ompl::base::PlannerTerminationCondition& ptc) {
+    Report report;
+    report.before = quality(path);
+    report.after = report.before;
+    std::vector<Hop> hops = hopsOf(path);
+    if (hops.empty() || !inGoal(hops.back().end)) return report;
+    ompl::base::State* start = si_->cloneState(path.getState(0));
+    const std::vector<double> startFingers = fingersOf(*space_, start);
+    PlanQuality current = report.before;
+    double cost = costOf(current);
+    bool changed = true;
+    while (changed && !ptc) {
+        changed = false;
+        for (std::size_t i = 0; i < hops.size() && !ptc; ++i) {
+            const std::vector<double>& arriving = i == 0 ? startFingers : hops[i - 1].fingers;
+            for (std::size_t j = hops.size(); j > i && !ptc; --j) {
+                // A single hop without a relocation is already the shortest way to its end.
+                if (j == i + 1 && hops[i].fingers == arriving) continue;
+                ++report.attempts;
+                if (connect(start, hops, i, j, cost, current, ptc)) {
+                    ++report.shortcuts;
+                    changed = true;
+                    break;
+                }
+            }
+        }
+    }
+    if (report.shortcuts > 0) {
+        const std::unique_ptr<ompl::control::PathControl> simplified = pathOf(start, hops);
+        const Plan plan = buildPlan(*space_, simplified.get(), {});
+        report.checked = plan.solved && checkPlan(space_->model().problem(), plan).valid();
+        if (report.checked) {
+            path = *simplified;
+            report.after = current;
+        }
+    }
+    si_->freeState(start);
+    return report;
+}
+
+}  // namespace cmgp

@@ -17,6 +17,7 @@
 #include "cmgp/common/Exception.h"
 #include "cmgp/planners/CheckedParam.h"
 #include "cmgp/planners/ContactModePathSimplifier.h"
+#include "cmgp/planners/PlanBuilder.h"
 #include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/planners/ModeGuidedControlSampler.h"
 #include "cmgp/spaces/ManipulationGoal.h"
@@ -255,6 +256,38 @@ std::optional<PlanSimplification> ManipulationSetup::simplifySolution(double max
     simplification.after = report.after;
     simplification.timeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return simplification;
+}
+
+ManipulationSetup::AnytimeResult ManipulationSetup::solveAnytime(const ompl::base::PlannerTerminationCondition& ptc,
+                                                                 const AnytimeSettings& settings) {
+    AnytimeResult result;
+    std::shared_ptr<ompl::control::PathControl> best;
+    const double l = model_->mechanics().characteristicLength;
+    while (!ptc && (settings.maxRuns == 0 || result.runs < settings.maxRuns)) {
+        if (result.runs > 0) {
+            getPlanner()->clear();
+            getProblemDefinition()->clearSolutionPaths();
+        }
+        ++result.runs;
+        const ompl::base::PlannerStatus status = solve(ptc);
+        if (best == nullptr) result.status = status;
+        if (status != ompl::base::PlannerStatus::EXACT_SOLUTION) continue;
+        ++result.solutions;
+        std::optional<PlanSimplification> simplification;
+        if (settings.simplifyTime > 0.0) simplification = simplifySolution(settings.simplifyTime, settings.objective);
+        const double cost = settings.objective.cost(planQuality(buildPlan(*manipulationSpace_, &getSolutionPath(), {})), l);
+        if (best == nullptr || cost < result.bestCost) {
+            best = std::make_shared<ompl::control::PathControl>(getSolutionPath());
+            result.bestCost = cost;
+            result.status = status;
+            result.simplification = simplification;
+        }
+    }
+    if (best != nullptr) {
+        getProblemDefinition()->clearSolutionPaths();
+        getProblemDefinition()->addSolutionPath(best, false, 0.0, getPlanner()->getName());
+    }
+    return result;
 }
 
 }  // namespace cmgp

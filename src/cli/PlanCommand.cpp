@@ -209,7 +209,7 @@ void writeOutputs(const ArgumentParser& parser, const Problem& problem, const Pl
 int runPlan(const std::vector<std::string>& arguments) {
     ArgumentParser parser({"--seed", "--time-limit", "--max-nodes", "--max-iterations", "--simplify-time",
                            "--objective", "--planner", "--out", "--svg", "--html"},
-                          {"--quiet"}, {"--set"});
+                          {"--quiet", "--optimize"}, {"--set"});
     parser.parse(arguments, 1, 1);
     const std::string problemPath = parser.positional()[0];
 
@@ -234,10 +234,18 @@ int runPlan(const std::vector<std::string>& arguments) {
     const auto* modePlanner = dynamic_cast<const ContactModeRRT*>(setup.getPlanner().get());
     const ompl::base::PlannerTerminationCondition ptc = terminationCondition(limits, modePlanner);
     ompl::base::PlannerStatus status;
+    std::optional<ManipulationSetup::AnytimeResult> anytime;
+    const auto started = std::chrono::steady_clock::now();
     {
         ProgressReporter progress(problem.name, modePlanner, !quiet);
-        status = setup.solve(ptc);
+        if (parser.flag("--optimize")) {
+            anytime = setup.solveAnytime(ptc, {limits.simplifyTime, objective, 0});
+            status = anytime->status;
+        } else {
+            status = setup.solve(ptc);
+        }
     }
+    const double planningSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (status == ompl::base::PlannerStatus::CRASH) {
         std::cerr << "cmgp: internal error: the planner failed (see the message above)\n";
         return kInternalError;
@@ -250,7 +258,12 @@ int runPlan(const std::vector<std::string>& arguments) {
     ompl::control::PlannerData data(setup.getSpaceInformation());
     setup.getPlannerData(data);
     PlanPlannerInfo info = plannerInfo(setup, data);
-    if (limits.simplifyTime > 0.0) info.simplification = setup.simplifySolution(limits.simplifyTime, objective);
+    if (anytime) {
+        info.timeSeconds = planningSeconds;
+        info.simplification = anytime->simplification;
+    } else if (limits.simplifyTime > 0.0) {
+        info.simplification = setup.simplifySolution(limits.simplifyTime, objective);
+    }
     const bool havePath = setup.haveSolutionPath();
     const Plan plan = checkedPlan(
         problem, buildPlan(*setup.manipulationSpace(), havePath ? &setup.getSolutionPath() : nullptr, info));
@@ -281,7 +294,7 @@ const CommandRegistration registration({
     "plan",
     "plans a problem and writes the plan, checked, with its verdict",
     "PROBLEM.yaml [--seed N] [--time-limit S] [--max-nodes N] [--max-iterations N] [--simplify-time S]\n"
-    "          [--objective NAME] [--planner NAME]\n"
+    "          [--objective NAME] [--optimize] [--planner NAME]\n"
     "          [--set KEY=VALUE]... [--out PLAN.json] [--svg FILE.svg] [--html FILE.html] [--quiet]",
     "Plans the problem and writes the plan (cmgp-plan/1 JSON) to --out, or to standard output.\n"
     "  --seed N            seed of OMPL's random number generator, in [1, 2^64 - 1] (default: random,\n"
@@ -295,6 +308,8 @@ const CommandRegistration registration({
     "                      no shortcut helps\n"
     "  --objective NAME    the plan cost the simplifier lowers: weighted (default: length / l +\n"
     "                      relocations + mode switches), length, relocations or mode-switches\n"
+    "  --optimize          anytime: plan, simplify, plan again from scratch until the time limit and\n"
+    "                      keep the plan of lowest cost (--max-nodes and --max-iterations limit each run)\n"
     "  --planner NAME      ContactModeRRT (default), ContactModeTree, OMPL's control RRT, KPIECE1, SST,\n"
     "                      EST, PDST (random contact modes, no mode guidance), or ModeGuidedRRT (OMPL's\n"
     "                      control RRT steering by contact modes)\n"

@@ -130,6 +130,33 @@ public:
      */
     std::optional<PlanSimplification> simplifySolution(double maxSeconds, const PlanObjective& objective = {});
 
+    /// \brief How solveAnytime() spends its time.
+    struct AnytimeSettings {
+        double simplifyTime{1.0};  ///< [s] the simplifier's budget after each solution; 0: none
+        PlanObjective objective;   ///< the plan cost to lower
+        std::size_t maxRuns{0};    ///< planner runs at most; 0: until the termination condition
+    };
+    /// \brief What solveAnytime() found.
+    struct AnytimeResult {
+        ompl::base::PlannerStatus status;  ///< the best run's status (the last run's if none solved)
+        std::size_t runs{0};               ///< planner runs started
+        std::size_t solutions{0};          ///< runs that found an exact solution
+        double bestCost{0.0};              ///< the plan cost of the kept solution
+        std::optional<PlanSimplification> simplification;  ///< the kept solution's simplification
+    };
+    /**
+     * \brief Anytime planning, as OMPL's asymptotically optimal planners improve a solution until the
+     * time is up: solves, simplifies the solution, and solves again from an empty tree with the
+     * planner's next random numbers, keeping the solution of lowest plan cost, until `ptc` holds
+     * (or settings.maxRuns runs). The kept solution is left as the solution path; the planner's
+     * tree is the last run's.
+     * @param[in] ptc ends the whole loop; it is also each run's termination condition, so a
+     * condition on the planner's iterations (reset by clear()) limits each run
+     * @param[in] settings simplification budget, objective and run limit
+     * @return the runs, the solutions found and the kept solution's cost and simplification
+     */
+    AnytimeResult solveAnytime(const ompl::base::PlannerTerminationCondition& ptc, const AnytimeSettings& settings);
+
 private:
     std::shared_ptr<const ManipulationModel> model_;
     std::shared_ptr<ManipulationStateSpace> manipulationSpace_;

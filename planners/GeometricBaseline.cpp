@@ -1,6 +1,7 @@
 #include "cmgp/planners/GeometricBaseline.h"
 
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
 
 #include <algorithm>
 #include <cmath>
@@ -150,6 +151,18 @@ std::unique_ptr<ompl::geometric::SimpleSetup> makeGeometricSetup(const Manipulat
     setup->setStartState(start);
     setup->setGoal(std::make_shared<ManipulationGoal>(si, controlSetup.model().problem().goal));
     return setup;
+}
+
+const std::vector<std::string>& geometricPlannerNames() {
+    static const std::vector<std::string> names = {"GeometricRRT"};
+    return names;
+}
+
+ompl::base::PlannerPtr allocateGeometricPlanner(const ompl::base::SpaceInformationPtr& si, const std::string& name) {
+    if (name == "GeometricRRT") return std::make_shared<ompl::geometric::RRT>(si);
+    std::string known;
+    for (const std::string& k : geometricPlannerNames()) known += (known.empty() ? "" : ", ") + k;
+    throw Exception("unknown geometric planner \"" + name + "\" (known: " + known + ")");
 }
 
 }  // namespace cmgp

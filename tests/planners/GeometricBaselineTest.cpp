@@ -13,6 +13,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 
+#include "cmgp/common/Exception.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/GeometricBaseline.h"
 #include "cmgp/planners/ManipulationSetup.h"
@@ -104,12 +105,29 @@ TEST_F(PlanarGeometricBaselineTest, TheSupportHoldsTheObjectAnywhere) {
 TEST_F(GeometricBaselineTest, StockGeometricRrtRunsOnTheSetup) {
     // The planner starts from the valid start state and grows without crashing; whether it solves
     // the problem (it should not: the block must travel on contact manifolds) is not asserted.
-    geometric_->setPlanner(std::make_shared<ompl::geometric::RRT>(geometric_->getSpaceInformation()));
+    geometric_->setPlanner(allocateGeometricPlanner(geometric_->getSpaceInformation(), "GeometricRRT"));
     unsigned int evaluations = 0;
     const ompl::base::PlannerStatus status = geometric_->solve(
         ompl::base::PlannerTerminationCondition([&evaluations] { return ++evaluations > kRrtIterations; }));
     EXPECT_NE(status, ompl::base::PlannerStatus::INVALID_START);
     EXPECT_NE(status, ompl::base::PlannerStatus::CRASH);
+}
+
+TEST_F(GeometricBaselineTest, EveryGeometricPlannerIsAllocatedByName) {
+    ASSERT_EQ(geometricPlannerNames(), std::vector<std::string>{"GeometricRRT"});
+    const ompl::base::PlannerPtr planner = allocateGeometricPlanner(geometric_->getSpaceInformation(), "GeometricRRT");
+    ASSERT_NE(dynamic_cast<ompl::geometric::RRT*>(planner.get()), nullptr);
+    EXPECT_EQ(planner->getSpaceInformation(), geometric_->getSpaceInformation());
+    EXPECT_EQ(planner->getName(), "RRT");
+}
+
+TEST_F(GeometricBaselineTest, AnUnknownGeometricPlannerNamesTheKnownOnes) {
+    try {
+        allocateGeometricPlanner(geometric_->getSpaceInformation(), "ContactModeRRT");
+        FAIL() << "no exception";
+    } catch (const Exception& error) {
+        EXPECT_STREQ(error.what(), "unknown geometric planner \"ContactModeRRT\" (known: GeometricRRT)");
+    }
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "cmgp/io/Plan.h"
@@ -101,5 +102,21 @@ private:
  * @return the geometric setup, independent of controlSetup except for the shared model
  */
 std::unique_ptr<ompl::geometric::SimpleSetup> makeGeometricSetup(const ManipulationSetup& controlSetup);
+
+/// \brief The geometric planners allocateGeometricPlanner() accepts: GeometricRRT (OMPL's geometric
+/// RRT; its OMPL name, in logs and plans, stays "RRT"). ManipulationSetup::plannerNames() lists the
+/// control planners.
+/// @return the names
+const std::vector<std::string>& geometricPlannerNames();
+
+/**
+ * \brief Allocates a geometric planner by name (for tools::Benchmark or tools::ParallelPlan on the
+ * setup of makeGeometricSetup()), with its default parameters.
+ * @param[in] si the space information of a geometric setup from makeGeometricSetup()
+ * @param[in] name one of geometricPlannerNames()
+ * @return the new planner
+ * @throws cmgp::Exception `unknown geometric planner "NAME" (known: GeometricRRT)`
+ */
+ompl::base::PlannerPtr allocateGeometricPlanner(const ompl::base::SpaceInformationPtr& si, const std::string& name);
 
 }  // namespace cmgp

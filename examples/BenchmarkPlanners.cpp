@@ -4,7 +4,8 @@
 //   example_BenchmarkPlanners PROBLEM.yaml LOG [RUNS] [TIME_LIMIT_S]
 //
 // Both planners run on the same SpaceInformation (state space, propagator, validity checker).
-// The log loads into a database with `ompl_benchmark_statistics LOG -d bench.db`.
+// addPlanColumns() gives every run the plan columns `cmgp bench` records (does the plan pass
+// `cmgp check`?). The log loads into a database with `ompl_benchmark_statistics LOG -d bench.db`.
 
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
@@ -16,6 +17,7 @@
 
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/ManipulationSetup.h"
+#include "cmgp/planners/PlanColumns.h"
 
 namespace {
 
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
 
         ompl::tools::Benchmark benchmark(setup, problem.name);
         benchmark.addExperimentParameter("problem", "VARCHAR", problem.name);
+        cmgp::addPlanColumns(benchmark, setup);
         // allocatePlanner() builds any of ManipulationSetup::plannerNames() on the setup's SpaceInformation.
         for (const char* name : {"ContactModeRRT", "RRT"}) benchmark.addPlanner(setup.allocatePlanner(name));
 
@@ -55,13 +58,16 @@ int main(int argc, char** argv) {
         // The recorded runs, as they appear in the log: one property map per run.
         for (const auto& planner : benchmark.getRecordedExperimentData().planners) {
             unsigned int solved = 0;
+            unsigned int valid = 0;
             double totalTime = 0.0;
             for (const auto& run : planner.runs) {
-                solved += run.at("solved BOOLEAN") == "1" ? 1 : 0;
+                const bool solvedRun = run.at("solved BOOLEAN") == "1";
+                solved += solvedRun ? 1 : 0;
+                valid += solvedRun && run.count("plan valid BOOLEAN") && run.at("plan valid BOOLEAN") == "1" ? 1 : 0;
                 totalTime += std::stod(run.at("time REAL"));
             }
-            std::cout << planner.name << ": " << solved << "/" << planner.runs.size() << " solved, mean time "
-                      << totalTime / planner.runs.size() << " s\n";
+            std::cout << planner.name << ": " << solved << "/" << planner.runs.size() << " solved, " << valid
+                      << " valid, mean time " << totalTime / planner.runs.size() << " s\n";
         }
         std::cout << "log written to " << argv[2] << "\n";
         return 0;

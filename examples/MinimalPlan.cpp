@@ -23,8 +23,7 @@ int main(int argc, char** argv) {
     setup.setup();
     setup.solve(10.0);  // wall-time limit [s]; ContactModeRRT stops at the first exact solution
 
-    const cmgp::Plan plan = cmgp::buildPlan(*setup.manipulationSpace(),
-                                            setup.haveSolutionPath() ? &setup.getSolutionPath() : nullptr, {});
+    const cmgp::Plan plan = cmgp::buildPlan(setup);  // the solution path (or the start), planner recorded
     cmgp::writePlan(argv[2], plan);  // cmgp-plan/1 JSON, for `cmgp check` and `cmgp render`
     std::cout << (plan.solved ? "solved" : "not solved") << ", " << plan.steps.size() << " steps\n";
     return plan.solved ? 0 : 2;

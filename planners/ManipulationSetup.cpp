@@ -115,23 +115,6 @@ std::vector<ParameterSetting> withProblemSettings(const Problem& problem, const 
     return all;
 }
 
-// Applies `setting` to a parameter `planner` declares, strictly: a rejected value throws.
-void applyPlannerSetting(ompl::base::Planner& planner, const ParameterSetting& setting) {
-    CMGP_THROW_UNLESS(planner.params().hasParam(setting.key),
-                      setting.origin << ": " << planner.getName() << " has no parameter \"" << setting.key << "\"");
-    const ompl::base::GenericParamPtr param = planner.params().getParam(setting.key);
-    if (auto* strict = dynamic_cast<StrictParam*>(param.get())) {
-        try {
-            strict->setValueOrThrow(setting.value);
-        } catch (const std::exception& error) {
-            throw Exception(setting.origin + ": " + error.what());
-        }
-        return;
-    }
-    CMGP_THROW_UNLESS(param->setValue(setting.value),
-                      setting.origin << ": \"" << setting.value << "\" is not a valid value");
-}
-
 }  // namespace
 
 const std::vector<std::string>& ManipulationSetup::plannerNames() {
@@ -221,6 +204,22 @@ ManipulationSetup::ManipulationSetup(Problem problem, const std::vector<Paramete
         }
     }
     setPlanner(planner);
+}
+
+void ManipulationSetup::applyPlannerSetting(ompl::base::Planner& planner, const ParameterSetting& setting) {
+    CMGP_THROW_UNLESS(planner.params().hasParam(setting.key),
+                      setting.origin << ": " << planner.getName() << " has no parameter \"" << setting.key << "\"");
+    const ompl::base::GenericParamPtr param = planner.params().getParam(setting.key);
+    if (auto* strict = dynamic_cast<StrictParam*>(param.get())) {
+        try {
+            strict->setValueOrThrow(setting.value);
+        } catch (const std::exception& error) {
+            throw Exception(setting.origin + ": " + error.what());
+        }
+        return;
+    }
+    CMGP_THROW_UNLESS(param->setValue(setting.value),
+                      setting.origin << ": \"" << setting.value << "\" is not a valid value");
 }
 
 ompl::base::PlannerPtr ManipulationSetup::allocatePlanner(const std::string& name) const {

@@ -1,7 +1,13 @@
 #include "cmgp/planners/PlanBuilder.h"
 
+#include <ompl/control/PlannerData.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <map>
 #include <optional>
 
+#include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"
 
 namespace cmgp {
@@ -190,6 +196,34 @@ PlanningTree planningTree(const ompl::base::PlannerData& data) {
         for (unsigned int child : children) tree.edges.emplace_back(i, child);
     }
     return tree;
+}
+
+PlanPlannerInfo plannerInfo(const ManipulationSetup& setup, const ompl::base::Planner& planner, double timeSeconds) {
+    PlanPlannerInfo info;
+    info.name = planner.getName();
+    info.seed = ompl::RNG::getSeed();
+    info.timeSeconds = timeSeconds;
+    if (const auto* modePlanner = dynamic_cast<const ContactModeRRT*>(&planner)) {
+        info.treeNodes = modePlanner->treeNodes();
+    } else {
+        ompl::control::PlannerData data(setup.getSpaceInformation());
+        planner.getPlannerData(data);
+        info.treeNodes = data.numVertices();
+    }
+    std::map<std::string, std::string> values;
+    planner.params().getParams(values);
+    const std::vector<std::string>& physics = ManipulationSetup::physicsParameterNames();
+    for (const auto& [name, value] : setup.parameterValues()) {
+        if (std::find(physics.begin(), physics.end(), name) != physics.end()) values[name] = value;
+    }
+    info.parameters.assign(values.begin(), values.end());
+    return info;
+}
+
+Plan buildPlan(const ManipulationSetup& setup) {
+    const ompl::base::Planner& planner = *setup.getPlanner();
+    return buildPlan(*setup.manipulationSpace(), setup.haveSolutionPath() ? &setup.getSolutionPath() : nullptr,
+                     plannerInfo(setup, planner, setup.getLastPlanComputationTime()));
 }
 
 }  // namespace cmgp

@@ -7,6 +7,7 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/control/PathControl.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <filesystem>
 #include <string>
@@ -53,6 +54,23 @@ TEST_P(PlannedReferenceProblem, SolutionsReplayExactlyAndPassTheChecker) {
         solved += plan.solved ? 1 : 0;
     }
     EXPECT_GT(solved, 0);
+}
+
+TEST(PlanBuilder, APlanFromASolvedSetupRecordsItsPlanner) {
+    const Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
+    ManipulationSetup setup(problem, {{"goal_bias", "0.5", "test"}});
+    setup.setup();
+    const auto& planner = dynamic_cast<const ContactModeRRT&>(*setup.getPlanner());
+    setup.solve(ompl::base::PlannerTerminationCondition([&planner] { return planner.iterations() >= kIterationLimit; }));
+    const Plan plan = buildPlan(setup);
+    EXPECT_EQ(plan.planner.name, "ContactModeRRT");
+    EXPECT_EQ(plan.planner.seed, ompl::RNG::getSeed());
+    EXPECT_EQ(plan.planner.timeSeconds, setup.getLastPlanComputationTime());
+    EXPECT_EQ(plan.planner.treeNodes, planner.treeNodes());
+    EXPECT_EQ(plan.planner.parameters, setup.parameterValues());
+    EXPECT_EQ(plan.solved, setup.haveExactSolutionPath());
+    EXPECT_GE(plan.steps.size(), setup.getSolutionPath().getStateCount());
+    EXPECT_TRUE(checkPlan(problem, plan).valid());
 }
 
 // "problem_01_move_and_pivot_block" (the file stems are [a-z0-9_]+).

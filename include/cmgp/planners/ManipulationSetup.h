@@ -43,7 +43,9 @@ class ManipulationSetup : public ompl::control::SimpleSetup {
 public:
     /// \brief The planners `plannerName` accepts: ContactModeRRT, ContactModeTree, OMPL's control
     /// RRT, KPIECE1, SST, EST and PDST (random contact modes, no mode guidance) and ModeGuidedRRT
-    /// (OMPL's control RRT steering by contact modes).
+    /// (OMPL's control RRT steering by contact modes). The geometric baseline's planners run on a
+    /// geometric setup instead: geometricPlannerNames() and allocateGeometricPlanner() of
+    /// cmgp/planners/GeometricBaseline.h.
     /// @return the names, in that order
     static const std::vector<std::string>& plannerNames();
 
@@ -111,6 +113,16 @@ public:
      *         [1e-9, 0.1]
      */
     static PhysicsParameters physicsFrom(const Problem& problem, const std::vector<ParameterSetting>& settings);
+
+    /**
+     * \brief Applies one setting to a parameter `planner` declares, strictly (for planners allocated
+     * with allocatePlanner() or allocateGeometricPlanner(), which start with default parameters).
+     * @param[in,out] planner the planner
+     * @param[in] setting the setting; its origin starts every error message
+     * @throws cmgp::Exception "<origin>: <planner> has no parameter "<key>"", or "<origin>: <why the
+     *         value is refused>"
+     */
+    static void applyPlannerSetting(ompl::base::Planner& planner, const ParameterSetting& setting);
 
     /// \brief The settings of a problem file's `planner:` block.
     /// @param[in] problem a loaded problem

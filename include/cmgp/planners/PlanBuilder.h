@@ -10,6 +10,7 @@
 #include <ompl/control/PathControl.h>
 
 #include "cmgp/io/Plan.h"
+#include "cmgp/planners/ManipulationSetup.h"
 #include "cmgp/render/PlanningTree.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 
@@ -32,6 +33,28 @@ namespace cmgp {
  * @throws cmgp::Exception as ManipulationModel::leaseIntegrator()
  */
 Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathControl* path, PlanPlannerInfo info);
+
+/**
+ * \brief What a plan records about `planner` after it ran on `setup`: its name, OMPL's seed of the
+ * process, `timeSeconds`, its tree nodes (ContactModeRRT's and ContactModeTree's own count, else
+ * the vertices of its planner data) and its parameters with the physics parameters, sorted by name.
+ * @param[in] setup the setup `planner` ran on
+ * @param[in] planner a planner on the setup's SpaceInformation (not necessarily setup.getPlanner(),
+ * e.g. one a Benchmark ran)
+ * @param[in] timeSeconds the planning time to record [s]
+ * @return the planner info
+ */
+PlanPlannerInfo plannerInfo(const ManipulationSetup& setup, const ompl::base::Planner& planner, double timeSeconds);
+
+/**
+ * \brief The dense plan of a solved (or unsolved) setup after setup.solve(): buildPlan() of its
+ * solution path (the start alone when it has none) with plannerInfo() of its planner and its last
+ * plan computation time.
+ * @param[in] setup a setup whose solve() returned
+ * @return the plan (not checked: see checkedPlan() of cmgp/io/PlanVerdict.h)
+ * @throws cmgp::Exception as buildPlan()
+ */
+Plan buildPlan(const ManipulationSetup& setup);
 
 /**
  * \brief The planner's tree from its PlannerData.

@@ -52,8 +52,11 @@ target_link_libraries(cmgp_ompl PUBLIC cmgp::core ompl::ompl PRIVATE cmgp_warnin
 file(GLOB CMGP_CLI_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/cli/*.cpp")
 add_executable(cmgp ${CMGP_CLI_SOURCES})
 set_target_properties(cmgp PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
-target_link_libraries(cmgp PRIVATE cmgp::ompl nlohmann_json::nlohmann_json cmgp_warnings)
-target_compile_definitions(cmgp PRIVATE CMGP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(cmgp PRIVATE cmgp::ompl nlohmann_json::nlohmann_json yaml-cpp cmgp_warnings)
+# Where an installed `cmgp bench` finds the reference problems, relative to its own directory.
+file(RELATIVE_PATH CMGP_PROBLEMS_FROM_BINDIR "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/cmgp/problems")
+target_compile_definitions(cmgp PRIVATE CMGP_VERSION="${PROJECT_VERSION}"
+  CMGP_PROBLEMS_FROM_BINDIR="${CMGP_PROBLEMS_FROM_BINDIR}")
 
 if(CMGP_BUILD_TESTS)
   enable_testing()

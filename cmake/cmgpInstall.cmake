@@ -6,6 +6,7 @@
 #   <prefix>/include/cmgp/...                      public headers (one include root)
 #   <prefix>/lib/libcmgp_core.a, libcmgp_ompl.a
 #   <prefix>/bin/cmgp
+#   <prefix>/bin/cmgp-bench-report                 benchmarks/report (Table I from a bench database)
 #   <prefix>/share/cmgp/problems/*.yaml            the seven reference problems
 #   <prefix>/lib/cmake/cmgp/cmgpConfig.cmake, cmgpConfigVersion.cmake, cmgpTargets*.cmake,
 #                           cmgpDependencies.cmake
@@ -23,6 +24,8 @@ install(TARGETS cmgp_core cmgp_ompl cmgp_warnings EXPORT cmgpTargets
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(TARGETS cmgp RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(PROGRAMS "${PROJECT_SOURCE_DIR}/benchmarks/report" DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  RENAME cmgp-bench-report)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/examples/problems" DESTINATION "${CMAKE_INSTALL_DATADIR}/cmgp"
   FILES_MATCHING PATTERN "*.yaml")
 install(EXPORT cmgpTargets NAMESPACE cmgp:: DESTINATION "${CMGP_INSTALL_CMAKEDIR}")

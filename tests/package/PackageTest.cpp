@@ -1,7 +1,8 @@
 // The installed CMake package, end to end: `cmake --install` of the current build tree into a
 // temporary prefix, the installed tree moved elsewhere (the package must be relocatable), then
 // tests/package/ configured with find_package(cmgp) against the moved tree, built, and its two
-// consumers run (cmgp::ompl: a few ContactModeRRT iterations; cmgp::core alone: problem loading).
+// consumers run (cmgp::ompl: a few ContactModeRRT iterations; cmgp::core alone: problem loading),
+// and the installed `cmgp bench` (default problems: the installed ones) and `cmgp-bench-report`.
 // Expected: every command exits 0, and no installed CMake file names the staging prefix, the
 // source tree or the build tree.
 
@@ -92,6 +93,30 @@ TEST(Package, InstalledTreeIsRelocatableAndBuildsAConsumer) {
     const fs::path cliLog = work / "cli.log";
     EXPECT_EQ(run(quoted(moved / "bin/cmgp") + " contacts " + quoted(problem) + " --pose 2,1,0", cliLog), 0)
         << tail(cliLog);
+
+    // The installed `cmgp bench` without problems, run where there is no examples/problems/,
+    // benchmarks the installed problems; the installed report reads the database of its logs.
+    const fs::path benchDir = work / "bench";
+    fs::create_directories(benchDir);
+    const fs::path benchLog = work / "bench.log";
+    ASSERT_EQ(run("cd " + quoted(benchDir) + " && " + quoted(moved / "bin/cmgp") +
+                      " bench --planners ContactModeRRT --runs 1 --max-iterations 1 --time-limit 60 --log b.log"
+                      " && ompl_benchmark_statistics b.*.log -d b.db && " +
+                      quoted(moved / "bin/cmgp-bench-report") + " b.db --no-plots --out .",
+                  benchLog),
+              0)
+        << tail(benchLog);
+    // One log per installed problem (its name is the problem's), problem 01's among them.
+    std::size_t problems = 0;
+    for (const auto& entry : fs::directory_iterator(moved / "share/cmgp/problems")) {
+        problems += entry.path().extension() == ".yaml" ? 1 : 0;
+    }
+    std::size_t logs = 0;
+    for (const auto& entry : fs::directory_iterator(benchDir)) logs += entry.path().extension() == ".log" ? 1 : 0;
+    EXPECT_GE(problems, 7u);
+    EXPECT_EQ(logs, problems) << tail(benchLog);
+    EXPECT_TRUE(fs::exists(benchDir / "b.move_and_pivot_block.log")) << tail(benchLog);
+    EXPECT_NE(test::readFile((benchDir / "table1.md").string()).find("| move_and_pivot_block |"), std::string::npos);
 }
 
 }  // namespace

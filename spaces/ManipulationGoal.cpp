@@ -8,12 +8,23 @@
 namespace cmgp {
 
 ManipulationGoal::ManipulationGoal(const ompl::base::SpaceInformationPtr& si, cmgp::GoalRegion region)
-    : ompl::base::GoalSampleableRegion(si), region_(std::move(region)), sampler_(si->allocStateSampler()) {
+    : ompl::base::GoalSampleableRegion(si),
+      region_(std::move(region)),
+      sampler_(si->allocStateSampler()),
+      closest_(std::numeric_limits<double>::infinity()) {
     setThreshold(1.0);
 }
 
 double ManipulationGoal::distanceGoal(const ompl::base::State* state) const {
-    return std::sqrt(region_.normalizedDistance(ManipulationStateSpace::pose(state)));
+    const double distance = std::sqrt(region_.normalizedDistance(ManipulationStateSpace::pose(state)));
+    double closest = closest_.load(std::memory_order_relaxed);
+    while (distance < closest && !closest_.compare_exchange_weak(closest, distance, std::memory_order_relaxed)) {
+    }
+    return distance;
+}
+
+void ManipulationGoal::resetClosestDistance() {
+    closest_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
 }
 
 void ManipulationGoal::sampleGoal(ompl::base::State* state) const {

@@ -7,7 +7,9 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <atomic>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <iomanip>
@@ -32,6 +34,7 @@
 #include "cmgp/planners/PlanBuilder.h"
 #include "cmgp/render/HtmlRenderer.h"
 #include "cmgp/render/SvgRenderer.h"
+#include "cmgp/spaces/ManipulationGoal.h"
 
 namespace cmgp::cli {
 
@@ -40,11 +43,19 @@ namespace {
 constexpr double kDefaultTimeLimit = 30.0;        // [s]
 constexpr auto kProgressPeriod = std::chrono::seconds(1);
 
-// Prints "cmgp: planning ...: 3 s, 120 nodes" to stderr every second until stopped.
+// Prints "cmgp: planning P: 3 s of 30 s, 120 nodes, 400 iterations, closest goal distance 2.31"
+// to stderr every second until stopped (the goal distance is ManipulationGoal's: 1 at the goal
+// region's boundary).
 class ProgressReporter {
 public:
-    ProgressReporter(std::string problem, const ContactModeRRT* planner, bool enabled)
-        : problem_(std::move(problem)), planner_(planner) {
+    ProgressReporter(std::string problem, const ContactModeRRT* planner, const ManipulationGoal* goal,
+                     double timeLimit, bool enabled)
+        : problem_(std::move(problem)), planner_(planner), goal_(goal) {
+        if (timeLimit < kUnlimitedTimeSeconds) {
+            std::ostringstream limit;
+            limit << " of " << timeLimit << " s";
+            ofTimeLimit_ = limit.str();
+        }
         if (enabled) thread_ = std::thread([this] { run(); });
     }
     ~ProgressReporter() {
@@ -62,17 +73,23 @@ private:
         std::unique_lock<std::mutex> lock(mutex_);
         while (!wake_.wait_for(lock, kProgressPeriod, [this] { return done_; })) {
             const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::cerr << "cmgp: planning " << problem_ << ": " << std::fixed << std::setprecision(0) << elapsed
-                      << " s";
+            std::ostringstream line;
+            line << "cmgp: planning " << problem_ << ": " << std::fixed << std::setprecision(0) << elapsed << " s";
+            line << ofTimeLimit_;
             if (planner_ != nullptr) {
-                std::cerr << ", " << planner_->treeNodes() << " nodes, " << planner_->iterations() << " iterations";
+                line << ", " << planner_->treeNodes() << " nodes, " << planner_->iterations() << " iterations";
             }
-            std::cerr << std::endl;
+            if (goal_ != nullptr && std::isfinite(goal_->closestDistance())) {
+                line << ", closest goal distance " << std::fixed << std::setprecision(2) << goal_->closestDistance();
+            }
+            std::cerr << line.str() << std::endl;
         }
     }
 
     std::string problem_;
     const ContactModeRRT* planner_;
+    const ManipulationGoal* goal_;
+    std::string ofTimeLimit_;  // " of 30 s", empty without a time limit
     std::mutex mutex_;
     std::condition_variable wake_;
     bool done_{false};
@@ -149,12 +166,23 @@ std::string verdictSummary(const PlanVerdict& verdict) {
            formatViolation({first.step, first.rule, first.what});
 }
 
-void printSummary(const Plan& plan, const std::string& problemName) {
+// The smallest goal distance (ManipulationGoal's: 1 at the region's boundary) along the plan.
+double closestGoalDistance(const Problem& problem, const Plan& plan) {
+    double closest = std::numeric_limits<double>::infinity();
+    for (const PlanStep& step : plan.steps) closest = std::min(closest, std::sqrt(problem.goal.normalizedDistance(step.pose)));
+    return closest;
+}
+
+void printSummary(const Plan& plan, const Problem& problem) {
     std::ostringstream line;
-    line << "cmgp: " << (plan.solved ? "solved " : "not solved ") << problemName << " with " << plan.planner.name
+    line << "cmgp: " << (plan.solved ? "solved " : "not solved ") << problem.name << " with " << plan.planner.name
          << " in " << std::setprecision(3) << plan.planner.timeSeconds << " s (seed " << plan.planner.seed << ", "
-         << plan.planner.treeNodes << " tree nodes, " << plan.steps.size() << " steps); the plan is "
-         << verdictSummary(*plan.verdict);
+         << plan.planner.treeNodes << " tree nodes, " << plan.steps.size() << " steps";
+    if (!plan.solved && !plan.steps.empty()) {
+        line << "; closest goal distance " << std::fixed << std::setprecision(2) << closestGoalDistance(problem, plan)
+             << std::defaultfloat << ", 1 at the goal region's boundary";
+    }
+    line << "); the plan is " << verdictSummary(*plan.verdict);
     std::cerr << singleLine(line.str()) << "\n";
 }
 
@@ -205,7 +233,9 @@ int runPlan(const std::vector<std::string>& arguments) {
     const ompl::base::PlannerTerminationCondition ptc = terminationCondition(limits, modePlanner);
     ompl::base::PlannerStatus status;
     {
-        ProgressReporter progress(problem.name, modePlanner, !quiet);
+        ProgressReporter progress(problem.name, modePlanner,
+                                  dynamic_cast<const ManipulationGoal*>(setup.getGoal().get()), limits.timeLimit,
+                                  !quiet);
         status = setup.solve(ptc);
     }
     if (status == ompl::base::PlannerStatus::CRASH) {
@@ -225,7 +255,7 @@ int runPlan(const std::vector<std::string>& arguments) {
                            plannerInfo(setup, data)));
     writeOutputs(parser, problem, plan, planningTree(data));
 
-    if (!quiet) printSummary(plan, problem.name);
+    if (!quiet) printSummary(plan, problem);
     return plan.solved && plan.verdict->valid() ? kSuccess : kNegativeAnswer;
 }
 

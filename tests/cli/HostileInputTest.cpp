@@ -529,6 +529,24 @@ int interruptWhilePlanning(const std::string& problem, const std::string& out, i
     return status;
 }
 
+TEST(HostileInput, AnUnsolvableRunReportsItsTimeLimitAndHowCloseItCame) {
+    // The walled-off problem cannot be solved, so the run lasts its 1.5 s and prints a progress
+    // line after 1 s; its summary says how close (ManipulationGoal's distance) the plan got.
+    const std::string dir = test::makeTempDir();
+    const std::string walled = test::writeFile(dir, "walled.yaml", walledOffProblem());
+    const test::CommandResult result =
+        test::runCmgp("plan " + quoted(walled) + " --seed 1 --time-limit 1.5 --out " + quoted(dir + "/plan.json"));
+    EXPECT_EQ(result.exitCode, 2) << result.err;
+    EXPECT_TRUE(std::regex_search(result.err, std::regex("cmgp: planning move_and_pivot_block: [0-9]+ s of 1.5 s, "
+                                                         "[0-9]+ nodes, [0-9]+ iterations, closest goal distance "
+                                                         "[0-9]+\\.[0-9]{2}\n")))
+        << result.err;
+    EXPECT_TRUE(std::regex_search(result.err, std::regex("cmgp: not solved move_and_pivot_block with ContactModeRRT "
+                                                         "in [^;]*; closest goal distance [0-9]+\\.[0-9]{2}, 1 at "
+                                                         "the goal region's boundary\\); the plan is ")))
+        << result.err;
+}
+
 TEST(HostileInput, SignalsIgnoredAtStartStayIgnored) {
     // As under nohup: SIGHUP ignored when cmgp starts (the child inherits the disposition). A
     // hang-up while planning changes nothing; the SIGTERM sent after it ends the run.

@@ -6,10 +6,12 @@
 
 #include <ompl/control/PathControl.h>
 
+#include <limits>
 #include <memory>
 
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/ManipulationSetup.h"
+#include "cmgp/spaces/ManipulationGoal.h"
 #include "cmgp/spaces/QuasistaticPropagator.h"
 #include "support/TestUtilities.h"
 
@@ -263,6 +265,24 @@ TEST(ManipulationValidityChecker, RejectsPenetrationAndCollidingFingers) {
     EXPECT_FALSE(setup.getSpaceInformation()->isValid(s.get()));
     ManipulationStateSpace::setFinger(s.get(), 0, problem.objectOutline.project(Vector2(-1.0, 0.5)));
     EXPECT_TRUE(setup.getSpaceInformation()->isValid(s.get()));
+}
+
+TEST(ManipulationGoal, RemembersTheClosestDistanceAskedFor) {
+    // Problem 01's goal: pose (2, 1, -pi/2), tolerance 0.632 m in x and y.
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    const auto& goal = dynamic_cast<const ManipulationGoal&>(*setup.getGoal());
+    EXPECT_EQ(goal.closestDistance(), std::numeric_limits<double>::infinity());
+    ompl::base::ScopedState<> s(setup.manipulationSpace());
+    const auto distanceAt = [&](double toleranceWidths) {
+        ManipulationStateSpace::setPose(s.get(), Pose2(2.0 + 0.632 * toleranceWidths, 1.0, -M_PI / 2.0));
+        return goal.distanceGoal(s.get());
+    };
+    EXPECT_NEAR(distanceAt(3.0), 3.0, 1e-9);
+    EXPECT_NEAR(distanceAt(2.0), 2.0, 1e-9);
+    EXPECT_NEAR(distanceAt(4.0), 4.0, 1e-9);
+    EXPECT_NEAR(goal.closestDistance(), 2.0, 1e-9);
+    const_cast<ManipulationGoal&>(goal).resetClosestDistance();
+    EXPECT_EQ(goal.closestDistance(), std::numeric_limits<double>::infinity());
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 
+#include <atomic>
+
 #include "cmgp/io/Problem.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 
@@ -26,10 +28,19 @@ public:
     /// \brief The goal ellipsoid.
     /// @return the region given at construction
     const cmgp::GoalRegion& region() const { return region_; }
-    /// \brief The ellipsoidal distance of the state's object pose (fingers ignored).
+    /// \brief The ellipsoidal distance of the state's object pose (fingers ignored); also lowers
+    /// closestDistance().
     /// @param[in] state a ManipulationStateSpace state
     /// @return sqrt(GoalRegion::normalizedDistance()), dimensionless; <= 1 inside
     double distanceGoal(const ompl::base::State* state) const override;
+    /// \brief The smallest distanceGoal() so far, i.e. how close planning came: OMPL's planners
+    /// and ContactModeRRT test every new state with isSatisfied(), which asks distanceGoal().
+    /// Safe to read while planners run (and with several planners on one goal).
+    /// @return the smallest distance returned since construction or the last
+    /// resetClosestDistance(); +infinity before the first
+    double closestDistance() const { return closest_.load(std::memory_order_relaxed); }
+    /// \brief Forgets the distances so far (before another solve, for instance).
+    void resetClosestDistance();
     /// \brief A goal state: fingers drawn by the space's default sampler, pose the goal pose.
     /// @param[out] state a ManipulationStateSpace state
     void sampleGoal(ompl::base::State* state) const override;
@@ -40,6 +51,7 @@ public:
 private:
     cmgp::GoalRegion region_;
     ompl::base::StateSamplerPtr sampler_;
+    mutable std::atomic<double> closest_;  ///< closestDistance(), lowered by the const distanceGoal()
 };
 
 }  // namespace cmgp

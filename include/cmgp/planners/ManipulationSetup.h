@@ -119,7 +119,7 @@ public:
      * with allocatePlanner() or allocateGeometricPlanner(), which start with default parameters).
      * @param[in,out] planner the planner
      * @param[in] setting the setting; its origin starts every error message
-     * @throws cmgp::Exception "<origin>: <planner> has no parameter "<key>"", or "<origin>: <why the
+     * @throws cmgp::Exception "<origin>: <planner> has no parameter "KEY"", or "<origin>: <why the
      *         value is refused>"
      */
     static void applyPlannerSetting(ompl::base::Planner& planner, const ParameterSetting& setting);

@@ -127,6 +127,7 @@ th { color: #666; font-weight: normal; }
 #legend ul { list-style: none; padding: 0; margin: 0; font-size: 13px; columns: 2; }
 #legend li { margin: 2px 0; }
 .note { color: #777; font-size: 12px; }
+.index { color: #777; }
 #step-violations { margin: 6px 0 2px; padding: 4px 6px; border-left: 3px solid #ff0000; background: #fff0f0;
                    font-size: 12px; word-break: break-word; }
 #step-violations:empty { display: none; }
@@ -234,8 +235,10 @@ constexpr const char* kScript = R"JS(
             if (force && n) {
                 var f = rotate(step.pose[2], fromContactFrame(n, force));
                 if (drawable(f)) {
+                    // The head ends on the finger disk's edge, not under the disk.
                     var v = scaled(f);
-                    var tail = [w[0] - v[0], w[1] - v[1]];
+                    var back = 1 + style.finger_radius / Math.hypot(v[0], v[1]);
+                    var tail = [w[0] - back * v[0], w[1] - back * v[1]];
                     make('polygon', {'class': 'force finger-force', points: pointsAttribute(arrow(tail, v)),
                                      fill: colors.finger_force}, forces);
                 }
@@ -248,6 +251,7 @@ constexpr const char* kScript = R"JS(
 
     function fillPanel(k) {
         var step = steps[k];
+        $('step-number').textContent = String(k + 1);
         $('step-index').textContent = String(k);
         $('event').textContent = step.event;
         $('pose').textContent = fixed(step.pose[0], 3) + ', ' + fixed(step.pose[1], 3) + ', ' +
@@ -270,13 +274,14 @@ constexpr const char* kScript = R"JS(
         clear(contacts);
         if (step.env_contacts.length === 0) {
             var none = document.createElement('tr');
-            cell(none, 'none').colSpan = 4;
+            cell(none, 'none').colSpan = 5;
             contacts.appendChild(none);
         }
         step.env_contacts.forEach(function (c, j) {
             var row = document.createElement('tr');
             cell(row, String(j));
             cell(row, pair(c.point, 3));
+            cell(row, pair(c.normal, 2));
             var mode = cell(row, c.mode);
             mode.className = 'mode mode-' + c.mode;
             mode.insertBefore(swatch(colors[c.mode]), mode.firstChild);
@@ -498,13 +503,15 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
     out << "</div>\n</div>\n";
 
     out << "<section id=\"panel\">\n"
-        << "<div class=\"row\"><span class=\"label\">Step</span><span id=\"step-index\">0</span> of "
-        << "<span id=\"step-count\">" << stepCount << "</span><span id=\"node-flag\"></span></div>\n"
+        // Counted from 1 here; `cmgp check`, the plan file and #step=N count from 0 (the index).
+        << "<div class=\"row\"><span class=\"label\">Step</span><span id=\"step-number\">" << (hasPlan ? 1 : 0)
+        << "</span> of <span id=\"step-count\">" << stepCount << "</span> <span class=\"index\">(index "
+        << "<span id=\"step-index\">0</span>)</span><span id=\"node-flag\"></span></div>\n"
         << "<div id=\"step-violations\"></div>\n"
         << "<div class=\"row\"><span class=\"label\">Event</span><span id=\"event\">" << (hasPlan ? "" : "none")
         << "</span></div>\n<div class=\"row\"><span class=\"label\">Pose</span><span id=\"pose\"></span></div>\n"
         << "<h2>Environment contacts</h2>\n<table id=\"env-contacts\"><thead><tr><th>#</th><th>point [m]</th>"
-        << "<th>mode</th><th>force [n, t] N</th></tr></thead><tbody></tbody></table>\n"
+        << "<th>normal</th><th>mode</th><th>force [n, t] N</th></tr></thead><tbody></tbody></table>\n"
         << "<h2>Fingers</h2>\n<table id=\"fingers\"><thead><tr><th>#</th><th>point (body) [m]</th>"
         << "<th>force [n, t] N</th></tr></thead><tbody></tbody></table>\n</section>\n";
 
@@ -523,11 +530,12 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
     item(" box", internal::kStartColor, "start");
     item(" box", internal::kGoalColor, "goal");
     item(" box", internal::kEnvironmentFill, "environment");
+    if (!problem.fingerWorkspaces.empty()) item(" box", internal::kWorkspaceColor, "finger workspace");
     item(" bar", internal::kPathColor, "centre path");
     if (hasTree) item(" bar", internal::kTreeColor, "planning tree");
     if (!scene.violatingSteps().empty()) item(" box", internal::kViolationColor, "violates a rule");
-    out << "</ul>\n<p class=\"note\">Forces: the weight (" << scene.number(problem.weight()) << " N) is drawn "
-        << scene.number(problem.characteristicLength())
+    out << "</ul>\n<p class=\"note\">Forces: the " << scene.forceReferenceName() << " ("
+        << scene.number(sizes.forceReference) << " N) is drawn " << scene.number(problem.characteristicLength())
         << " m long. Contact modes are those of the motion to the next step.</p>\n</section>\n</aside>\n";
 
     out << "<script type=\"application/json\" id=\"plan-data\">" << scriptSafeJson(viewerData(problem, plan, scene))

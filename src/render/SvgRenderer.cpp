@@ -59,7 +59,6 @@ std::string renderSvg(const Problem& problem, const Plan* plan, const PlanningTr
     scene.writeGoalRegion(out);
     scene.writeTree(out, "");
     scene.writeCenterPath(out);
-    scene.writeIntermediatePoses(out);
     scene.writeStartAndGoal(out);
     scene.writeKeySteps(out);
     scene.writeViolations(out);

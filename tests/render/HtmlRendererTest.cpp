@@ -52,7 +52,7 @@ TEST_F(HtmlRendererTest, PageIsSelfContained) {
 TEST_F(HtmlRendererTest, HasTheControlsAndPanelAndEmbedsThePlan) {
     const std::string html = renderHtml(problem_, &plan_);
     for (const char* id : {"play", "step-back", "step-forward", "slider", "speed", "show-path", "panel", "step-index",
-                           "step-count", "event", "pose", "env-contacts", "fingers", "legend", "object"}) {
+                           "step-number", "step-count", "event", "pose", "env-contacts", "fingers", "legend", "object"}) {
         EXPECT_TRUE(hasId(html, id)) << id;
     }
     EXPECT_FALSE(hasId(html, "show-tree"));  // no tree given
@@ -73,6 +73,16 @@ TEST_F(HtmlRendererTest, HasTheControlsAndPanelAndEmbedsThePlan) {
     for (const char* mode : {"fixed", "left-slide", "right-slide", "separate"}) {
         EXPECT_TRUE(data["style"]["colors"].contains(mode)) << mode;
     }
+}
+
+TEST_F(HtmlRendererTest, TheLegendListsFingerWorkspacesWhenTheProblemHasThem) {
+    // Problem 06 (in-hand T) bounds its fingers by workspaces; problem 01 does not.
+    const Problem inHand = loadProblem(test::problemPath("06_inhand_t_shape"));
+    ASSERT_FALSE(inHand.fingerWorkspaces.empty());
+    ASSERT_TRUE(problem_.fingerWorkspaces.empty());
+    const auto legend = [](const std::string& html) { return html.substr(html.find("<section id=\"legend\">")); };
+    EXPECT_NE(legend(renderHtml(inHand, nullptr)).find("finger workspace</li>"), std::string::npos);
+    EXPECT_EQ(legend(renderHtml(problem_, &plan_)).find("finger workspace"), std::string::npos);
 }
 
 TEST_F(HtmlRendererTest, TreeLayerAndCheckboxOnlyWithATree) {

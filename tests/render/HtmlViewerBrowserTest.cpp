@@ -6,11 +6,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cmgp/io/AtomicFile.h"
 #include "cmgp/io/ProblemLoader.h"
@@ -27,6 +33,9 @@ constexpr const char* kChromium = "/usr/bin/chromium";
 constexpr int kVirtualTimeBudgetMs = 2000;
 constexpr int kWindowWidth = 1200;
 constexpr int kWindowHeight = 800;
+// How far from a finger disk's edge a finger-force arrow may end [m]: the page prints coordinates
+// to the scene's decimals.
+constexpr double kEdgeTolerance = 1e-3;
 
 // What one Chromium run produced.
 struct BrowserRun {
@@ -120,6 +129,11 @@ protected:
         ASSERT_LT(static_cast<std::size_t>(k), plan_.steps.size());
         const PlanStep& step = plan_.steps[k];
         const std::string text = panel(run.dom);
+        // Counted from 1, with the 0-based index of `cmgp check` beside it.
+        EXPECT_NE(text.find("<span id=\"step-number\">" + std::to_string(k + 1) + "</span> of <span id=\"step-count\">" +
+                            std::to_string(plan_.steps.size()) + "</span>"),
+                  std::string::npos)
+            << text;
         EXPECT_NE(text.find("<span id=\"step-index\">" + std::to_string(k) + "</span>"), std::string::npos) << text;
         EXPECT_NE(text.find(std::string("<span id=\"event\">") + planEventName(step.event) + "</span>"),
                   std::string::npos)
@@ -137,6 +151,31 @@ protected:
         // The drawing: one contact dot per environment contact and one disk per finger.
         EXPECT_EQ(occurrences(run.dom, "<circle class=\"env-contact "), static_cast<long>(step.envContacts.size()));
         EXPECT_EQ(occurrences(run.dom, "<circle class=\"finger"), static_cast<long>(step.fingers.size()));
+        expectFingerArrowsEndOnTheDisks(run.dom);
+    }
+
+    // Every finger-force arrow's tip (its fourth corner) lies on the edge of a finger disk.
+    static void expectFingerArrowsEndOnTheDisks(const std::string& dom) {
+        std::vector<std::array<double, 3>> disks;  // cx, cy, r
+        const std::regex disk("<circle class=\"finger[^\"]*\" cx=\"([-0-9.e]+)\" cy=\"([-0-9.e]+)\" r=\"([-0-9.e]+)\"");
+        for (auto it = std::sregex_iterator(dom.begin(), dom.end(), disk); it != std::sregex_iterator(); ++it) {
+            disks.push_back({std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3])});
+        }
+        const std::regex arrow("<polygon class=\"force finger-force\" points=\"([^\"]*)\"");
+        long arrows = 0;
+        for (auto it = std::sregex_iterator(dom.begin(), dom.end(), arrow); it != std::sregex_iterator(); ++it) {
+            std::string points = (*it)[1];
+            std::replace(points.begin(), points.end(), ',', ' ');
+            std::istringstream in(points);
+            std::vector<double> xy;
+            for (double v = 0.0; in >> v;) xy.push_back(v);
+            ASSERT_EQ(xy.size(), 14u) << points;
+            double gap = std::numeric_limits<double>::infinity();
+            for (const auto& [cx, cy, r] : disks) gap = std::min(gap, std::abs(std::hypot(xy[6] - cx, xy[7] - cy) - r));
+            EXPECT_LT(gap, kEdgeTolerance) << points;
+            ++arrows;
+        }
+        EXPECT_GT(arrows, 0);
     }
 
     Plan plan_{test::handMadePlan()};

@@ -60,8 +60,8 @@ TEST_F(SvgRendererTest, PlanFigureIsWellFormedWithOneElementPerDrawnItem) {
     EXPECT_EQ(count(svg, "polygon", "goal"), 1u);
     EXPECT_EQ(count(svg, "ellipse", "goal-region"), 1u);
     EXPECT_EQ(count(svg, "g", "key-step"), 5u);
-    EXPECT_EQ(count(svg, "polygon", "key-pose"), 5u);           // steps 0, 3, 4, 5, 7
-    EXPECT_EQ(count(svg, "polygon", "intermediate-pose"), 3u);  // steps 1, 2, 6
+    EXPECT_EQ(count(svg, "polygon", "key-pose"), 5u);           // steps 0, 3, 4, 5, 7; not 1, 2, 6
+    EXPECT_EQ(count(svg, "line", "orientation"), 7u);           // the key poses, the start and the goal
     EXPECT_EQ(count(svg, "circle", "finger"), 10u);             // 2 fingers at each of 5 key steps
     EXPECT_EQ(count(svg, "circle", "new"), 1u);                 // finger 1 at the relocation (step 4)
     // Contacts at the key steps: 2 + 2 + 2 + 1 + 1.
@@ -98,7 +98,7 @@ TEST_F(SvgRendererTest, WorldUnitsWithFlippedYAndUnmirroredText) {
     ASSERT_EQ(flipped.size(), 1u);
     // Every outline vertex (world y up) lies inside the view box once y is negated.
     for (const XmlElement* pose : test::findElements(*flipped[0], [](const XmlElement&e, const auto&) {
-             return e.hasClass("key-pose") || e.hasClass("intermediate-pose") || e.hasClass("start");
+             return e.hasClass("key-pose") || e.hasClass("start");
          })) {
         const std::vector<double> xy = numbers(pose->attribute("points").value());
         ASSERT_EQ(xy.size(), 8u);  // the block's four corners
@@ -153,7 +153,7 @@ TEST_F(SvgRendererTest, SceneOnlyHasNoPlanLayers) {
     EXPECT_EQ(count(svg, "polygon", "goal"), 1u);
     EXPECT_EQ(count(svg, "polygon", "environment"), 1u);
     EXPECT_EQ(count(svg, "", "key-pose"), 0u);
-    EXPECT_EQ(count(svg, "", "intermediate-pose"), 0u);
+    EXPECT_EQ(count(svg, "line", "orientation"), 2u);  // start and goal
     EXPECT_EQ(count(svg, "", "finger"), 0u);
     EXPECT_EQ(count(svg, "", "env-contact"), 0u);
     EXPECT_EQ(count(svg, "", "force"), 0u);
@@ -204,9 +204,9 @@ TEST_F(SvgRendererTest, OutputIsDeterministicAndUsesFixedPrecision) {
     EXPECT_EQ(first.find("nan"), std::string::npos);
 }
 
-TEST_F(SvgRendererTest, ManyStepsAreThinnedToAtMost120FaintPoses) {
-    // 1000 move steps of 0.002 m: one key step at each end, 998 intermediate ones thinned with a
-    // stride of ceil(998 / 120) = 9, i.e. 111 faint outlines.
+TEST_F(SvgRendererTest, ALongPlanShowsItsNodePosesOnly) {
+    // 1000 move steps of 0.002 m in one contact mode: its two key steps are the only object outlines
+    // besides the start and the goal.
     Plan plan;
     plan.problemName = problem_.name;
     for (int k = 0; k < 1000; ++k) {
@@ -217,7 +217,77 @@ TEST_F(SvgRendererTest, ManyStepsAreThinnedToAtMost120FaintPoses) {
     }
     const XmlElement svg = test::parseXml(renderSvg(problem_, &plan));
     EXPECT_EQ(count(svg, "polygon", "key-pose"), 2u);
-    EXPECT_EQ(count(svg, "polygon", "intermediate-pose"), 111u);
+    const auto scene = test::findElements(
+        svg, [](const XmlElement& e, const auto&) { return e.attribute("id").value_or("") == "scene"; });
+    ASSERT_EQ(scene.size(), 1u);
+    const auto outlines = test::findElements(*scene[0], [](const XmlElement& e, const auto&) {
+        return e.name == "polygon" && !e.hasClass("environment") && !e.hasClass("force");
+    });
+    EXPECT_EQ(outlines.size(), 4u);  // start, goal, two key poses
+}
+
+// The endpoints (x1, y1, x2, y2) of a line element.
+std::vector<double> endpoints(const XmlElement& line) {
+    return {std::stod(line.attribute("x1").value()), std::stod(line.attribute("y1").value()),
+            std::stod(line.attribute("x2").value()), std::stod(line.attribute("y2").value())};
+}
+
+TEST_F(SvgRendererTest, OrientationMarkersShowHowTheSquareIsTurned) {
+    // Problem 01's square block starts at (2, 1, 0) and must end at (2, 1, -pi/2): the same outline,
+    // told apart by the markers along the body x axis, half a characteristic length long.
+    const XmlElement svg = test::parseXml(renderSvg(problem_, nullptr));
+    const auto markers = elementsWithClass(svg, "line", "orientation");
+    ASSERT_EQ(markers.size(), 2u);
+    const double length = 0.5 * problem_.characteristicLength();
+    const std::vector<double> start = endpoints(*markers[0]);
+    const std::vector<double> goal = endpoints(*markers[1]);
+    const double tolerance = 1e-3;
+    EXPECT_NEAR(start[0], 2.0, tolerance);
+    EXPECT_NEAR(start[1], 1.0, tolerance);
+    EXPECT_NEAR(start[2], 2.0 + length, tolerance);
+    EXPECT_NEAR(start[3], 1.0, tolerance);
+    EXPECT_NEAR(goal[2], 2.0, tolerance);
+    EXPECT_NEAR(goal[3], 1.0 - length, tolerance);
+}
+
+// The tail (midpoint of the shaft's two tail corners) and the tip of an arrow polygon.
+std::pair<Vector2, Vector2> tailAndTip(const XmlElement& arrow) {
+    const std::vector<double> xy = numbers(arrow.attribute("points").value());
+    EXPECT_EQ(xy.size(), 14u);  // seven corners
+    return {Vector2(0.5 * (xy[0] + xy[12]), 0.5 * (xy[1] + xy[13])), Vector2(xy[6], xy[7])};
+}
+
+TEST_F(SvgRendererTest, ArrowsAreAtMostOneCharacteristicLongAndEndOnTheFingerDisks) {
+    // A pinch of 100 times the weight at the last step: the largest force is drawn one
+    // characteristic length long (not 100), and the legend says which force that is.
+    Plan plan = plan_;
+    plan.steps.back().fingerForces = {Vector2(1000.0, 0.0), Vector2(1000.0, 0.0)};
+    const XmlElement svg = test::parseXml(renderSvg(problem_, &plan));
+    const double length = problem_.characteristicLength();
+    const double tolerance = 1e-3;
+    double longest = 0.0;
+    for (const XmlElement* arrow : elementsWithClass(svg, "polygon", "force")) {
+        const auto [tail, tip] = tailAndTip(*arrow);
+        EXPECT_LE((tip - tail).norm(), length + tolerance);
+        longest = std::max(longest, (tip - tail).norm());
+    }
+    EXPECT_NEAR(longest, length, tolerance);
+    const std::string text = renderSvg(problem_, &plan);
+    EXPECT_NE(text.find("largest force 1000 N = "), std::string::npos);
+    // Each finger-force arrow ends on its finger's disk edge, one finger radius from its centre.
+    for (const XmlElement* step : elementsWithClass(svg, "g", "key-step")) {
+        const auto fingers = elementsWithClass(*step, "circle", "finger");
+        for (const XmlElement* arrow : elementsWithClass(*step, "polygon", "finger-force")) {
+            const Vector2 tip = tailAndTip(*arrow).second;
+            double nearest = std::numeric_limits<double>::infinity();
+            for (const XmlElement* finger : fingers) {
+                const Vector2 centre(std::stod(finger->attribute("cx").value()),
+                                     std::stod(finger->attribute("cy").value()));
+                nearest = std::min(nearest, (tip - centre).norm());
+            }
+            EXPECT_NEAR(nearest, problem_.fingerRadius, tolerance);
+        }
+    }
 }
 
 TEST_F(SvgRendererTest, RejectsNonFiniteNumbersAndBadTreeEdges) {

@@ -14,8 +14,8 @@
  * printed with a fixed number of decimals chosen from the scene size, so the output is deterministic.
  *
  * Elements carry classes a reader (or a test) can select on: `environment`, `environment-outline`,
- * `workspace`, `goal-region`, `start`, `goal`, `tree`, `center-path`, `intermediate-pose`,
- * `key-pose`, `violation` (a step that breaks a rule), `finger` (plus `new` right after a relocation),
+ * `workspace`, `goal-region`, `start`, `goal`, `tree`, `center-path`, `key-pose`, `orientation`
+ * (a pose's body x axis), `violation` (a step that breaks a rule), `finger` (plus `new` right after a relocation),
  * `env-contact` (plus the mode name, e.g. `env-contact left-slide`), `normal`, `force env-force` and
  * `force finger-force`; the legend is the group `#legend`.
  */
@@ -44,14 +44,16 @@ std::vector<std::size_t> planKeySteps(const Plan& plan);
  * document.
  *
  * Always drawn: the environment (pieces filled grey, their union outlined), finger workspaces, the
- * goal region's x-y ellipse, the object at the start (green) and at the goal (red, dashed), a legend.
- * With a plan: the path of the object's centre; a faint outline at the steps that are not key steps
- * (thinned to at most 120 evenly spaced ones); at every key step (planKeySteps()) a solid outline,
- * the fingers as disks of the finger radius (the ones that changed at a relocation highlighted),
- * every environment contact as a dot coloured by its mode, its normal, and the contact forces as
- * arrows (environment forces start at the contact, finger forces end at the finger; a force of the
- * object's weight is drawn as long as Problem::characteristicLength(); forces below 1e-3 of the
- * weight are not drawn). With a plan that carries a verdict (Plan::verdict, e.g. from checkedPlan()):
+ * goal region's x-y ellipse, the object at the start (green) and at the goal (red, dashed), each
+ * with an orientation marker (a line from the body origin along the body x axis, half
+ * Problem::characteristicLength() long, so a symmetric object's turn shows), a legend. With a plan:
+ * the path of the object's centre and, at every key step (planKeySteps()) and only there, a solid
+ * outline with its orientation marker, the fingers as disks of the finger radius (the ones that
+ * changed at a relocation highlighted), every environment contact as a dot coloured by its mode,
+ * its normal, and the contact forces as arrows (environment forces start at the contact, finger
+ * forces end on the finger disk's edge; the object's weight, or the plan's largest force if that is
+ * larger, is drawn Problem::characteristicLength() long, so no arrow is longer; forces below 1e-3 of
+ * that force are not drawn; the legend states the scale). With a plan that carries a verdict (Plan::verdict, e.g. from checkedPlan()):
  * a red outline at every step that breaks a rule, with the rules and messages as its `<title>`, a
  * legend entry "violates a rule" and a legend line "valid" or "invalid: N violations at M steps".
  * With a tree: its edges as faint segments between node centres.

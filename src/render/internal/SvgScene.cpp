@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -31,6 +32,8 @@ constexpr double kArrowHalfWidthFraction = 0.003;
 constexpr double kDashFraction = 0.015;
 // A contact normal is drawn this long, as a fraction of the object's characteristic length.
 constexpr double kNormalLengthFraction = 0.35;
+// Orientation markers, as a fraction of the object's characteristic length.
+constexpr double kOrientationLengthFraction = 0.5;
 // Forces below this fraction of the weight are not drawn.
 constexpr double kMinDrawnForceFraction = 1e-3;
 // Arrow heads: width as a multiple of the shaft's, length as a multiple of the head's half width,
@@ -42,7 +45,6 @@ constexpr double kMaxArrowHeadFraction = 0.5;
 constexpr double kStartFillOpacity = 0.25;
 constexpr double kGoalRegionOpacity = 0.08;
 constexpr double kPoseFillOpacity = 0.15;
-constexpr double kFaintOpacity = 0.3;
 constexpr double kTreeOpacity = 0.35;
 constexpr double kPathOpacity = 0.8;
 constexpr double kFingerOpacity = 0.85;
@@ -62,6 +64,16 @@ constexpr double kLegendTitleRowFonts = 1.4;
 constexpr double kLegendSymbolFonts = 2.0;
 constexpr double kLegendTextOffsetFonts = 2.6;
 constexpr double kTextBaselineFonts = 0.35;
+// Significant digits of the force scale in the legend ("largest force 16.8 N = 1.41 m").
+constexpr int kLegendSignificantDigits = 3;
+
+// `value` (> 0) with kLegendSignificantDigits significant digits and no exponent ("1000", "16.8").
+std::string legendNumber(double value) {
+    const int magnitude = value > 0.0 ? static_cast<int>(std::floor(std::log10(value))) : 0;
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(std::max(0, kLegendSignificantDigits - 1 - magnitude)) << value;
+    return out.str();
+}
 
 void include(SceneBox& box, const Vector2& p) {
     box.min = box.min.cwiseMin(p);
@@ -160,22 +172,7 @@ void validateRenderInputs(const Plan* plan, const PlanningTree* tree) {
 
 SvgScene::SvgScene(const Problem& problem, const Plan* plan, const PlanningTree* tree)
     : problem_(&problem), plan_(plan), tree_(tree) {
-    if (plan_ != nullptr) {
-        keySteps_ = planKeySteps(*plan_);
-        std::vector<std::size_t> others;
-        std::size_t next = 0;
-        for (std::size_t k = 0; k < plan_->steps.size(); ++k) {
-            if (next < keySteps_.size() && keySteps_[next] == k) {
-                ++next;
-            } else {
-                others.push_back(k);
-            }
-        }
-        const std::size_t stride = (others.size() + kMaxIntermediatePoses - 1) / kMaxIntermediatePoses;
-        for (std::size_t j = 0; j < others.size(); ++j) {
-            if (j % std::max<std::size_t>(stride, 1) == 0) intermediateSteps_.push_back(others[j]);
-        }
-    }
+    if (plan_ != nullptr) keySteps_ = planKeySteps(*plan_);
     if (plan_ != nullptr && plan_->verdict) {
         for (const PlanVerdictViolation& violation : plan_->verdict->violations) {
             if (violation.step < plan_->steps.size()) violatingSteps_.push_back(violation.step);
@@ -192,10 +189,13 @@ SvgScene::SvgScene(const Problem& problem, const Plan* plan, const PlanningTree*
 void SvgScene::fitBox() {
     const Problem& problem = *problem_;
     const double length = problem.characteristicLength();
-    const double weight = problem.weight();
-    sizes_.forceScale = weight > 0.0 ? length / weight : 0.0;
+    // The weight, or the plan's largest force if larger, is drawn one characteristic length long,
+    // so that no arrow (a pinch of many times the weight, say) is longer than the object is large.
+    sizes_.forceReference = std::max(problem.weight(), largestForce());
+    sizes_.forceScale = sizes_.forceReference > 0.0 ? length / sizes_.forceReference : 0.0;
     sizes_.normalLength = kNormalLengthFraction * length;
-    sizes_.minForce = kMinDrawnForceFraction * weight;
+    sizes_.orientationLength = kOrientationLengthFraction * length;
+    sizes_.minForce = kMinDrawnForceFraction * sizes_.forceReference;
 
     SceneBox box;
     box.min.setConstant(std::numeric_limits<double>::infinity());
@@ -241,7 +241,11 @@ void SvgScene::fitBox() {
             for (std::size_t i = 0; i < step.fingers.size(); ++i) {
                 const auto p = fingerPoint(k, i);
                 const auto f = fingerForce(k, i);
-                if (p && f) include(box, *p - sizes_.forceScale * *f);
+                if (p && f && drawable(*f)) {
+                    // The drawn finger radius follows from the box; the problem's is its lower bound.
+                    const Vector2 v = sizes_.forceScale * *f;
+                    include(box, *p - (1.0 + problem.fingerRadius / v.norm()) * v);
+                }
             }
         }
     }
@@ -348,8 +352,30 @@ std::optional<Vector2> SvgScene::contactForce(std::size_t k, std::size_t j) cons
     return contact.force->x() * contact.normal + contact.force->y() * contactTangent(contact.normal);
 }
 
+double SvgScene::largestForce() const {
+    double largest = 0.0;
+    if (plan_ == nullptr) return largest;
+    for (std::size_t k = 0; k < plan_->steps.size(); ++k) {
+        for (std::size_t j = 0; j < plan_->steps[k].envContacts.size(); ++j) {
+            if (const auto f = contactForce(k, j)) largest = std::max(largest, f->norm());
+        }
+        for (std::size_t i = 0; i < plan_->steps[k].fingers.size(); ++i) {
+            if (const auto f = fingerForce(k, i)) largest = std::max(largest, f->norm());
+        }
+    }
+    return largest;
+}
+
+const char* SvgScene::forceReferenceName() const {
+    return sizes_.forceReference > problem_->weight() ? "largest force" : "weight";
+}
+
 bool SvgScene::drawable(const Vector2& force) const {
     return sizes_.forceScale > 0.0 && force.norm() >= sizes_.minForce;
+}
+
+Vector2 SvgScene::fingerArrowTip(const Vector2& finger, const Vector2& vector) const {
+    return finger - sizes_.fingerRadius * vector.normalized();
 }
 
 Polygon SvgScene::arrow(const Vector2& tail, const Vector2& vector) const {
@@ -432,14 +458,12 @@ void SvgScene::writeOutline(std::ostream& out, const Pose2& pose, const std::str
         << points(transformPolygon(problem_->objectOutline.vertices(), pose)) << "\"/>\n";
 }
 
-void SvgScene::writeIntermediatePoses(std::ostream& out) const {
-    if (intermediateSteps_.empty()) return;
-    out << "<g id=\"intermediate-poses\" fill=\"none\" stroke=\"" << kPoseColor << "\" stroke-opacity=\""
-        << kFaintOpacity << "\" stroke-width=\"" << number(sizes_.faintStroke) << "\" stroke-linejoin=\"round\">\n";
-    for (const std::size_t k : intermediateSteps_) {
-        writeOutline(out, plan_->steps[k].pose, "intermediate-pose", " data-step=\"" + std::to_string(k) + "\"");
-    }
-    out << "</g>\n";
+void SvgScene::writeOrientation(std::ostream& out, const Pose2& pose, const char* color) const {
+    const Vector2 tip = pose.transformPoint(Vector2(sizes_.orientationLength, 0.0));
+    out << "<line class=\"orientation\" x1=\"" << number(pose.translation.x()) << "\" y1=\""
+        << number(pose.translation.y()) << "\" x2=\"" << number(tip.x()) << "\" y2=\"" << number(tip.y())
+        << "\" stroke=\"" << color << "\" stroke-width=\"" << number(sizes_.keyStroke)
+        << "\" stroke-linecap=\"round\"/>\n";
 }
 
 void SvgScene::writeStartAndGoal(std::ostream& out) const {
@@ -447,10 +471,12 @@ void SvgScene::writeStartAndGoal(std::ostream& out) const {
                  std::string(" fill=\"") + kStartColor + "\" fill-opacity=\"" + number(kStartFillOpacity) +
                      "\" stroke=\"" + kStartColor + "\" stroke-width=\"" + number(sizes_.keyStroke) +
                      "\" stroke-linejoin=\"round\"");
+    writeOrientation(out, problem_->start, kStartColor);
     writeOutline(out, problem_->goal.pose, "goal",
                  std::string(" fill=\"none\" stroke=\"") + kGoalColor + "\" stroke-width=\"" +
                      number(sizes_.keyStroke) + "\" stroke-dasharray=\"" + number(sizes_.dash) +
                      "\" stroke-linejoin=\"round\"");
+    writeOrientation(out, problem_->goal.pose, kGoalColor);
 }
 
 void SvgScene::writeKeySteps(std::ostream& out) const {
@@ -463,6 +489,7 @@ void SvgScene::writeKeySteps(std::ostream& out) const {
                      std::string(" fill=\"") + kPoseFill + "\" fill-opacity=\"" + number(kPoseFillOpacity) +
                          "\" stroke=\"" + kPoseColor + "\" stroke-width=\"" + number(sizes_.keyStroke) +
                          "\" stroke-linejoin=\"round\"");
+        writeOrientation(out, step.pose, kPoseColor);
         for (std::size_t j = 0; j < step.envContacts.size(); ++j) {
             const auto f = contactForce(k, j);
             if (f && drawable(*f)) {
@@ -476,7 +503,8 @@ void SvgScene::writeKeySteps(std::ostream& out) const {
             const auto f = fingerForce(k, i);
             if (p && f && drawable(*f)) {
                 const Vector2 v = sizes_.forceScale * *f;
-                out << "<polygon class=\"force finger-force\" points=\"" << points(arrow(*p - v, v)) << "\" fill=\""
+                out << "<polygon class=\"force finger-force\" points=\"" << points(arrow(fingerArrowTip(*p, v) - v, v))
+                    << "\" fill=\""
                     << kFingerForceColor << "\" stroke=\"none\"/>\n";
             }
         }
@@ -593,9 +621,6 @@ std::vector<SvgScene::LegendEntry> SvgScene::legendEntries() const {
         entries.push_back({rect(std::string("fill=\"") + kPoseFill + "\" fill-opacity=\"" + number(kPoseFillOpacity) +
                                 "\" stroke=\"" + kPoseColor + "\" stroke-width=\"" + stroke + "\""),
                            "node / relocation pose"});
-        entries.push_back({rect(std::string("fill=\"none\" stroke=\"") + kPoseColor + "\" stroke-opacity=\"" +
-                                number(kFaintOpacity) + "\" stroke-width=\"" + stroke + "\""),
-                           "intermediate pose"});
         entries.push_back({line(kPathColor, ""), "path of the centre"});
         entries.push_back({dot(kFingerColor, 0.3 * f), "finger"});
         entries.push_back({dot(kNewFingerColor, 0.3 * f), "relocated finger"});
@@ -614,7 +639,8 @@ std::vector<SvgScene::LegendEntry> SvgScene::legendEntries() const {
         entries.push_back({arrowSymbol(kEnvForceColor), "environment force"});
         entries.push_back({arrowSymbol(kFingerForceColor), "finger force"});
         std::ostringstream scale;
-        scale << "weight " << number(problem_->weight()) << " N = " << number(problem_->characteristicLength()) << " m";
+        scale << forceReferenceName() << " " << legendNumber(sizes_.forceReference) << " N = "
+              << legendNumber(problem_->characteristicLength()) << " m";
         entries.push_back({"", scale.str()});
     }
     return entries;

@@ -57,13 +57,15 @@ struct SceneBox {
 struct DrawingSizes {
     double sceneSize{1.0};       ///< the larger side of the fitted box
     double keyStroke{0.0};       ///< solid outlines
-    double faintStroke{0.0};     ///< intermediate outlines
+    double faintStroke{0.0};     ///< the viewer's outlines of the key poses
     double thinStroke{0.0};      ///< environment outline, path, normals, tree
     double font{0.0};            ///< legend font size
     double contactRadius{0.0};   ///< environment contact dots
     double fingerRadius{0.0};    ///< finger disks (the problem's radius, or a visible minimum)
     double normalLength{0.0};    ///< drawn length of a contact normal
     double forceScale{0.0};      ///< arrow length per newton [m/N]
+    double forceReference{0.0};  ///< the force drawn one characteristic length long [N]
+    double orientationLength{0.0};  ///< length of a pose's orientation marker
     double arrowHalfWidth{0.0};  ///< half the width of an arrow's shaft
     double minForce{0.0};        ///< forces below this are not drawn [N]
     double dash{0.0};            ///< dash length of dashed outlines
@@ -83,8 +85,8 @@ public:
     const SceneBox& box() const { return box_; }
     const DrawingSizes& sizes() const { return sizes_; }
     const std::vector<std::size_t>& keySteps() const { return keySteps_; }
-    /// The non-key steps drawn faintly (at most kMaxIntermediatePoses, evenly thinned).
-    const std::vector<std::size_t>& intermediateSteps() const { return intermediateSteps_; }
+    /// "weight" when the weight is forceReference, else "largest force".
+    const char* forceReferenceName() const;
 
     /// A coordinate with the scene's fixed number of decimals ("-0" printed as "0").
     std::string number(double value) const;
@@ -108,17 +110,22 @@ public:
     bool drawable(const Vector2& force) const;
     /// An arrow outline from `tail` along `vector` [m].
     Polygon arrow(const Vector2& tail, const Vector2& vector) const;
+    /// Where a finger force arrow drawn as `vector` [m] ends: on the edge of the finger's disk at
+    /// `finger`, so that its head is not hidden under the disk.
+    Vector2 fingerArrowTip(const Vector2& finger, const Vector2& vector) const;
 
     void writeEnvironment(std::ostream& out) const;
     void writeWorkspaces(std::ostream& out) const;
     void writeGoalRegion(std::ostream& out) const;
     void writeTree(std::ostream& out, const std::string& extraAttributes) const;
     void writeCenterPath(std::ostream& out) const;
-    void writeIntermediatePoses(std::ostream& out) const;
     void writeStartAndGoal(std::ostream& out) const;
     /// The outline of the object at `pose` with a class and extra attributes.
     void writeOutline(std::ostream& out, const Pose2& pose, const std::string& cssClass,
                       const std::string& attributes) const;
+    /// `<line class="orientation">` from the body origin of `pose` along its body x axis, so that
+    /// a symmetric object's start, goal and nodes show how it is turned.
+    void writeOrientation(std::ostream& out, const Pose2& pose, const char* color) const;
     /// One `<g class="key-step">` per key step: outline, fingers, contacts, normals, force arrows.
     void writeKeySteps(std::ostream& out) const;
     /// The steps of the plan's verdict that break a rule, ascending, without repeats (empty without a
@@ -134,9 +141,6 @@ public:
     /// The legend `<g id="legend">`, to the right of the box, outside the flipped group.
     void writeLegend(std::ostream& out) const;
 
-    /// Maximum number of faint intermediate outlines.
-    static constexpr std::size_t kMaxIntermediatePoses = 120;
-
 private:
     struct LegendEntry {
         std::string symbol;  // SVG markup at the origin, one font size high
@@ -144,13 +148,14 @@ private:
     };
     std::vector<LegendEntry> legendEntries() const;
     std::vector<std::string> legendTitle() const;
+    /// The largest environment or finger force of the plan [N] (0 without a plan or forces).
+    double largestForce() const;
     void fitBox();
 
     const Problem* problem_{nullptr};
     const Plan* plan_{nullptr};
     const PlanningTree* tree_{nullptr};
     std::vector<std::size_t> keySteps_;
-    std::vector<std::size_t> intermediateSteps_;
     std::vector<std::size_t> violatingSteps_;
     std::vector<Polygon> environmentOutlines_;
     SceneBox box_;

@@ -44,6 +44,7 @@ json viewerData(const Problem& problem, const Plan* plan, const internal::SvgSce
                   {{"force_scale", sizes.forceScale},
                    {"min_force", sizes.minForce},
                    {"normal_length", sizes.normalLength},
+                   {"orientation_length", sizes.orientationLength},
                    {"contact_radius", sizes.contactRadius},
                    {"finger_radius", sizes.fingerRadius},
                    {"arrow_half_width", sizes.arrowHalfWidth},
@@ -207,6 +208,11 @@ constexpr const char* kScript = R"JS(
         var step = steps[k];
         var outline = data.problem.outline.map(function (p) { return apply(step.pose, p); });
         $('object').setAttribute('points', pointsAttribute(outline));
+        var heading = apply(step.pose, [style.orientation_length, 0]);
+        ['x1', 'y1', 'x2', 'y2'].forEach(function (name, i) {
+            $('object-orientation').setAttribute(name, fixed([step.pose[0], step.pose[1], heading[0], heading[1]][i],
+                                                             digits));
+        });
         var forces = $('dynamic-forces'), normals = $('dynamic-normals');
         var contacts = $('dynamic-contacts'), fingers = $('dynamic-fingers');
         [forces, normals, contacts, fingers].forEach(clear);
@@ -464,6 +470,9 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
     out << "<g id=\"dynamic\">\n<polygon id=\"object\" points=\"\" fill=\"" << internal::kPoseFill
         << "\" fill-opacity=\"0.55\" stroke=\"" << internal::kPoseColor << "\" stroke-width=\""
         << scene.number(sizes.keyStroke) << "\" stroke-linejoin=\"round\"/>\n"
+        << "<line id=\"object-orientation\" class=\"orientation\" x1=\"0\" y1=\"0\" x2=\"0\" y2=\"0\" stroke=\""
+        << internal::kPoseColor << "\" stroke-width=\"" << scene.number(sizes.keyStroke)
+        << "\" stroke-linecap=\"round\"" << (hasPlan ? "" : " style=\"display:none\"") << "/>\n"
         << "<g id=\"dynamic-forces\"></g>\n<g id=\"dynamic-normals\"></g>\n<g id=\"dynamic-contacts\"></g>\n"
         << "<g id=\"dynamic-fingers\"></g>\n<circle id=\"centre-marker\" cx=\"0\" cy=\"0\" r=\""
         << scene.number(0.5 * sizes.contactRadius) << "\" fill=\"" << internal::kPathColor << "\""

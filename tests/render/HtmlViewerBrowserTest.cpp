@@ -152,6 +152,25 @@ protected:
         EXPECT_EQ(occurrences(run.dom, "<circle class=\"env-contact "), static_cast<long>(step.envContacts.size()));
         EXPECT_EQ(occurrences(run.dom, "<circle class=\"finger"), static_cast<long>(step.fingers.size()));
         expectFingerArrowsEndOnTheDisks(run.dom);
+        expectOrientationMarkerAt(run.dom, step.pose);
+    }
+
+    // The animated object's orientation marker runs from its body origin along its body x axis.
+    static void expectOrientationMarkerAt(const std::string& dom, const Pose2& pose) {
+        std::smatch match;
+        ASSERT_TRUE(std::regex_search(dom, match, std::regex("<line id=\"object-orientation\"[^>]*>"))) << dom;
+        const std::string line = match[0];
+        const auto coordinate = [&](const std::string& name) {
+            std::smatch value;
+            EXPECT_TRUE(std::regex_search(line, value, std::regex(" " + name + "=\"([-0-9.]+)\""))) << line;
+            return value.empty() ? 0.0 : std::stod(value[1]);
+        };
+        const Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
+        const Vector2 tip = pose.transformPoint(Vector2(0.5 * problem.characteristicLength(), 0.0));
+        EXPECT_NEAR(coordinate("x1"), pose.x(), kEdgeTolerance) << line;
+        EXPECT_NEAR(coordinate("y1"), pose.y(), kEdgeTolerance) << line;
+        EXPECT_NEAR(coordinate("x2"), tip.x(), kEdgeTolerance) << line;
+        EXPECT_NEAR(coordinate("y2"), tip.y(), kEdgeTolerance) << line;
     }
 
     // Every finger-force arrow's tip (its fourth corner) lies on the edge of a finger disk.

@@ -7,14 +7,15 @@
  *
  * The page embeds the plan as JSON (`<script type="application/json" id="plan-data">`, the plan in
  * its `cmgp-plan/1` layout plus the scene and drawing sizes) and draws the scene of renderSvg() with
- * the object, fingers, contacts (coloured by mode) and force arrows of the current step on top.
+ * the object (with its orientation marker, `#object-orientation`), fingers, contacts (coloured by
+ * mode) and force arrows (finger forces ending on the disk's edge) of the current step on top.
  *
  * Controls and state a test can read, by element id: `#play` (play / pause), `#step-back`,
  * `#step-forward`, `#slider` (scrub), `#speed` (playback speed), `#show-path`, `#show-poses`,
  * `#show-tree` (only when a tree is given), `#show-violations` (only when a step breaks a rule);
- * the side panel `#panel` shows `#step-index`,
- * `#step-count`, `#event`, `#pose`, one row per environment contact with its mode name and force
- * (`#env-contacts`) and one row per finger with its point and force (`#fingers`); at a step that
+ * the side panel `#panel` shows `#step-number` (counted from 1) of `#step-count`, `#step-index`
+ * (the 0-based index of `cmgp check` and `step=K`), `#event`, `#pose`, one row per environment
+ * contact with its point, normal, mode name and force (`#env-contacts`) and one row per finger with its point and force (`#fingers`); at a step that
  * breaks a rule (the plan's verdict, Plan::verdict) `#step-violations` lists each rule and what is
  * wrong, the object is outlined red, and the scene outlines every violating step red. The body's
  * `data-step` attribute holds the index of the step shown, `data-playing` is "true" while playing and

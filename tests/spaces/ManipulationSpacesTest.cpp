@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/control/PathControl.h>
 
 #include <limits>
@@ -283,6 +284,35 @@ TEST(ManipulationGoal, RemembersTheClosestDistanceAskedFor) {
     EXPECT_NEAR(goal.closestDistance(), 2.0, 1e-9);
     const_cast<ManipulationGoal&>(goal).resetClosestDistance();
     EXPECT_EQ(goal.closestDistance(), std::numeric_limits<double>::infinity());
+}
+
+TEST(ManipulationGoal, APlainGoalStateCountsTheFingersAndManipulationGoalDoesNot) {
+    // At the goal pose with a finger on the object where the goal state has none: ManipulationGoal
+    // is satisfied, a plain GoalState (state-space distance, fingers included) is not, even with a
+    // threshold of half the finger term.
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    const ompl::base::SpaceInformationPtr& si = setup.getSpaceInformation();
+    const Problem& problem = setup.model().problem();
+    ompl::base::ScopedState<> goalState(setup.manipulationSpace());
+    ManipulationStateSpace::setPose(goalState.get(), problem.goal.pose);
+    for (unsigned int i = 0; i < setup.manipulationSpace()->fingerCount(); ++i) {
+        ManipulationStateSpace::setFinger(goalState.get(), i, PerimeterStateSpace::kOffObject);
+    }
+    ompl::base::ScopedState<> reached(goalState);
+    ManipulationStateSpace::setFinger(reached.get(), 0, problem.objectOutline.project(Vector2(-1.0, 0.0)));
+    const double fingerTerm = si->distance(goalState.get(), reached.get());
+    ASSERT_GT(fingerTerm, 0.0);
+
+    ompl::base::GoalState plain(si);
+    plain.setState(goalState);
+    EXPECT_FALSE(plain.isSatisfied(reached.get()));
+    plain.setThreshold(0.5 * fingerTerm);
+    EXPECT_FALSE(plain.isSatisfied(reached.get()));
+    EXPECT_DOUBLE_EQ(plain.distanceGoal(reached.get()), fingerTerm);
+
+    const ManipulationGoal& manipulationGoal = dynamic_cast<const ManipulationGoal&>(*setup.getGoal());
+    EXPECT_TRUE(manipulationGoal.isSatisfied(reached.get()));
+    EXPECT_DOUBLE_EQ(manipulationGoal.distanceGoal(reached.get()), 0.0);
 }
 
 }  // namespace

@@ -7,7 +7,9 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <atomic>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <iomanip>
@@ -33,6 +35,7 @@
 #include "cmgp/planners/PlanObjective.h"
 #include "cmgp/render/HtmlRenderer.h"
 #include "cmgp/render/SvgRenderer.h"
+#include "cmgp/spaces/ManipulationGoal.h"
 
 namespace cmgp::cli {
 
@@ -42,11 +45,19 @@ constexpr double kDefaultTimeLimit = 30.0;        // [s]
 constexpr double kDefaultSimplifyTime = 1.0;      // [s] the path simplifier's budget
 constexpr auto kProgressPeriod = std::chrono::seconds(1);
 
-// Prints "cmgp: planning ...: 3 s, 120 nodes" to stderr every second until stopped.
+// Prints "cmgp: planning P: 3 s of 30 s, 120 nodes, 400 iterations, closest goal distance 2.31"
+// to stderr every second until stopped (the goal distance is ManipulationGoal's: 1 at the goal
+// region's boundary).
 class ProgressReporter {
 public:
-    ProgressReporter(std::string problem, const ContactModeRRT* planner, bool enabled)
-        : problem_(std::move(problem)), planner_(planner) {
+    ProgressReporter(std::string problem, const ContactModeRRT* planner, const ManipulationGoal* goal,
+                     double timeLimit, bool enabled)
+        : problem_(std::move(problem)), planner_(planner), goal_(goal) {
+        if (timeLimit < kUnlimitedTimeSeconds) {
+            std::ostringstream limit;
+            limit << " of " << timeLimit << " s";
+            ofTimeLimit_ = limit.str();
+        }
         if (enabled) thread_ = std::thread([this] { run(); });
     }
     ~ProgressReporter() {
@@ -64,17 +75,23 @@ private:
         std::unique_lock<std::mutex> lock(mutex_);
         while (!wake_.wait_for(lock, kProgressPeriod, [this] { return done_; })) {
             const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::cerr << "cmgp: planning " << problem_ << ": " << std::fixed << std::setprecision(0) << elapsed
-                      << " s";
+            std::ostringstream line;
+            line << "cmgp: planning " << problem_ << ": " << std::fixed << std::setprecision(0) << elapsed << " s";
+            line << ofTimeLimit_;
             if (planner_ != nullptr) {
-                std::cerr << ", " << planner_->treeNodes() << " nodes, " << planner_->iterations() << " iterations";
+                line << ", " << planner_->treeNodes() << " nodes, " << planner_->iterations() << " iterations";
             }
-            std::cerr << std::endl;
+            if (goal_ != nullptr && std::isfinite(goal_->closestDistance())) {
+                line << ", closest goal distance " << std::fixed << std::setprecision(2) << goal_->closestDistance();
+            }
+            std::cerr << line.str() << std::endl;
         }
     }
 
     std::string problem_;
     const ContactModeRRT* planner_;
+    const ManipulationGoal* goal_;
+    std::string ofTimeLimit_;  // " of 30 s", empty without a time limit
     std::mutex mutex_;
     std::condition_variable wake_;
     bool done_{false};
@@ -147,17 +164,6 @@ void checkPlannerOption(const std::string& name) {
     }
 }
 
-PlanPlannerInfo plannerInfo(const ManipulationSetup& setup, const ompl::control::PlannerData& data) {
-    const auto* modePlanner = dynamic_cast<const ContactModeRRT*>(setup.getPlanner().get());
-    PlanPlannerInfo info;
-    info.name = setup.getPlanner()->getName();
-    info.seed = ompl::RNG::getSeed();
-    info.timeSeconds = setup.getLastPlanComputationTime();
-    info.treeNodes = modePlanner != nullptr ? modePlanner->treeNodes() : data.numVertices();
-    info.parameters = setup.parameterValues();
-    return info;
-}
-
 // "valid" or "invalid: 12 violations, the first at step 49: relocate-equilibrium: ...".
 std::string verdictSummary(const PlanVerdict& verdict) {
     if (verdict.valid()) return "valid";
@@ -177,12 +183,23 @@ std::string simplificationSummary(const PlanSimplification& simplification) {
     return text.str();
 }
 
-void printSummary(const Plan& plan, const std::string& problemName) {
+// The smallest goal distance (ManipulationGoal's: 1 at the region's boundary) along the plan.
+double closestGoalDistance(const Problem& problem, const Plan& plan) {
+    double closest = std::numeric_limits<double>::infinity();
+    for (const PlanStep& step : plan.steps) closest = std::min(closest, std::sqrt(problem.goal.normalizedDistance(step.pose)));
+    return closest;
+}
+
+void printSummary(const Plan& plan, const Problem& problem) {
     std::ostringstream line;
-    line << "cmgp: " << (plan.solved ? "solved " : "not solved ") << problemName << " with " << plan.planner.name
+    line << "cmgp: " << (plan.solved ? "solved " : "not solved ") << problem.name << " with " << plan.planner.name
          << " in " << std::setprecision(3) << plan.planner.timeSeconds << " s (seed " << plan.planner.seed << ", "
          << plan.planner.treeNodes << " tree nodes, " << plan.steps.size() << " steps";
     if (plan.planner.simplification) line << "; " << simplificationSummary(*plan.planner.simplification);
+    if (!plan.solved && !plan.steps.empty()) {
+        line << "; closest goal distance " << std::fixed << std::setprecision(2) << closestGoalDistance(problem, plan)
+             << std::defaultfloat << ", 1 at the goal region's boundary";
+    }
     line << "); the plan is " << verdictSummary(*plan.verdict);
     std::cerr << singleLine(line.str()) << "\n";
 }
@@ -237,7 +254,9 @@ int runPlan(const std::vector<std::string>& arguments) {
     std::optional<ManipulationSetup::AnytimeResult> anytime;
     const auto started = std::chrono::steady_clock::now();
     {
-        ProgressReporter progress(problem.name, modePlanner, !quiet);
+        ProgressReporter progress(problem.name, modePlanner,
+                                  dynamic_cast<const ManipulationGoal*>(setup.getGoal().get()), limits.timeLimit,
+                                  !quiet);
         if (parser.flag("--optimize")) {
             anytime = setup.solveAnytime(ptc, {limits.simplifyTime, objective, 0});
             status = anytime->status;
@@ -257,9 +276,9 @@ int runPlan(const std::vector<std::string>& arguments) {
 
     ompl::control::PlannerData data(setup.getSpaceInformation());
     setup.getPlannerData(data);
-    PlanPlannerInfo info = plannerInfo(setup, data);
+    PlanPlannerInfo info =
+        plannerInfo(setup, *setup.getPlanner(), anytime ? planningSeconds : setup.getLastPlanComputationTime());
     if (anytime) {
-        info.timeSeconds = planningSeconds;
         info.simplification = anytime->simplification;
     } else if (limits.simplifyTime > 0.0) {
         info.simplification = setup.simplifySolution(limits.simplifyTime, objective);
@@ -269,7 +288,7 @@ int runPlan(const std::vector<std::string>& arguments) {
         problem, buildPlan(*setup.manipulationSpace(), havePath ? &setup.getSolutionPath() : nullptr, info));
     writeOutputs(parser, problem, plan, planningTree(data));
 
-    if (!quiet) printSummary(plan, problem.name);
+    if (!quiet) printSummary(plan, problem);
     return plan.solved && plan.verdict->valid() ? kSuccess : kNegativeAnswer;
 }
 

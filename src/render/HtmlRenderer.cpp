@@ -44,6 +44,7 @@ json viewerData(const Problem& problem, const Plan* plan, const internal::SvgSce
                   {{"force_scale", sizes.forceScale},
                    {"min_force", sizes.minForce},
                    {"normal_length", sizes.normalLength},
+                   {"orientation_length", sizes.orientationLength},
                    {"contact_radius", sizes.contactRadius},
                    {"finger_radius", sizes.fingerRadius},
                    {"arrow_half_width", sizes.arrowHalfWidth},
@@ -127,6 +128,7 @@ th { color: #666; font-weight: normal; }
 #legend ul { list-style: none; padding: 0; margin: 0; font-size: 13px; columns: 2; }
 #legend li { margin: 2px 0; }
 .note { color: #777; font-size: 12px; }
+.index { color: #777; }
 #step-violations { margin: 6px 0 2px; padding: 4px 6px; border-left: 3px solid #ff0000; background: #fff0f0;
                    font-size: 12px; word-break: break-word; }
 #step-violations:empty { display: none; }
@@ -206,6 +208,11 @@ constexpr const char* kScript = R"JS(
         var step = steps[k];
         var outline = data.problem.outline.map(function (p) { return apply(step.pose, p); });
         $('object').setAttribute('points', pointsAttribute(outline));
+        var heading = apply(step.pose, [style.orientation_length, 0]);
+        ['x1', 'y1', 'x2', 'y2'].forEach(function (name, i) {
+            $('object-orientation').setAttribute(name, fixed([step.pose[0], step.pose[1], heading[0], heading[1]][i],
+                                                             digits));
+        });
         var forces = $('dynamic-forces'), normals = $('dynamic-normals');
         var contacts = $('dynamic-contacts'), fingers = $('dynamic-fingers');
         [forces, normals, contacts, fingers].forEach(clear);
@@ -234,8 +241,10 @@ constexpr const char* kScript = R"JS(
             if (force && n) {
                 var f = rotate(step.pose[2], fromContactFrame(n, force));
                 if (drawable(f)) {
+                    // The head ends on the finger disk's edge, not under the disk.
                     var v = scaled(f);
-                    var tail = [w[0] - v[0], w[1] - v[1]];
+                    var back = 1 + style.finger_radius / Math.hypot(v[0], v[1]);
+                    var tail = [w[0] - back * v[0], w[1] - back * v[1]];
                     make('polygon', {'class': 'force finger-force', points: pointsAttribute(arrow(tail, v)),
                                      fill: colors.finger_force}, forces);
                 }
@@ -248,6 +257,7 @@ constexpr const char* kScript = R"JS(
 
     function fillPanel(k) {
         var step = steps[k];
+        $('step-number').textContent = String(k + 1);
         $('step-index').textContent = String(k);
         $('event').textContent = step.event;
         $('pose').textContent = fixed(step.pose[0], 3) + ', ' + fixed(step.pose[1], 3) + ', ' +
@@ -270,13 +280,14 @@ constexpr const char* kScript = R"JS(
         clear(contacts);
         if (step.env_contacts.length === 0) {
             var none = document.createElement('tr');
-            cell(none, 'none').colSpan = 4;
+            cell(none, 'none').colSpan = 5;
             contacts.appendChild(none);
         }
         step.env_contacts.forEach(function (c, j) {
             var row = document.createElement('tr');
             cell(row, String(j));
             cell(row, pair(c.point, 3));
+            cell(row, pair(c.normal, 2));
             var mode = cell(row, c.mode);
             mode.className = 'mode mode-' + c.mode;
             mode.insertBefore(swatch(colors[c.mode]), mode.firstChild);
@@ -459,6 +470,9 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
     out << "<g id=\"dynamic\">\n<polygon id=\"object\" points=\"\" fill=\"" << internal::kPoseFill
         << "\" fill-opacity=\"0.55\" stroke=\"" << internal::kPoseColor << "\" stroke-width=\""
         << scene.number(sizes.keyStroke) << "\" stroke-linejoin=\"round\"/>\n"
+        << "<line id=\"object-orientation\" class=\"orientation\" x1=\"0\" y1=\"0\" x2=\"0\" y2=\"0\" stroke=\""
+        << internal::kPoseColor << "\" stroke-width=\"" << scene.number(sizes.keyStroke)
+        << "\" stroke-linecap=\"round\"" << (hasPlan ? "" : " style=\"display:none\"") << "/>\n"
         << "<g id=\"dynamic-forces\"></g>\n<g id=\"dynamic-normals\"></g>\n<g id=\"dynamic-contacts\"></g>\n"
         << "<g id=\"dynamic-fingers\"></g>\n<circle id=\"centre-marker\" cx=\"0\" cy=\"0\" r=\""
         << scene.number(0.5 * sizes.contactRadius) << "\" fill=\"" << internal::kPathColor << "\""
@@ -498,13 +512,15 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
     out << "</div>\n</div>\n";
 
     out << "<section id=\"panel\">\n"
-        << "<div class=\"row\"><span class=\"label\">Step</span><span id=\"step-index\">0</span> of "
-        << "<span id=\"step-count\">" << stepCount << "</span><span id=\"node-flag\"></span></div>\n"
+        // Counted from 1 here; `cmgp check`, the plan file and #step=N count from 0 (the index).
+        << "<div class=\"row\"><span class=\"label\">Step</span><span id=\"step-number\">" << (hasPlan ? 1 : 0)
+        << "</span> of <span id=\"step-count\">" << stepCount << "</span> <span class=\"index\">(index "
+        << "<span id=\"step-index\">0</span>)</span><span id=\"node-flag\"></span></div>\n"
         << "<div id=\"step-violations\"></div>\n"
         << "<div class=\"row\"><span class=\"label\">Event</span><span id=\"event\">" << (hasPlan ? "" : "none")
         << "</span></div>\n<div class=\"row\"><span class=\"label\">Pose</span><span id=\"pose\"></span></div>\n"
         << "<h2>Environment contacts</h2>\n<table id=\"env-contacts\"><thead><tr><th>#</th><th>point [m]</th>"
-        << "<th>mode</th><th>force [n, t] N</th></tr></thead><tbody></tbody></table>\n"
+        << "<th>normal</th><th>mode</th><th>force [n, t] N</th></tr></thead><tbody></tbody></table>\n"
         << "<h2>Fingers</h2>\n<table id=\"fingers\"><thead><tr><th>#</th><th>point (body) [m]</th>"
         << "<th>force [n, t] N</th></tr></thead><tbody></tbody></table>\n</section>\n";
 
@@ -523,11 +539,12 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
     item(" box", internal::kStartColor, "start");
     item(" box", internal::kGoalColor, "goal");
     item(" box", internal::kEnvironmentFill, "environment");
+    if (!problem.fingerWorkspaces.empty()) item(" box", internal::kWorkspaceColor, "finger workspace");
     item(" bar", internal::kPathColor, "centre path");
     if (hasTree) item(" bar", internal::kTreeColor, "planning tree");
     if (!scene.violatingSteps().empty()) item(" box", internal::kViolationColor, "violates a rule");
-    out << "</ul>\n<p class=\"note\">Forces: the weight (" << scene.number(problem.weight()) << " N) is drawn "
-        << scene.number(problem.characteristicLength())
+    out << "</ul>\n<p class=\"note\">Forces: the " << scene.forceReferenceName() << " ("
+        << scene.number(sizes.forceReference) << " N) is drawn " << scene.number(problem.characteristicLength())
         << " m long. Contact modes are those of the motion to the next step.</p>\n</section>\n</aside>\n";
 
     out << "<script type=\"application/json\" id=\"plan-data\">" << scriptSafeJson(viewerData(problem, plan, scene))

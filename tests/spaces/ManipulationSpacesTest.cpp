@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/control/PathControl.h>
 
+#include <limits>
 #include <memory>
 
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/ManipulationSetup.h"
+#include "cmgp/spaces/ManipulationGoal.h"
 #include "cmgp/spaces/QuasistaticPropagator.h"
 #include "support/TestUtilities.h"
 
@@ -263,6 +266,53 @@ TEST(ManipulationValidityChecker, RejectsPenetrationAndCollidingFingers) {
     EXPECT_FALSE(setup.getSpaceInformation()->isValid(s.get()));
     ManipulationStateSpace::setFinger(s.get(), 0, problem.objectOutline.project(Vector2(-1.0, 0.5)));
     EXPECT_TRUE(setup.getSpaceInformation()->isValid(s.get()));
+}
+
+TEST(ManipulationGoal, RemembersTheClosestDistanceAskedFor) {
+    // Problem 01's goal: pose (2, 1, -pi/2), tolerance 0.632 m in x and y.
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    const auto& goal = dynamic_cast<const ManipulationGoal&>(*setup.getGoal());
+    EXPECT_EQ(goal.closestDistance(), std::numeric_limits<double>::infinity());
+    ompl::base::ScopedState<> s(setup.manipulationSpace());
+    const auto distanceAt = [&](double toleranceWidths) {
+        ManipulationStateSpace::setPose(s.get(), Pose2(2.0 + 0.632 * toleranceWidths, 1.0, -M_PI / 2.0));
+        return goal.distanceGoal(s.get());
+    };
+    EXPECT_NEAR(distanceAt(3.0), 3.0, 1e-9);
+    EXPECT_NEAR(distanceAt(2.0), 2.0, 1e-9);
+    EXPECT_NEAR(distanceAt(4.0), 4.0, 1e-9);
+    EXPECT_NEAR(goal.closestDistance(), 2.0, 1e-9);
+    const_cast<ManipulationGoal&>(goal).resetClosestDistance();
+    EXPECT_EQ(goal.closestDistance(), std::numeric_limits<double>::infinity());
+}
+
+TEST(ManipulationGoal, APlainGoalStateCountsTheFingersAndManipulationGoalDoesNot) {
+    // At the goal pose with a finger on the object where the goal state has none: ManipulationGoal
+    // is satisfied, a plain GoalState (state-space distance, fingers included) is not, even with a
+    // threshold of half the finger term.
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    const ompl::base::SpaceInformationPtr& si = setup.getSpaceInformation();
+    const Problem& problem = setup.model().problem();
+    ompl::base::ScopedState<> goalState(setup.manipulationSpace());
+    ManipulationStateSpace::setPose(goalState.get(), problem.goal.pose);
+    for (unsigned int i = 0; i < setup.manipulationSpace()->fingerCount(); ++i) {
+        ManipulationStateSpace::setFinger(goalState.get(), i, PerimeterStateSpace::kOffObject);
+    }
+    ompl::base::ScopedState<> reached(goalState);
+    ManipulationStateSpace::setFinger(reached.get(), 0, problem.objectOutline.project(Vector2(-1.0, 0.0)));
+    const double fingerTerm = si->distance(goalState.get(), reached.get());
+    ASSERT_GT(fingerTerm, 0.0);
+
+    ompl::base::GoalState plain(si);
+    plain.setState(goalState);
+    EXPECT_FALSE(plain.isSatisfied(reached.get()));
+    plain.setThreshold(0.5 * fingerTerm);
+    EXPECT_FALSE(plain.isSatisfied(reached.get()));
+    EXPECT_DOUBLE_EQ(plain.distanceGoal(reached.get()), fingerTerm);
+
+    const ManipulationGoal& manipulationGoal = dynamic_cast<const ManipulationGoal&>(*setup.getGoal());
+    EXPECT_TRUE(manipulationGoal.isSatisfied(reached.get()));
+    EXPECT_DOUBLE_EQ(manipulationGoal.distanceGoal(reached.get()), 0.0);
 }
 
 }  // namespace

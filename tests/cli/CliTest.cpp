@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -91,6 +93,9 @@ TEST(CmgpCli, BadUsageIsOneErrorLineAndExitOne) {
         {"plan " + p + " --planner Nope", "cmgp: error: --planner: unknown planner \"Nope\""},
         {"plan " + p + " --out " + p, "refusing to overwrite an input"},
         {"plan " + p + " --seed 0", "cmgp: error: --seed: \"0\" is not an integer in [1, 18446744073709551615]"},
+        {"plan " + p + " --simplify-time -1", "cmgp: error: --simplify-time: must be >= 0 seconds, got -1"},
+        {"plan " + p + " --simplify-time x", "cmgp: error: --simplify-time: \"x\" is not a finite number"},
+        {"plan " + p + " --objective shortest", "cmgp: error: --objective: unknown objective \"shortest\""},
     };
     for (const Case& c : cases) {
         const auto r = runCmgp(c.arguments);
@@ -154,6 +159,40 @@ TEST(CmgpPlan, SolvesProblem01DeterministicallyAndThePlanPassesCheck) {
     EXPECT_EQ(json.at("planner").at("seed"), 7);
     EXPECT_EQ(json.at("steps").front().at("event"), "start");
     const auto check = runCmgp("check " + problem + " " + quoted(dir + "/a.json"));
+    EXPECT_EQ(check.exitCode, 0) << check.out << check.err;
+}
+
+// The simplifier runs by default and reports before and after in the planner block; the plan it
+// writes is the simplified one (never longer) and passes check; --simplify-time 0 writes the
+// planner's own path, which is the "before" of the simplified run.
+TEST(CmgpPlan, SimplifiesByDefaultAndReportsBeforeAndAfter) {
+    const std::string dir = test::makeTempDir();
+    const std::string problem = quoted(problemPath("01_move_and_pivot_block"));
+    const std::string args = "plan " + problem + " --seed 3 --max-iterations 400 --quiet --out ";
+    const auto simplified = runCmgp(args + quoted(dir + "/s.json"));
+    ASSERT_EQ(simplified.exitCode, 0) << simplified.err;
+    const auto raw = runCmgp(args + quoted(dir + "/r.json") + " --simplify-time 0");
+    ASSERT_EQ(raw.exitCode, 0) << raw.err;
+    const auto s = nlohmann::json::parse(test::readFile(dir + "/s.json"));
+    const auto r = nlohmann::json::parse(test::readFile(dir + "/r.json"));
+    EXPECT_FALSE(r.at("planner").contains("simplification"));
+    const auto& report = s.at("planner").at("simplification");
+    const auto length = [](const nlohmann::json& plan) {
+        double total = 0.0;
+        const auto& steps = plan.at("steps");
+        for (std::size_t k = 1; k < steps.size(); ++k) {
+            for (int i = 0; i < 3; ++i) {
+                total += std::abs(steps[k].at("pose")[i].get<double>() - steps[k - 1].at("pose")[i].get<double>());
+            }
+        }
+        return total;
+    };
+    EXPECT_NEAR(report.at("before").at("length").get<double>(), length(r), 1e-9);
+    EXPECT_NEAR(report.at("after").at("length").get<double>(), length(s), 1e-9);
+    EXPECT_LE(length(s), length(r) + 1e-9);
+    EXPECT_LE(report.at("after").at("relocations").get<int>(), report.at("before").at("relocations").get<int>());
+    EXPECT_TRUE(s.at("valid").get<bool>());
+    const auto check = runCmgp("check " + problem + " " + quoted(dir + "/s.json"));
     EXPECT_EQ(check.exitCode, 0) << check.out << check.err;
 }
 

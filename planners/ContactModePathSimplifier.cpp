@@ -22,6 +22,9 @@ using Kind = ContactModeControlSpace::Kind;
 constexpr double kNodeReachTolerance = 0.05;
 // Costs and lengths closer than this are equal (a shortcut must lower the cost by more).
 constexpr double kCostTolerance = 1e-9;
+// Greedy passes over the node pairs at most: the simplifier's work is bounded without a clock,
+// so a simplification that no time limit cuts is deterministic.
+constexpr int kMaxPasses = 8;
 
 std::vector<double> fingersOf(const ManipulationStateSpace& space, const ompl::base::State* state) {
     std::vector<double> fingers(space.fingerCount());
@@ -229,7 +232,7 @@ ContactModePathSimplifier::Report ContactModePathSimplifier::simplify(
     PlanQuality current = report.before;
     double cost = costOf(current);
     bool changed = true;
-    while (changed && !ptc) {
+    for (int pass = 0; pass < kMaxPasses && changed && !ptc; ++pass) {
         changed = false;
         for (std::size_t i = 0; i < hops.size() && !ptc; ++i) {
             const std::vector<double>& arriving = i == 0 ? startFingers : hops[i - 1].fingers;

@@ -24,6 +24,8 @@ using ControlType = ContactModeControlSpace::ControlType;
 using Kind = ContactModeControlSpace::Kind;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// The most grasps a relocation integrates before choosing (each costs one integration).
+constexpr unsigned int kMaxGraspCandidates = 1000;
 
 // The entry of ContactModeRRT::parameterRanges() named `name` (every setter's own).
 const ContactModeRRT::ParameterRange& parameterRange(const std::string& name) {
@@ -48,6 +50,7 @@ const std::vector<ContactModeRRT::ParameterRange>& ContactModeRRT::parameterRang
         {"relocation_attempts", {0.0, static_cast<double>(std::numeric_limits<unsigned int>::max())}, "0:1:100"},
         {"stability_margin_threshold", {-kInfinity, kInfinity}, "-1.:0.01:100."},
         {"duplicate_distance", {0.0, kInfinity}, "0.:0.0001:0.1"},
+        {"grasp_candidates", {1.0, static_cast<double>(kMaxGraspCandidates)}, "1:1:16"},
     };
     return ranges;
 }
@@ -72,6 +75,9 @@ ContactModeRRT::ContactModeRRT(const ompl::control::SpaceInformationPtr& si, con
     declareCheckedParam<double>(
         params(), "duplicate_distance", [this](double value) { setDuplicateDistance(value); },
         [this] { return getDuplicateDistance(); }, parameterRange("duplicate_distance").rangeSuggestion);
+    declareCheckedParam<unsigned int>(
+        params(), "grasp_candidates", [this](unsigned int value) { setGraspCandidates(value); },
+        [this] { return getGraspCandidates(); }, parameterRange("grasp_candidates").rangeSuggestion);
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("tree nodes INTEGER", [this] { return std::to_string(treeNodes_.load()); });
     addPlannerProgressProperty("relocations INTEGER", [this] { return std::to_string(relocations()); });
@@ -104,6 +110,11 @@ void ContactModeRRT::setStabilityMarginThreshold(double threshold) {
 void ContactModeRRT::setDuplicateDistance(double distance) {
     requireInRange("duplicate_distance", distance);
     duplicateDistance_ = distance;
+}
+
+void ContactModeRRT::setGraspCandidates(unsigned int candidates) {
+    requireInRange("grasp_candidates", candidates);
+    graspCandidates_ = candidates;
 }
 
 void ContactModeRRT::setup() {
@@ -328,7 +339,7 @@ void ContactModeRRT::buildSolution(Motion* goalMotion, bool approximate, double 
 ompl::base::PlannerStatus ContactModeRRT::solve(const ompl::base::PlannerTerminationCondition& ptc) {
     try {
         checkValidity();
-        extension_->settings() = {relocationAttempts_, stabilityMarginThreshold_};
+        extension_->settings() = {relocationAttempts_, stabilityMarginThreshold_, graspCandidates_};
         // An edge that passes through the goal region ends there (the authors' waypoint nodes get
         // the goal test along every edge too).
         if (const auto* goal = dynamic_cast<const ManipulationGoal*>(pdef_->getGoal().get())) {

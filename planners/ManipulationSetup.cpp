@@ -246,7 +246,8 @@ std::optional<PlanSimplification> ManipulationSetup::simplifySolution(double max
     const auto started = std::chrono::steady_clock::now();
     ContactModePathSimplifier simplifier(getSpaceInformation(), getGoal(), objective);
     if (const auto* planner = dynamic_cast<const ContactModeRRT*>(getPlanner().get())) {
-        simplifier.extensionSettings() = {planner->getRelocationAttempts(), planner->getStabilityMarginThreshold()};
+        simplifier.extensionSettings() = {planner->getRelocationAttempts(), planner->getStabilityMarginThreshold(),
+                                          planner->getGraspCandidates()};
     }
     const ContactModePathSimplifier::Report report =
         simplifier.simplify(getSolutionPath(), ompl::base::timedPlannerTerminationCondition(maxSeconds));

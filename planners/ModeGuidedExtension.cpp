@@ -1,5 +1,6 @@
 #include "cmgp/planners/ModeGuidedExtension.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cmgp/common/Exception.h"
@@ -143,9 +144,26 @@ bool ModeGuidedExtension::extendRelocated(const ExtensionSource& source, const C
                                           bool allowKeepAll, ompl::RNG& rng,
                                           const std::function<bool(const ExtensionEdge&)>& accept,
                                           const std::function<bool()>& terminate) {
-    const int allSubsets = (1 << space_->fingerCount()) - 1;
-    bool accepted = false;
-    for (unsigned int attempt = 0; attempt < settings_.relocationAttempts && !accepted && !terminate(); ++attempt) {
+    // A grasp chosen among several is the one whose motion ends nearest the target (|dp| + l |dtheta|):
+    // the motion still ahead of the object decides, not the first placement that works.
+    struct Grasp {
+        double distance;
+        std::vector<double> fingers;
+        bool relocated;
+        IntegrationResult motion;
+    };
+    const double l = space_->model().mechanics().characteristicLength;
+    const unsigned int n = space_->fingerCount();
+    const int allSubsets = (1 << n) - 1;
+    const auto offer = [&](bool relocated, IntegrationResult motion) {
+        ExtensionEdge edge;
+        edge.relocated = relocated;
+        edge.fingers = candidate_;
+        edge.motion = std::move(motion);
+        return accept(edge);
+    };
+    std::vector<Grasp> grasps;
+    for (unsigned int attempt = 0; attempt < settings_.relocationAttempts && !terminate(); ++attempt) {
         // A random subset of fingers to relocate (non-empty unless keeping all is allowed).
         const int subset = rng.uniformInt(allowKeepAll ? 0 : 1, allSubsets);
         si_->copyState(candidate_, source.state);
@@ -160,13 +178,25 @@ bool ModeGuidedExtension::extendRelocated(const ExtensionSource& source, const C
         }
         if (!passesStabilityFilter(source, mode, fingers_O)) continue;
         if (subset != 0) ++statistics_.relocations;
-        ExtensionEdge edge;
-        edge.relocated = subset != 0;
-        edge.fingers = candidate_;
-        edge.motion = integrateToward(source, mode, target, candidate_, fingers_O, terminate);
-        accepted = edge.motion.steps() > 0 && accept(edge);
+        IntegrationResult motion = integrateToward(source, mode, target, candidate_, fingers_O, terminate);
+        if (motion.steps() == 0) continue;
+        if (settings_.graspCandidates <= 1) {
+            if (offer(subset != 0, std::move(motion))) return true;
+            continue;
+        }
+        std::vector<double> fingers(n);
+        for (unsigned int i = 0; i < n; ++i) fingers[i] = ManipulationStateSpace::finger(candidate_, i);
+        const double distance = weightedDistance(motion.path.back().pose, target, l);
+        grasps.push_back(Grasp{distance, std::move(fingers), subset != 0, std::move(motion)});
+        if (grasps.size() >= settings_.graspCandidates) break;
     }
-    return accepted;
+    std::stable_sort(grasps.begin(), grasps.end(),
+                     [](const Grasp& a, const Grasp& b) { return a.distance < b.distance; });
+    for (Grasp& grasp : grasps) {
+        for (unsigned int i = 0; i < n; ++i) ManipulationStateSpace::setFinger(candidate_, i, grasp.fingers[i]);
+        if (offer(grasp.relocated, std::move(grasp.motion))) return true;
+    }
+    return false;
 }
 
 bool ModeGuidedExtension::relocateFingers(const Pose2& pose, const std::vector<Contact>& environment_O, int subset,

@@ -281,7 +281,10 @@ int runPlan(const std::vector<std::string>& arguments) {
     if (anytime) {
         info.simplification = anytime->simplification;
     } else if (limits.simplifyTime > 0.0) {
-        info.simplification = setup.simplifySolution(limits.simplifyTime, objective);
+        // A run limited by iterations or nodes is deterministic: no clock may cut its simplification.
+        const bool deterministic = limits.maxIterations || limits.maxNodes;
+        info.simplification =
+            setup.simplifySolution(deterministic ? kUnlimitedTimeSeconds : limits.simplifyTime, objective);
     }
     const bool havePath = setup.haveSolutionPath();
     const Plan plan = checkedPlan(
@@ -324,7 +327,8 @@ const CommandRegistration registration({
     "  --max-iterations N  stop after N iterations (deterministic with --seed)\n"
     "  --simplify-time S   budget of the path simplifier in seconds (default 1; 0: the planner's own\n"
     "                      path); it shortcuts with the planner's extension step and stops earlier when\n"
-    "                      no shortcut helps\n"
+    "                      no shortcut helps; with --max-iterations or --max-nodes it runs to its end\n"
+    "                      (at most 8 passes), so the plan stays deterministic\n"
     "  --objective NAME    the plan cost the simplifier lowers: weighted (default: length / l +\n"
     "                      relocations + mode switches), length, relocations or mode-switches\n"
     "  --optimize          anytime: plan, simplify, plan again from scratch until the time limit and\n"

@@ -161,8 +161,11 @@ TEST(ContactModeRRT, ParametersAreSettableByNameWithinTheirRanges) {
     EXPECT_EQ(rrt.getRelocationAttempts(), 3u);
     EXPECT_THROW(rrt.setGoalBias(1.5), std::runtime_error);
     EXPECT_THROW(rrt.setRotationWeight(0.0), std::runtime_error);
+    EXPECT_TRUE(planner->params().setParam("grasp_candidates", "4"));
+    EXPECT_EQ(rrt.getGraspCandidates(), 4u);
+    EXPECT_THROW(rrt.setGraspCandidates(0), std::runtime_error);
     for (const char* name : {"goal_bias", "rotation_weight", "relocation_attempts", "stability_margin_threshold",
-                             "duplicate_distance"}) {
+                             "duplicate_distance", "grasp_candidates"}) {
         EXPECT_TRUE(planner->params().hasParam(name)) << name;
         EXPECT_FALSE(planner->params()[name].getRangeSuggestion().empty()) << name;
     }

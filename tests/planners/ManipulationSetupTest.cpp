@@ -132,6 +132,7 @@ TEST(ManipulationSetup, ContactModeRRTDeclaresExactlyTheParametersOfItsRangeTabl
     // The setters reject what the table excludes, and setParam reports it.
     EXPECT_FALSE(setup.getPlanner()->params().setParam("rotation_weight", "0"));
     EXPECT_FALSE(setup.getPlanner()->params().setParam("duplicate_distance", "-0.001"));
+    EXPECT_FALSE(setup.getPlanner()->params().setParam("grasp_candidates", "0"));
     EXPECT_FALSE(setup.getPlanner()->params().setParam("stability_margin_threshold", "inf"));
     EXPECT_TRUE(setup.getPlanner()->params().setParam("stability_margin_threshold", "-1"));
 }

@@ -130,5 +130,21 @@ TEST_F(ModeGuidedExtensionTest, SameRandomNumbersGiveTheSameEdge) {
     EXPECT_EQ(endA.theta, endB.theta);
 }
 
+// Grasp choice: the first of the candidates drawn with the same random numbers is the grasp the
+// engine offers without a choice, so the chosen one ends at most as far from the target.
+TEST_F(ModeGuidedExtensionTest, GraspChoiceEndsNoFartherFromTheTargetThanTheFirstGrasp) {
+    constexpr unsigned int kCandidates = 4;
+    const double l = setup_.model().mechanics().characteristicLength;
+    ModeGuidedExtension first(setup_.getSpaceInformation().get());
+    ModeGuidedExtension choosing(setup_.getSpaceInformation().get());
+    choosing.settings().graspCandidates = kCandidates;
+    const std::optional<ExtensionEdge> a = firstPush(first);
+    const std::optional<ExtensionEdge> b = firstPush(choosing);
+    ASSERT_TRUE(a.has_value() && b.has_value());
+    EXPECT_LE(weightedDistance(b->motion.path.back().pose, kTarget, l),
+              weightedDistance(a->motion.path.back().pose, kTarget, l));
+    EXPECT_GE(choosing.statistics().integrations.load(), first.statistics().integrations.load());
+}
+
 }  // namespace
 }  // namespace cmgp

@@ -38,8 +38,9 @@ namespace cmgp {
  * fingers, a relocation inserted where the fingers differ (held only if the kept fingers hold the
  * object). The candidate replaces the path when it reaches the goal, costs less and is not
  * longer. This removes detours, relocations that a kept grasp makes unnecessary (j = i + 1) and
- * merges consecutive moves under one mode. Passes repeat until one changes nothing or the
- * termination condition holds.
+ * merges consecutive moves under one mode. Passes repeat until one changes nothing, the
+ * termination condition holds or eight passes are done (so that the work is bounded without a
+ * clock, and a simplification that no time limit cuts is deterministic).
  *
  * Every candidate is built and costed as the plan it would be; the result is checked with the plan
  * rules (checkPlan()), and a result that would fail them is discarded for the path given.

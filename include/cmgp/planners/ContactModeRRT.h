@@ -64,7 +64,7 @@ struct ContactModePlannerStatistics {
  * GoalSampleableRegion (a ManipulationGoal is aimed at directly, ignoring its unconstrained axes;
  * another sampleable goal through one sampleGoal() per draw); with a goal that cannot sample, every
  * target is uniform. Parameters declared to OMPL: goal_bias, rotation_weight, relocation_attempts,
- * stability_margin_threshold, duplicate_distance. Progress properties: iterations, tree nodes,
+ * stability_margin_threshold, duplicate_distance, grasp_candidates. Progress properties: iterations, tree nodes,
  * relocations, integration steps.
  * @par External documentation
  * X. Cheng, E. Huang, Y. Hou, M. T. Mason, Contact Mode Guided Sampling-Based Planning for
@@ -81,7 +81,7 @@ public:
     };
     /// \brief Every parameter declared to OMPL with its accepted range (the table the setters check).
     /// @return goal_bias, rotation_weight, relocation_attempts, stability_margin_threshold,
-    /// duplicate_distance
+    /// duplicate_distance, grasp_candidates
     static const std::vector<ParameterRange>& parameterRanges();
 
     /**
@@ -157,6 +157,15 @@ public:
     /// \brief `duplicate_distance`.
     /// @return the duplicate distance [l]
     double getDuplicateDistance() const { return duplicateDistance_; }
+    /// \brief Sets `grasp_candidates`: the grasp choice of a relocation, how many relocated grasps
+    /// are integrated before the one whose motion ends nearest the target is kept
+    /// (ModeGuidedExtension::Settings::graspCandidates).
+    /// @param[in] candidates in [1, 1000]; 1 keeps the first grasp that moves the object
+    /// @throws cmgp::Exception outside [1, 1000] (parameterRanges())
+    void setGraspCandidates(unsigned int candidates);
+    /// \brief `grasp_candidates`.
+    /// @return relocated grasps integrated per choice
+    unsigned int getGraspCandidates() const { return graspCandidates_; }
 
     /// \brief The number of nodes in the tree (safe to read while solve() runs).
     /// @return tree nodes, including the start
@@ -249,6 +258,7 @@ private:
     unsigned int relocationAttempts_{8};
     double stabilityMarginThreshold_{-1.0};
     double duplicateDistance_{1e-2};
+    unsigned int graspCandidates_{1};
 
     const ompl::control::SpaceInformation* siC_{nullptr};  ///< si_ as control space information (setup())
     std::unique_ptr<ModeGuidedExtension> extension_;  ///< the extension step (setup())

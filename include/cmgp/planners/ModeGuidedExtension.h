@@ -70,6 +70,9 @@ public:
     struct Settings {
         unsigned int relocationAttempts{8};       ///< finger subsets tried per mode
         double stabilityMarginThreshold{-1.0};    ///< [N] minimum geometric stability margin; < 0: none
+        /// Grasp choice: relocated grasps integrated before one is offered, the one ending nearest
+        /// the target first; 1: the first grasp that moves the object is offered.
+        unsigned int graspCandidates{1};
     };
 
     /// Draws of a collision-free outline point for one relocated finger before the attempt fails.
@@ -131,7 +134,9 @@ public:
      * \brief CHANGE-MANIP-CONTACT then FORWARD-INTEGRATE: up to Settings::relocationAttempts random
      * finger subsets (non-empty unless `allowKeepAll`) relocated, each candidate that the kept
      * fingers hold, that the first step's mode QP moves toward one of `directions` and that passes
-     * the stability filter integrated and offered to `accept`, until `accept` takes one.
+     * the stability filter integrated; with Settings::graspCandidates = 1 each is offered to
+     * `accept` as it comes, otherwise up to that many are integrated first and offered nearest the
+     * target first, until `accept` takes one.
      * @param[in] source where the motion starts
      * @param[in] mode one state per environment contact of the source
      * @param[in] target target pose X_WO

@@ -4,8 +4,10 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <ompl/util/String.h>
 
 #include <functional>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -89,7 +91,40 @@ std::string recordPlanColumns(const ompl::geometric::SimpleSetup& setup, const o
     return recordPlan(space.model().problem(), [&] { return geometricPlan(space, states, info); }, run);
 }
 
+namespace {
+
+void recordQuality(const std::string& prefix, const PlanQuality& quality, double cost,
+                   ompl::tools::Benchmark::RunProperties& run) {
+    run[prefix + "relocations INTEGER"] = std::to_string(quality.relocations);
+    run[prefix + "mode switches INTEGER"] = std::to_string(quality.modeSwitches);
+    run[prefix + "length REAL"] = ompl::toString(quality.length);
+    run[prefix + "cost REAL"] = ompl::toString(cost);
+}
+
+}  // namespace
+
+void recordSimplificationColumns(ManipulationSetup& setup, double maxSeconds, const PlanObjective& objective,
+                                 ompl::tools::Benchmark::RunProperties& run) {
+    const std::optional<PlanSimplification> simplification = setup.simplifySolution(maxSeconds, objective);
+    if (!simplification) return;
+    const double l = setup.model().mechanics().characteristicLength;
+    recordQuality("plan ", simplification->before, objective.cost(simplification->before, l), run);
+    recordQuality("simplified plan ", simplification->after, objective.cost(simplification->after, l), run);
+    run["simplification time REAL"] = ompl::toString(simplification->timeSeconds);
+    const Plan plan = buildPlan(*setup.manipulationSpace(), &setup.getSolutionPath(), {});
+    run["simplified plan valid BOOLEAN"] = booleanValue(plan.solved && checkPlan(setup.model().problem(), plan).valid());
+}
+
 void addPlanColumns(ompl::tools::Benchmark& benchmark, const ManipulationSetup& setup) { addColumns(benchmark, setup); }
+
+void addPlanColumns(ompl::tools::Benchmark& benchmark, ManipulationSetup& setup, double simplifyTime) {
+    benchmark.setPostRunEvent([&setup, simplifyTime](const ompl::base::PlannerPtr& planner,
+                                                     ompl::tools::Benchmark::RunProperties& run) {
+        const std::string error = recordPlanColumns(setup, *planner, run);
+        if (!error.empty()) OMPL_WARN("%s: %s", planner->getName().c_str(), error.c_str());
+        recordSimplificationColumns(setup, simplifyTime, PlanObjective{}, run);
+    });
+}
 
 void addPlanColumns(ompl::tools::Benchmark& benchmark, const ompl::geometric::SimpleSetup& setup) {
     addColumns(benchmark, setup);

@@ -149,8 +149,8 @@ public:
 
 /// What the post-run event adds to a run: its index and seed, our counters and the plan columns;
 /// returns why no plan could be built, or empty.
-std::string recordRun(const ConfiguredRun& configured, const ompl::base::Planner& planner, std::uint64_t runIndex,
-                      std::uint64_t seed, ompl::tools::Benchmark::RunProperties& run) {
+std::string recordRun(ConfiguredRun& configured, const ompl::base::Planner& planner, std::uint64_t runIndex,
+                      std::uint64_t seed, double simplifyTime, ompl::tools::Benchmark::RunProperties& run) {
     run["run index INTEGER"] = std::to_string(runIndex);
     run["run seed INTEGER"] = std::to_string(seed);
     if (const auto* modePlanner = dynamic_cast<const ContactModeRRT*>(&planner)) {
@@ -167,8 +167,10 @@ std::string recordRun(const ConfiguredRun& configured, const ompl::base::Planner
     } else if (const auto states = run.find("graph states INTEGER"); states != run.end()) {
         run["tree nodes INTEGER"] = states->second;
     }
-    return configured.geometric() ? recordPlanColumns(*configured.geometricSetup(), planner, run)
-                                  : recordPlanColumns(configured.setup(), planner, run);
+    if (configured.geometric()) return recordPlanColumns(*configured.geometricSetup(), planner, run);
+    const std::string warning = recordPlanColumns(configured.setup(), planner, run);
+    if (simplifyTime > 0.0) recordSimplificationColumns(configured.setup(), simplifyTime, PlanObjective{}, run);
+    return warning;
 }
 
 /// One cell of the run matrix this process runs.
@@ -196,7 +198,10 @@ RunRecord runCell(const Problem& problem, const PlannerConfiguration& configurat
     }
     RunRecord record;
     benchmark->setPostRunEvent([&](const ompl::base::PlannerPtr& planner, ompl::tools::Benchmark::RunProperties& run) {
-        record.warning = recordRun(configured, *planner, cell.run, cell.seed, run);
+        // Iteration-limited runs are the same on any machine: no clock may cut their simplification.
+        const double simplifyTime =
+            settings.maxIterations && settings.simplifyTime > 0.0 ? kUnlimitedTimeSeconds : settings.simplifyTime;
+        record.warning = recordRun(configured, *planner, cell.run, cell.seed, simplifyTime, run);
     });
     benchmark->addPlanner(configured.planner());
     const ompl::tools::Benchmark::Request request(timeLimit, kMemoryLimitMegabytes, 1, kProgressPeriod,
@@ -343,6 +348,9 @@ BenchOptions benchOptions(const ArgumentParser& parser) {
         options.settings.maxIterations =
             parseInteger(*text, "--max-iterations", 1, std::numeric_limits<std::uint64_t>::max());
     }
+    if (const auto text = parser.value("--simplify-time")) {
+        options.settings.simplifyTime = parseSimplifyTime(*text, "--simplify-time");
+    }
     if (const auto text = parser.value("--seed")) options.seed = parseSeed(*text, "--seed");
     if (const auto text = parser.value("--jobs")) {
         options.jobs = static_cast<unsigned>(parseInteger(*text, "--jobs", 1, kMaxJobs));
@@ -378,8 +386,8 @@ void checkCommonSettingsUsed(const ProblemEntry& entry, const BenchSettings& set
 }
 
 int runBench(const std::vector<std::string>& arguments) {
-    ArgumentParser parser({"--runs", "--time-limit", "--max-iterations", "--planners", "--log", "--shard", "--seed",
-                           "--jobs", "--file"},
+    ArgumentParser parser({"--runs", "--time-limit", "--max-iterations", "--simplify-time", "--planners", "--log",
+                           "--shard", "--seed", "--jobs", "--file"},
                           {"--quiet"}, {"--set", "--config"});
     parser.parse(arguments, 0, std::numeric_limits<std::size_t>::max());
     const BenchOptions options = benchOptions(parser);
@@ -490,7 +498,7 @@ int runBench(const std::vector<std::string>& arguments) {
 const CommandRegistration registration({
     "bench",
     "benchmarks planners on problems with OMPL's Benchmark and writes OMPL benchmark logs",
-    "[PROBLEM.yaml...] [--file BENCH.yaml] [--runs N] [--time-limit S] [--max-iterations N]\n"
+    "[PROBLEM.yaml...] [--file BENCH.yaml] [--runs N] [--time-limit S] [--max-iterations N] [--simplify-time S]\n"
     "          [--planners A,B,...] [--config NAME:PLANNER[:KEY=VALUE,...]]... [--set KEY=VALUE]...\n"
     "          [--jobs N] [--log FILE.log] [--shard K/N] [--seed N] [--quiet]",
     "Benchmarks planner configurations on problems with OMPL's Benchmark and writes OMPL benchmark logs;\n"
@@ -504,6 +512,10 @@ const CommandRegistration registration({
     "  --time-limit S      wall-clock limit of one run in seconds (default 30)\n"
     "  --max-iterations N  also stop ContactModeRRT/ContactModeTree runs after N iterations (with --seed:\n"
     "                      the same runs on any machine, whatever --jobs)\n"
+    "  --simplify-time S   the path simplifier's budget after each solved run of a control planner, in\n"
+    "                      seconds (default 1; 0: off); adds the simplification time and the plan's\n"
+    "                      relocations, mode switches, length and cost before and after (\"plan ...\",\n"
+    "                      \"simplified plan ...\"); outside the run's \"time\"\n"
     "  --planners A,B,...  planners to compare, each a configuration named after it (default\n"
     "                      ContactModeRRT,RRT,KPIECE1,SST unless --config is given); known: ContactModeRRT,\n"
     "                      ContactModeTree, OMPL's control RRT, KPIECE1, SST, EST, PDST (random contact\n"

@@ -61,6 +61,8 @@ struct BenchSettings {
     std::vector<ParameterSetting> common;
     /// Stop ContactModeRRT and ContactModeTree after this many iterations (with the time limit).
     std::optional<std::uint64_t> maxIterations;
+    /// The path simplifier's budget per solved run of a control planner [s]; 0: not simplified.
+    double simplifyTime{1.0};
 };
 
 /**

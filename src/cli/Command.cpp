@@ -115,6 +115,12 @@ double parseTimeLimit(const std::string& text, const std::string& option) {
     return std::min(seconds, kUnlimitedTimeSeconds);
 }
 
+double parseSimplifyTime(const std::string& text, const std::string& option) {
+    const double seconds = parseNumber(text, option);
+    if (!(seconds >= 0.0)) throw UsageError(option + ": must be >= 0 seconds, got " + text);
+    return std::min(seconds, kUnlimitedTimeSeconds);
+}
+
 void printToStandardOutput(const std::string& text) {
     errno = 0;
     std::cout << text << std::flush;

@@ -87,6 +87,9 @@ inline constexpr double kUnlimitedTimeSeconds = 1e9;
 /// Parses a time limit in seconds (a number > 0) for `option`; limits above kUnlimitedTimeSeconds
 /// are clamped to it. @throws UsageError
 double parseTimeLimit(const std::string& text, const std::string& option);
+/// Parses the path simplifier's budget in seconds (a number >= 0; 0 turns it off) for `option`;
+/// budgets above kUnlimitedTimeSeconds are clamped to it. @throws UsageError
+double parseSimplifyTime(const std::string& text, const std::string& option);
 
 /// The version of the OMPL cmgp was built with, "major.minor.patch" (Debian's OMPL_VERSION is empty).
 std::string omplVersion();

@@ -117,9 +117,7 @@ PlanLimits parseLimits(const ArgumentParser& parser) {
         limits.maxIterations = parseInteger(*text, "--max-iterations", 1, kMaxCount);
     }
     if (const auto text = parser.value("--simplify-time")) {
-        const double seconds = parseNumber(*text, "--simplify-time");
-        if (!(seconds >= 0.0)) throw UsageError("--simplify-time: must be >= 0 seconds, got " + *text);
-        limits.simplifyTime = std::min(seconds, kUnlimitedTimeSeconds);
+        limits.simplifyTime = parseSimplifyTime(*text, "--simplify-time");
     }
     return limits;
 }

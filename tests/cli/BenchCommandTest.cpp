@@ -390,6 +390,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadArguments{"--seed ' 7'", "--seed"}, BadArguments{"--seed +7", "--seed"},
                       BadArguments{"--runs 4000000000", "--runs"}, BadArguments{"--runs ' -1'", "--runs"},
                       BadArguments{"--log ''", "--log"}, BadArguments{"--jobs 0", "--jobs"},
+                      BadArguments{"--simplify-time -1", "--simplify-time"},
                       BadArguments{"--jobs 2000", "--jobs"}, BadArguments{"--max-iterations 0", "--max-iterations"},
                       BadArguments{"--planners RRT --max-iterations 5", "--max-iterations"},
                       BadArguments{"--set nosuch=1", "--set nosuch"}, BadArguments{"--set goal_bias", "--set"},

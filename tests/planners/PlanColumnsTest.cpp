@@ -78,6 +78,24 @@ TEST(PlanColumns, AUsersControlBenchmarkRecordsThem) {
     EXPECT_GE(std::stoul(run.at("path contact modes INTEGER")), 1u);
 }
 
+// With a simplification budget the run also gets the simplifier's columns: the plan's quality and
+// cost before and after, the simplified plan never longer nor dearer, and valid.
+TEST(PlanColumns, ASimplifyingBenchmarkRecordsBeforeAndAfter) {
+    constexpr double kSimplifyTime = 1e9;  // [s]: the simplifier runs to its end (deterministic)
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    ompl::tools::Benchmark benchmark(setup, "mine");
+    addPlanColumns(benchmark, setup, kSimplifyTime);
+    benchmark.addPlanner(std::make_shared<IterationLimitedRRT>(setup.getSpaceInformation()));
+    benchmark.benchmark(oneRun());
+    const ompl::tools::Benchmark::RunProperties& run = onlyRun(benchmark);
+    ASSERT_EQ(run.at("solved BOOLEAN"), "1");
+    EXPECT_EQ(run.at("plan valid BOOLEAN"), "1");
+    EXPECT_EQ(run.at("simplified plan valid BOOLEAN"), "1");
+    EXPECT_GE(std::stod(run.at("simplification time REAL")), 0.0);
+    EXPECT_LE(std::stod(run.at("simplified plan length REAL")), std::stod(run.at("plan length REAL")) + 1e-9);
+    EXPECT_LE(std::stod(run.at("simplified plan cost REAL")), std::stod(run.at("plan cost REAL")) + 1e-9);
+}
+
 TEST(PlanColumns, AGeometricRunWithoutAPathGetsNone) {
     // Geometric RRT on problem 01 adds no state within a few hundred iterations (a segment must be
     // quasi-statically feasible throughout), so the run has no path and no plan to check.

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "cmgp/planners/ManipulationSetup.h"
+#include "cmgp/planners/PlanObjective.h"
 
 namespace cmgp {
 
@@ -42,6 +43,22 @@ std::string recordPlanColumns(const ompl::geometric::SimpleSetup& setup, const o
                               ompl::tools::Benchmark::RunProperties& run);
 
 /**
+ * \brief The path simplifier's columns of a run with an exact solution (nothing without one):
+ * "plan relocations INTEGER", "plan mode switches INTEGER", "plan length REAL" and "plan cost
+ * REAL" of the planner's plan, then the solution simplified in place
+ * (ManipulationSetup::simplifySolution()) and "simplification time REAL", "simplified plan
+ * relocations INTEGER", "simplified plan mode switches INTEGER", "simplified plan length REAL",
+ * "simplified plan cost REAL" and "simplified plan valid BOOLEAN" (what ompl_benchmark_statistics
+ * shows beside the geometric planners' "simplified solution ..." columns).
+ * @param[in,out] setup the setup the Benchmark runs on; its solution path is simplified
+ * @param[in] maxSeconds the simplifier's budget [s]
+ * @param[in] objective the plan cost
+ * @param[in,out] run the run's properties
+ */
+void recordSimplificationColumns(ManipulationSetup& setup, double maxSeconds, const PlanObjective& objective,
+                                 ompl::tools::Benchmark::RunProperties& run);
+
+/**
  * \brief Sets the post-run event of `benchmark` to recordPlanColumns() (a plan that cannot be built
  * is reported with OMPL_WARN). It replaces an earlier post-run event; to keep your own, call
  * recordPlanColumns() from it instead. `setup` must outlive the benchmark's runs.
@@ -49,6 +66,12 @@ std::string recordPlanColumns(const ompl::geometric::SimpleSetup& setup, const o
  * @param[in] setup its setup
  */
 void addPlanColumns(ompl::tools::Benchmark& benchmark, const ManipulationSetup& setup);
+
+/// \brief The same, then recordSimplificationColumns() with `simplifyTime` and the default objective.
+/// @param[in,out] benchmark a Benchmark constructed on `setup`
+/// @param[in,out] setup its setup; each run's solution is simplified
+/// @param[in] simplifyTime the simplifier's budget per run [s], > 0
+void addPlanColumns(ompl::tools::Benchmark& benchmark, ManipulationSetup& setup, double simplifyTime);
 
 /// \brief The same for a Benchmark on a geometric setup from makeGeometricSetup().
 /// @param[in,out] benchmark a Benchmark constructed on `setup`

@@ -4,7 +4,7 @@
 #include <utility>
 
 #include "cmgp/common/Exception.h"
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/planners/PlanBuilder.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"
 #include "cmgp/spaces/ManipulationGoal.h"

@@ -11,7 +11,7 @@
 #include <set>
 #include <vector>
 
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/planners/GeometricBaseline.h"
 #include "cmgp/planners/PathStatistics.h"
 #include "cmgp/planners/PlanBuilder.h"

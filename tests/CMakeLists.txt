@@ -41,3 +41,14 @@ foreach(test_file IN LISTS CMGP_TEST_FILES)
     cmgp_add_test(${test_name} SOURCES "${test_file}")
   endif()
 endforeach()
+
+# The layering of docs/contributing.md: no include goes up a layer (scripts/check-layering.py), and
+# the check itself finds both kinds of offence in its fixture tree (tests/layering/).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Layering.NoIncludeGoesUpALayer
+         COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-layering.py" "${PROJECT_SOURCE_DIR}")
+add_test(NAME Layering.TheCheckFindsIncludesThatGoUp
+         COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-layering.py"
+                 "${CMAKE_CURRENT_SOURCE_DIR}/layering")
+set_tests_properties(Layering.TheCheckFindsIncludesThatGoUp PROPERTIES PASS_REGULAR_EXPRESSION
+  "UpwardInclude.h:2: geometry includes cmgp/mechanics/ModeQp.h, a higher layer(.|\n)*OmplInclude.cpp:2: the core \\(qp\\) includes OMPL")

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Problem.h"
 #include "cmgp/planners/ManipulationSetup.h"
 
 namespace cmgp::cli {

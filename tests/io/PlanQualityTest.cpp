@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "cmgp/common/Exception.h"
-#include "cmgp/io/Plan.h"
+#include "cmgp/domain/Plan.h"
 #include "cmgp/io/PlanReader.h"
 #include "cmgp/io/PlanWriter.h"
 

@@ -16,7 +16,7 @@
 #include <filesystem>
 #include <string>
 
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/io/PlanWriter.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/ContactModePathSimplifier.h"

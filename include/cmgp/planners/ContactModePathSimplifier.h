@@ -19,7 +19,7 @@
 #include <optional>
 #include <vector>
 
-#include "cmgp/io/Plan.h"
+#include "cmgp/domain/Plan.h"
 #include "cmgp/planners/ModeGuidedExtension.h"
 #include "cmgp/planners/PlanObjective.h"
 

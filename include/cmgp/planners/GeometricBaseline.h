@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "cmgp/io/Plan.h"
+#include "cmgp/domain/Plan.h"
 #include "cmgp/planners/ManipulationSetup.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "cmgp/common/NumericRange.h"
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Problem.h"
 #include "cmgp/mechanics/ManipulationModel.h"
 #include "cmgp/planners/PlanObjective.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"

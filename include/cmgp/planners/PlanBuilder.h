@@ -9,9 +9,9 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/control/PathControl.h>
 
-#include "cmgp/io/Plan.h"
+#include "cmgp/domain/Plan.h"
 #include "cmgp/planners/ManipulationSetup.h"
-#include "cmgp/render/PlanningTree.h"
+#include "cmgp/domain/PlanningTree.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 
 namespace cmgp {
@@ -51,7 +51,7 @@ PlanPlannerInfo plannerInfo(const ManipulationSetup& setup, const ompl::base::Pl
  * solution path (the start alone when it has none) with plannerInfo() of its planner and its last
  * plan computation time.
  * @param[in] setup a setup whose solve() returned
- * @return the plan (not checked: see checkedPlan() of cmgp/io/PlanVerdict.h)
+ * @return the plan (not checked: see checkedPlan() of cmgp/checker/PlanVerdict.h)
  * @throws cmgp::Exception as buildPlan()
  */
 Plan buildPlan(const ManipulationSetup& setup);

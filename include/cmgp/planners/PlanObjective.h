@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "cmgp/io/Plan.h"
+#include "cmgp/domain/Plan.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 
 namespace cmgp {

@@ -9,7 +9,7 @@
 
 #include <atomic>
 
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Problem.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 
 namespace cmgp {

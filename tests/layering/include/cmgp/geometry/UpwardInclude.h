@@ -1,0 +1,2 @@
+// Fixture of Layering.TheCheckFindsIncludesThatGoUp: geometry must not include mechanics.
+#include "cmgp/mechanics/ModeQp.h"

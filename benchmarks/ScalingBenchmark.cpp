@@ -1,12 +1,14 @@
 // How planning cost grows with the scene: ContactModeRRT for a fixed number of iterations on
-// generated scenes with 10, 100 and 1000 environment obstacles (a floor plus a grid of small boxes
-// above the object, some of them inside the reachable region) and a regular-polygon object with 4,
-// 8 or 16 vertices resting on the floor. Reported per planner iteration and per kernel call:
+// generated scenes with 10, 100, 1000 and 10000 environment obstacles (ScalingScene.h: the same
+// neighbourhood, a floor and nine boxes within reach, plus far boxes the object never reaches) and a
+// regular-polygon object with 4, 8 or 16 vertices resting on the floor. BM_ContactModeRRTScaling reports per planner
+// iteration and per kernel call:
 // ms_per_iteration (wall time / iterations), us_per_integration (FORWARD-INTEGRATE seconds /
 // integrations) and us_per_integration_step (the same per integration step: one mode QP, exponential
 // and contact query), us_per_enumeration (contact detection + mode enumeration seconds / enumerations),
 // plus tree nodes. The goal is unreachable (a 1 mm region inside the floor) and never drawn as a
-// target, so every solve runs all its iterations on uniformly random targets.
+// target, so every solve runs all its iterations on uniformly random targets. The contact queries
+// alone: ContactScalingBenchmark.
 // Run: build/benchmarks/ScalingBenchmark (add --benchmark_format=csv for a table).
 
 #include <benchmark/benchmark.h>
@@ -16,68 +18,30 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <chrono>
-#include <cmath>
-#include <sstream>
-#include <string>
 
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/planners/ManipulationSetup.h"
+#include "ScalingScene.h"
 
 namespace {
 
 using namespace cmgp;
 
-constexpr std::uint_fast32_t kSeed = 20210530;
 constexpr std::size_t kPlannerIterations = 20;
-constexpr double kObjectRadius = 0.5;     // circumradius of the object [m]
-constexpr double kObstacleSize = 0.1;     // side of a grid box [m]
-constexpr double kGridSpacing = 0.5;      // between grid boxes [m]
-constexpr double kGridBottom = 2.5;       // lowest grid row [m], above the object's reach at the start
-constexpr int kGridColumns = 40;          // grid boxes per row
-constexpr double kPi = 3.14159265358979323846;
 
 // Seeds OMPL before any RNG exists (benchmark_main provides main()).
 const bool kSeeded = [] {
-    ompl::RNG::setSeed(kSeed);
+    ompl::RNG::setSeed(benchmarks::kSeed);
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     return true;
 }();
-
-/// A vertical-world scene: `obstacles` convex obstacles (a floor and obstacles - 1 grid boxes) and a
-/// regular `vertices`-gon with a flat bottom edge resting on the floor, two fingers.
-std::string sceneYaml(int obstacles, int vertices) {
-    std::ostringstream yaml;
-    yaml.precision(17);
-    yaml << "format: cmgp-problem/1\nname: scaling_" << obstacles << "_" << vertices << "\n"
-         << "world: {type: vertical, gravity: [0.0, -9.81]}\nobject:\n  pieces:\n    - [";
-    for (int k = 0; k < vertices; ++k) {
-        const double angle = -kPi / 2.0 + kPi / vertices + 2.0 * kPi * k / vertices;
-        yaml << (k == 0 ? "" : ", ") << "[" << kObjectRadius * std::cos(angle) << ", " << kObjectRadius * std::sin(angle)
-             << "]";
-    }
-    yaml << "]\n  mass: 1.0\nenvironment:\n"
-         << "  - {name: floor, box: {center: [0.0, -0.5], size: [40.0, 1.0], angle: 0.0}}\n";
-    for (int i = 0; i + 1 < obstacles; ++i) {
-        const double x = (i % kGridColumns - kGridColumns / 2) * kGridSpacing;
-        const double y = kGridBottom + (i / kGridColumns) * kGridSpacing;
-        yaml << "  - {name: box" << i << ", box: {center: [" << x << ", " << y << "], size: [" << kObstacleSize << ", "
-             << kObstacleSize << "], angle: 0.0}}\n";
-    }
-    const double apothem = kObjectRadius * std::cos(kPi / vertices);
-    yaml << "friction: {environment: 0.3, manipulator: 0.8}\n"
-         << "fingers: {count: 2, radius: 0.1}\n"
-         << "start: [0.0, " << apothem << ", 0.0]\n"
-         << "goal: {pose: [0.0, -2.0, 0.0], tolerance: [0.001, 0.001, null]}\n"
-         << "bounds: [[-5.0, 5.0], [0.0, 5.0], [-3.14159, 3.14159]]\n";
-    return yaml.str();
-}
 
 void BM_ContactModeRRTScaling(benchmark::State& state) {
     const int obstacles = static_cast<int>(state.range(0));
     const int vertices = static_cast<int>(state.range(1));
     // No goal draws: every target is uniform in the bounds (the goal, inside the floor, is unreachable).
-    ManipulationSetup setup(parseProblem(sceneYaml(obstacles, vertices), "scaling.yaml"),
+    ManipulationSetup setup(parseProblem(benchmarks::sceneYaml(obstacles, vertices), "scaling.yaml"),
                             {{"goal_bias", "0", "ScalingBenchmark"}});
     setup.setup();
     auto planner = setup.getPlanner();
@@ -117,7 +81,7 @@ void BM_ContactModeRRTScaling(benchmark::State& state) {
 }
 
 BENCHMARK(BM_ContactModeRRTScaling)
-    ->ArgsProduct({{10, 100, 1000}, {4, 8, 16}})
+    ->ArgsProduct({{10, 100, 1000, 10000}, {4, 8, 16}})
     ->ArgNames({"obstacles", "vertices"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);

@@ -53,6 +53,12 @@ constexpr double kRelativeAngleTolerance = 1e-12;
 constexpr double kObjectHalfThicknessFactor = 0.5;
 constexpr double kEnvironmentThicknessFactor = 2.0;
 
+// The nearest-piece search of fingerClearance() grows its square by this factor per query; with at
+// most kExhaustiveSearchPieces environment pieces, measuring all of them is cheaper than searching
+// (~0.05 us per piece against ~2 us for the search, ContactScalingBenchmark).
+constexpr double kSearchGrowth = 2.0;
+constexpr std::size_t kExhaustiveSearchPieces = 24;
+
 using Vector3d = fcl::Vector3d;
 
 /// One convex piece in 2D with its FCL geometry and the transform from the piece geometry's frame
@@ -193,6 +199,9 @@ bool collectCandidate(fcl::CollisionObjectd* treeObject, fcl::CollisionObjectd* 
     return false;  // keep going: every overlapping AABB is a candidate
 }
 
+// The square of half-size h centred at p, as the two corners of its box (enough for aabbOf()).
+Polygon squareAround(const Vector2& p, double h) { return {p - Vector2::Constant(h), p + Vector2::Constant(h)}; }
+
 // Signed separation of B from A along A's edge normals: the largest over A's edges of
 // min_{w in B} (w - a) . n. Positive means separated by a face of A.
 double faceSeparation(const Polygon& A, const Polygon& B) {
@@ -270,6 +279,9 @@ struct ContactDetector::Impl {
     std::vector<Ring> environmentRings;     // world frame, material on the left
     std::vector<std::vector<std::size_t>> ringsOfPiece;  // environment piece -> rings of its polygon
 
+    Vector2 environmentLo{Vector2::Zero()};  // bounding box of every environment piece, world frame
+    Vector2 environmentHi{Vector2::Zero()};
+
     std::vector<std::unique_ptr<EnvironmentObject>> environmentObjects;
     fcl::DynamicAABBTreeCollisionManagerd manager;
     std::shared_ptr<fcl::CollisionGeometryd> queryGeometry;  // never read; the broadphase needs one
@@ -283,12 +295,42 @@ struct ContactDetector::Impl {
             QueryObject query(queryGeometry, aabbOf(vertices, inflation, objectHalfThickness));
             manager.collide(&query, &found, collectCandidate);
         } catch (const std::exception&) {
-            found.resize(environmentPieces.size());
-            for (std::size_t i = 0; i < found.size(); ++i) found[i] = i;
+            found = allPieces();
         }
         std::sort(found.begin(), found.end());
         found.erase(std::unique(found.begin(), found.end()), found.end());
         return found;
+    }
+
+    // The exact 2D signed distance of p_W to the nearest of `pieces`; +infinity when there is none.
+    double smallestDistance(const Vector2& p_W, const std::vector<std::size_t>& pieces) const {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t e : pieces) best = std::min(best, signedDistanceToConvex(p_W, environmentPieces[e].vertices));
+        return best;
+    }
+
+    // A set of environment pieces that contains every piece nearest to p_W, for a point whose square
+    // of half-size `reach` meets no inflated AABB. The square grows until it meets a piece at some
+    // distance D; every piece at most D away has its AABB within the square of half-size D, which
+    // the second query returns. All pieces in a small scene, or when the square never meets one
+    // (p_W not finite).
+    std::vector<std::size_t> nearestCandidates(const Vector2& p_W, double reach) const {
+        if (environmentPieces.size() <= kExhaustiveSearchPieces) return allPieces();
+        const double farthest =
+            std::max((p_W - environmentLo).cwiseAbs().maxCoeff(), (p_W - environmentHi).cwiseAbs().maxCoeff());
+        std::vector<std::size_t> found;
+        for (double h = std::max(reach, parameters.contactBand); found.empty() && h <= kSearchGrowth * farthest;
+             h *= kSearchGrowth) {
+            found = candidates(squareAround(p_W, h), 0.0);
+        }
+        if (found.empty()) return allPieces();
+        return candidates(squareAround(p_W, smallestDistance(p_W, found)), 0.0);
+    }
+
+    std::vector<std::size_t> allPieces() const {
+        std::vector<std::size_t> all(environmentPieces.size());
+        for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+        return all;
     }
 
     // Environment pieces near any posed object piece.
@@ -425,6 +467,15 @@ ContactDetector::ContactDetector(const std::vector<Polygon>& objectPieces, const
                 piece.geometry, toFcl(piece.X_FG),
                 aabbOf(piece.vertices, parameters.contactBand, environmentHalfThickness), i));
             registered.push_back(impl.environmentObjects.back().get());
+        }
+        if (!environmentPieces.empty()) {
+            impl.environmentLo = impl.environmentHi = environmentPieces[0][0];
+            for (const Polygon& piece : environmentPieces) {
+                for (const Vector2& v : piece) {
+                    impl.environmentLo = impl.environmentLo.cwiseMin(v);
+                    impl.environmentHi = impl.environmentHi.cwiseMax(v);
+                }
+            }
         }
         impl.manager.registerObjects(registered);
         impl.manager.setup();
@@ -618,16 +669,11 @@ bool ContactDetector::overlaps(const Pose2& X_WO) const {
 double ContactDetector::fingerClearance(const Vector2& p_W, double radius) const {
     const Impl& impl = *impl_;
     if (impl.environmentPieces.empty()) return std::numeric_limits<double>::infinity();
-    const Polygon disk = {p_W - Vector2::Constant(radius), p_W + Vector2::Constant(radius)};
-    std::vector<std::size_t> near = impl.candidates(disk, 0.0);
-    if (near.empty()) {
-        // Nothing within the disk's box: the clearance is positive; measure it exactly anyway.
-        near.resize(impl.environmentPieces.size());
-        for (std::size_t i = 0; i < near.size(); ++i) near[i] = i;
-    }
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t e : near) best = std::min(best, signedDistanceToConvex(p_W, impl.environmentPieces[e].vertices));
-    return best - radius;
+    std::vector<std::size_t> near = impl.candidates(squareAround(p_W, radius), 0.0);
+    // Nothing within the disk's box: the clearance is positive; measure it exactly anyway, on the
+    // pieces that can be nearest (the minimum over them is the minimum over every piece).
+    if (near.empty()) near = impl.nearestCandidates(p_W, radius);
+    return impl.smallestDistance(p_W, near) - radius;
 }
 
 }  // namespace cmgp

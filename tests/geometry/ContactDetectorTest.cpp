@@ -498,6 +498,29 @@ TEST(ContactDetector, FingerClearance) {
               std::numeric_limits<double>::infinity());
 }
 
+TEST(ContactDetector, FingerClearanceFarFromALargeSceneIsTheExactMinimum) {
+    // 400 scattered boxes of random sizes (more than the scenes measured exhaustively): in free
+    // space the nearest-piece search must return exactly the minimum over every piece, bit for bit.
+    std::mt19937_64 random(17);
+    std::uniform_real_distribution<double> corner(-50.0, 50.0);
+    std::uniform_real_distribution<double> side(0.01, 2.0);
+    std::vector<Polygon> obstacles;
+    for (int i = 0; i < 400; ++i) {
+        const double x = corner(random);
+        const double y = corner(random);
+        obstacles.push_back(box(x, y, x + side(random), y + side(random)));
+    }
+    const ContactDetector detector(kUnitSquare, obstacles, kTableParameters);
+    const double r = 0.1;
+    std::uniform_real_distribution<double> point(-80.0, 80.0);
+    for (int k = 0; k < 500; ++k) {
+        const Vector2 p(point(random), point(random));
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const Polygon& obstacle : obstacles) nearest = std::min(nearest, signedDistanceToConvex(p, obstacle));
+        EXPECT_EQ(detector.fingerClearance(p, r), nearest - r) << "at " << p.transpose();
+    }
+}
+
 TEST(ContactDetector, EmptyEnvironmentHasNoContacts) {
     const ContactDetector detector(kUnitSquare, {}, kTableParameters);
     EXPECT_TRUE(detector.contacts(Pose2(1, 2, 3)).empty());

@@ -64,7 +64,8 @@ void BM_ContactQueryScaling(benchmark::State& state) {
     for (auto _ : state) {
         contactsSeconds += secondsPerCall(
             poses, [&](const Pose2& X) { return static_cast<double>(detector.contacts(X).size()); }, checksum);
-        penetrationSeconds += secondsPerCall(poses, [&](const Pose2& X) { return detector.penetrationDepth(X); }, checksum);
+        penetrationSeconds +=
+            secondsPerCall(poses, [&](const Pose2& X) { return detector.penetrationDepth(X); }, checksum);
         clearanceSeconds += secondsPerCall(
             poses, [&](const Pose2& X) { return detector.fingerClearance(X.translation, kFingerRadius); }, checksum);
     }

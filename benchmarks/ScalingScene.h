@@ -36,8 +36,8 @@ inline std::string sceneYaml(int obstacles, int vertices) {
          << "world: {type: vertical, gravity: [0.0, -9.81]}\nobject:\n  pieces:\n    - [";
     for (int k = 0; k < vertices; ++k) {
         const double angle = -kPi / 2.0 + kPi / vertices + 2.0 * kPi * k / vertices;
-        yaml << (k == 0 ? "" : ", ") << "[" << kObjectRadius * std::cos(angle) << ", " << kObjectRadius * std::sin(angle)
-             << "]";
+        yaml << (k == 0 ? "" : ", ") << "[" << kObjectRadius * std::cos(angle) << ", "
+             << kObjectRadius * std::sin(angle) << "]";
     }
     yaml << "]\n  mass: 1.0\nenvironment:\n"
          << "  - {name: floor, box: {center: [0.0, -0.5], size: [40.0, 1.0], angle: 0.0}}\n";

@@ -5,6 +5,7 @@
 #include <ompl/control/planners/pdst/PDST.h>
 #include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/control/planners/sst/SST.h>
+#include <ompl/util/Time.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -17,6 +18,7 @@
 #include "cmgp/planners/CheckedParam.h"
 #include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/planners/ModeGuidedControlSampler.h"
+#include "cmgp/planners/PlannerRace.h"
 #include "cmgp/spaces/ManipulationGoal.h"
 #include "cmgp/spaces/ManipulationValidityChecker.h"
 #include "cmgp/spaces/QuasistaticPropagator.h"
@@ -226,6 +228,35 @@ ManipulationSetup::ManipulationSetup(Problem problem, const std::vector<Paramete
 ompl::base::PlannerPtr ManipulationSetup::allocatePlanner(const std::string& name) const {
     checkPlannerName(name);
     return makePlanner(name, getSpaceInformation());
+}
+
+ompl::base::PlannerStatus ManipulationSetup::solveInParallel(
+    unsigned int threads, const std::function<ompl::base::PlannerTerminationCondition(const ContactModeRRT&)>& limits) {
+    CMGP_THROW_UNLESS(threads >= 1, "ManipulationSetup: solveInParallel needs at least one thread");
+    setup();
+    auto first = std::dynamic_pointer_cast<ContactModeRRT>(getPlanner());
+    CMGP_THROW_UNLESS(first != nullptr, "ManipulationSetup: only ContactModeRRT and ContactModeTree plan in parallel");
+    std::vector<std::shared_ptr<ContactModeRRT>> planners{first};
+    std::map<std::string, std::string> parameters;
+    first->params().getParams(parameters);
+    const ompl::control::SpaceInformationPtr& si = getSpaceInformation();
+    for (unsigned int k = 1; k < threads; ++k) {
+        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+        pdef->addStartState(getProblemDefinition()->getStartState(0));
+        pdef->setGoal(std::make_shared<ManipulationGoal>(si, model_->problem().goal));
+        auto planner = std::static_pointer_cast<ContactModeRRT>(makePlanner(plannerName_, si));
+        planner->params().setParams(parameters, /*ignoreUnknown=*/false);
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+        planners.push_back(std::move(planner));
+    }
+    const ompl::time::point start = ompl::time::now();
+    const PlannerRace::Outcome outcome = PlannerRace(planners).run(limits);
+    planTime_ = ompl::time::seconds(ompl::time::now() - start);
+    planner_ = planners[outcome.winner];
+    pdef_ = planner_->getProblemDefinition();
+    last_status_ = outcome.status;
+    return outcome.status;
 }
 
 std::vector<std::pair<std::string, std::string>> ManipulationSetup::parameterValues() const {

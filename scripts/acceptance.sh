@@ -1,18 +1,23 @@
 #!/usr/bin/env bash
-# Plans every reference problem with seeds 1..SEEDS (default 10) and a time limit (default 30 s),
-# checks every plan with `cmgp check`, and prints one line per run and a summary per problem.
-# Usage: scripts/acceptance.sh [BUILD_DIR] [SEEDS] [TIME_LIMIT]
+# Plans every reference problem (or the PROBLEM files given) with seeds 1..SEEDS (default 10) and a
+# time limit (default 30 s), checks every plan with `cmgp check`, and prints one line per run and a
+# summary per problem. Extra `cmgp plan` options (e.g. `--threads 2`) go in PLAN_ARGS.
+# Usage: [PLAN_ARGS=...] scripts/acceptance.sh [BUILD_DIR] [SEEDS] [TIME_LIMIT] [PROBLEM.yaml...]
 set -uo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 seeds=${2:-10}
 limit=${3:-30}
+shift $(($# < 3 ? $# : 3))
+problems=("$@")
+if [ "${#problems[@]}" -eq 0 ]; then problems=(examples/problems/*.yaml); fi
+read -r -a plan_args <<<"${PLAN_ARGS:-}"
 out=$(mktemp -d)
-for problem in examples/problems/*.yaml; do
+for problem in "${problems[@]}"; do
   name=$(basename "$problem" .yaml)
   for seed in $(seq 1 "$seeds"); do
     plan="$out/${name}_$seed.json"
-    "$build/cmgp" plan "$problem" --seed "$seed" --time-limit "$limit" --quiet --out "$plan"
+    "$build/cmgp" plan "$problem" --seed "$seed" --time-limit "$limit" --quiet --out "$plan" "${plan_args[@]}"
     status=$?
     verdict=$("$build/cmgp" check "$problem" "$plan" | tail -n 1)
     python3 - "$plan" "$name" "$seed" "$status" "$verdict" <<'PY'

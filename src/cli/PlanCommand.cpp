@@ -38,6 +38,7 @@ namespace cmgp::cli {
 namespace {
 
 constexpr double kDefaultTimeLimit = 30.0;        // [s]
+constexpr std::uint64_t kMaxThreads = 64;         // --threads: planners (and threads) at most
 constexpr auto kProgressPeriod = std::chrono::seconds(1);
 
 // Prints "cmgp: planning ...: 3 s, 120 nodes" to stderr every second until stopped.
@@ -84,6 +85,7 @@ struct PlanLimits {
     double timeLimit{kDefaultTimeLimit};          // [s], clamped to kUnlimitedTimeSeconds
     std::optional<std::uint64_t> maxNodes;
     std::optional<std::uint64_t> maxIterations;
+    unsigned int threads{1};                      // independent planners (ManipulationSetup::solveInParallel)
 };
 
 PlanLimits parseLimits(const ArgumentParser& parser) {
@@ -95,6 +97,9 @@ PlanLimits parseLimits(const ArgumentParser& parser) {
     }
     if (const auto text = parser.value("--max-iterations")) {
         limits.maxIterations = parseInteger(*text, "--max-iterations", 1, kMaxCount);
+    }
+    if (const auto text = parser.value("--threads")) {
+        limits.threads = static_cast<unsigned int>(parseInteger(*text, "--threads", 1, kMaxThreads));
     }
     return limits;
 }
@@ -179,7 +184,7 @@ void writeOutputs(const ArgumentParser& parser, const Problem& problem, const Pl
 
 int runPlan(const std::vector<std::string>& arguments) {
     ArgumentParser parser({"--seed", "--time-limit", "--max-nodes", "--max-iterations", "--planner", "--out", "--svg",
-                           "--html"},
+                           "--html", "--threads"},
                           {"--quiet"}, {"--set"});
     parser.parse(arguments, 1, 1);
     const std::string problemPath = parser.positional()[0];
@@ -203,10 +208,17 @@ int runPlan(const std::vector<std::string>& arguments) {
 
     const auto* modePlanner = dynamic_cast<const ContactModeRRT*>(setup.getPlanner().get());
     const ompl::base::PlannerTerminationCondition ptc = terminationCondition(limits, modePlanner);
+    if (limits.threads > 1 && modePlanner == nullptr) {
+        throw UsageError("--threads: only ContactModeRRT and ContactModeTree plan on several threads");
+    }
     ompl::base::PlannerStatus status;
     {
         ProgressReporter progress(problem.name, modePlanner, !quiet);
-        status = setup.solve(ptc);
+        status = limits.threads > 1 ? setup.solveInParallel(limits.threads,
+                                                            [&limits](const ContactModeRRT& planner) {
+                                                                return terminationCondition(limits, &planner);
+                                                            })
+                                    : setup.solve(ptc);
     }
     if (status == ompl::base::PlannerStatus::CRASH) {
         std::cerr << "cmgp: internal error: the planner failed (see the message above)\n";
@@ -250,7 +262,8 @@ const CommandRegistration registration({
     "plan",
     "plans a problem and writes the plan, checked, with its verdict",
     "PROBLEM.yaml [--seed N] [--time-limit S] [--max-nodes N] [--max-iterations N] [--planner NAME]\n"
-    "          [--set KEY=VALUE]... [--out PLAN.json] [--svg FILE.svg] [--html FILE.html] [--quiet]",
+    "          [--set KEY=VALUE]... [--out PLAN.json] [--svg FILE.svg] [--html FILE.html] [--quiet]\n"
+    "          [--threads N]",
     "Plans the problem and writes the plan (cmgp-plan/1 JSON) to --out, or to standard output.\n"
     "  --seed N            seed of OMPL's random number generator, in [1, 2^64 - 1] (default: random,\n"
     "                      reported in the plan)\n"
@@ -258,6 +271,10 @@ const CommandRegistration registration({
     "                      another limit)\n"
     "  --max-nodes N       stop when the tree has N nodes (ContactModeRRT, ContactModeTree)\n"
     "  --max-iterations N  stop after N iterations (deterministic with --seed)\n"
+    "  --threads N         N independent planners, one thread each, in [1, 64] (default 1); the plan of\n"
+    "                      the one that solved in the fewest iterations (the lowest-numbered among\n"
+    "                      equals): deterministic with --seed and the same N (ContactModeRRT,\n"
+    "                      ContactModeTree)\n"
     "  --planner NAME      ContactModeRRT (default), ContactModeTree, OMPL's control RRT, KPIECE1, SST,\n"
     "                      EST, PDST (random contact modes, no mode guidance), or ModeGuidedRRT (OMPL's\n"
     "                      control RRT steering by contact modes)\n"

@@ -1,0 +1,61 @@
+#pragma once
+
+/**
+ * \file
+ * \brief Several ContactModeRRT planners solving one problem concurrently, each with its own
+ * problem definition and random numbers; the first solution wins, "first" defined so that the
+ * winner does not depend on thread timing when the runs end by iteration or node limits.
+ */
+
+#include <ompl/base/PlannerStatus.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "cmgp/planners/ContactModeRRT.h"
+
+namespace cmgp {
+
+/**
+ * \brief The race: planner k runs on thread k. The winner is the planner that found an exact
+ * solution in the fewest iterations, the lowest index among equals; without an exact solution, the
+ * approximate solution closest to the goal (OMPL's solution difference), the lowest index among
+ * equals. A planner stops early once it has run more iterations than the best exact solution so far
+ * needed (it can no longer win); before that, nothing another thread does reaches it, so each
+ * planner's run up to the winning iteration count is the run it would make alone, and under
+ * iteration or node limits (no time limit reached) the winner and its plan are the same on every run.
+ */
+class PlannerRace {
+public:
+    /// \brief Builds a planner's own termination condition (e.g. time, nodes and iterations of that planner).
+    using TerminationFactory = std::function<ompl::base::PlannerTerminationCondition(const ContactModeRRT&)>;
+
+    /// \brief What the race produced.
+    struct Outcome {
+        std::size_t winner{0};                  ///< index of the chosen planner
+        ompl::base::PlannerStatus status;       ///< its status (CRASH when any planner crashed)
+    };
+
+    /**
+     * \brief Takes the planners, each already set up on its own problem definition.
+     * @param[in] planners at least one; they may share one SpaceInformation
+     * @throws cmgp::Exception if `planners` is empty or holds a null pointer
+     */
+    explicit PlannerRace(std::vector<std::shared_ptr<ContactModeRRT>> planners);
+
+    /**
+     * \brief Solves with every planner, one thread each (the calling thread runs planner 0), and
+     * picks the winner.
+     * @param[in] limits the termination condition of each planner, called once per planner
+     * @return the winner's index and status
+     */
+    Outcome run(const TerminationFactory& limits);
+
+private:
+    std::vector<std::shared_ptr<ContactModeRRT>> planners_;
+};
+
+}  // namespace cmgp

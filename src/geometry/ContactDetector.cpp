@@ -53,6 +53,14 @@ constexpr double kRelativeAngleTolerance = 1e-12;
 constexpr double kObjectHalfThicknessFactor = 0.5;
 constexpr double kEnvironmentThicknessFactor = 2.0;
 
+// Environment rings with more edges than this get an edge index (a long outline, e.g. a floor with
+// many pebbles merged into it): contacts() then examines only the edges near the object.
+constexpr std::size_t kIndexedRingEdges = 32;
+
+// The feature reach (Impl::featureReach()) is this multiple of the farthest a vertex can be from an
+// edge segment and still make a contact, so that rounding never drops a candidate.
+constexpr double kFeatureReachSafety = 2.0;
+
 // The nearest-piece search of fingerClearance() grows its square by this factor per query; with at
 // most kExhaustiveSearchPieces environment pieces, measuring all of them is cheaper than searching
 // (~0.05 us per piece against ~2 us for the search, ContactScalingBenchmark).
@@ -75,6 +83,11 @@ struct Ring {
     std::vector<Vector2> outwardNormals;  // right-hand normals of the edges, unit
     std::vector<double> lengths;
     std::vector<char> convex;             // vertex i is a convex corner of the material
+    Vector2 lo{Vector2::Zero()};          // bounding box of the vertices
+    Vector2 hi{Vector2::Zero()};
+    // Environment rings of more than kIndexedRingEdges edges: edge i as the segment (vertex i,
+    // vertex i + 1), boxes grown by the feature reach (Impl::featureReach()).
+    std::unique_ptr<internal::BoxIndex> edgeIndex;
 };
 
 Ring makeRing(Polygon vertices) {
@@ -94,6 +107,11 @@ Ring makeRing(Polygon vertices) {
         const Vector2 e0 = vertices[i] - vertices[prev];
         const Vector2 e1 = vertices[(i + 1) % n] - vertices[i];
         ring.convex[i] = cross2(e0, e1) > kRelativeAngleTolerance * ring.lengths[prev] * ring.lengths[i];
+    }
+    ring.lo = ring.hi = vertices.empty() ? Vector2::Zero() : vertices[0];
+    for (const Vector2& v : vertices) {
+        ring.lo = ring.lo.cwiseMin(v);
+        ring.hi = ring.hi.cwiseMax(v);
     }
     ring.vertices = std::move(vertices);
     return ring;
@@ -368,23 +386,37 @@ struct ContactDetector::Impl {
         return posed;
     }
 
+    // How far [m] (in x and in y) a vertex can be from the bounding box of an edge segment and still
+    // make a contact with it, with a safety factor: the vertex lies at most contactBand beyond an
+    // end along the edge and at most max(contactBand, maxPenetration) from its line (contacts.md 3.3).
+    double featureReach() const {
+        return kFeatureReachSafety * (2.0 * parameters.contactBand + parameters.maxPenetration);
+    }
+
     // Vertex-edge contacts of the convex vertices of `vertices` against the edges of `edgeVertices`
     // (contacts.md 3.3), with environment ring `ring` on one side. The emitted normal is the edge's
     // outward normal when the edge belongs to the environment (`edgeIsEnvironment`), its opposite
-    // when it belongs to the object.
+    // when it belongs to the object. `vertexIds` / `edgeIds`, when given, are the only vertices /
+    // edges examined (ascending; the others must be unable to make a contact), so the contacts come
+    // in the order of a scan over all of them.
     void vertexEdgeContacts(const Polygon& vertices, const std::vector<char>& convex, const Polygon& edgeVertices,
                             const std::vector<Vector2>& normals, const std::vector<double>& lengths,
-                            bool edgeIsEnvironment, int ring, std::vector<Contact>& out) const {
+                            bool edgeIsEnvironment, int ring, const std::vector<std::size_t>* vertexIds,
+                            const std::vector<std::size_t>* edgeIds, std::vector<Contact>& out) const {
         const double band = parameters.contactBand;
         const double maxPen = parameters.maxPenetration;
         const std::size_t n = vertices.size();
         const std::size_t m = edgeVertices.size();
-        for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t vertexCount = vertexIds != nullptr ? vertexIds->size() : n;
+        const std::size_t edgeCount = edgeIds != nullptr ? edgeIds->size() : m;
+        for (std::size_t vi = 0; vi < vertexCount; ++vi) {
+            const std::size_t i = vertexIds != nullptr ? (*vertexIds)[vi] : vi;
             if (!convex[i]) continue;
             const Vector2& v = vertices[i];
             const Vector2& prev = vertices[(i + n - 1) % n];
             const Vector2& next = vertices[(i + 1) % n];
-            for (std::size_t j = 0; j < m; ++j) {
+            for (std::size_t ej = 0; ej < edgeCount; ++ej) {
+                const std::size_t j = edgeIds != nullptr ? (*edgeIds)[ej] : ej;
                 if (lengths[j] == 0.0) continue;
                 const Vector2& a = edgeVertices[j];
                 const Vector2& normal = normals[j];
@@ -493,6 +525,14 @@ ContactDetector::ContactDetector(const std::vector<Polygon>& objectPieces, const
             if (outer || groups.empty()) groups.emplace_back(impl.environmentRings.size(), impl.environmentRings.size());
             impl.environmentRings.push_back(makeRing(std::move(ring)));
             groups.back().second = impl.environmentRings.size();
+            Ring& added = impl.environmentRings.back();
+            const std::size_t n = added.vertices.size();
+            if (n > kIndexedRingEdges) {
+                std::vector<Polygon> edges;
+                edges.reserve(n);
+                for (std::size_t j = 0; j < n; ++j) edges.push_back({added.vertices[j], added.vertices[(j + 1) % n]});
+                added.edgeIndex = std::make_unique<internal::BoxIndex>(edges, impl.featureReach());
+            }
         }
     }
     // Only the polygons whose outer ring's box contains a centroid can contain it (the box index
@@ -538,13 +578,26 @@ std::vector<Contact> ContactDetector::contacts(const Pose2& X_WO) const {
     std::vector<Vector2> objectNormals(body.outwardNormals.size());
     for (std::size_t i = 0; i < objectNormals.size(); ++i) objectNormals[i] = X_WO.rotateVector(body.outwardNormals[i]);
 
+    // Only rings and edges whose boxes, grown by the feature reach, meet the object's box can make a
+    // contact; vertex k of a ring is in the box of its edge k.
+    Vector2 lo = objectVertices[0];
+    Vector2 hi = lo;
+    for (const Vector2& v : objectVertices) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+    const double reach = impl.featureReach();
     std::vector<Contact> found;
     for (std::size_t r : rings) {
         const Ring& ring = impl.environmentRings[r];
+        if ((ring.lo.array() - reach > hi.array()).any() || (ring.hi.array() + reach < lo.array()).any()) continue;
+        std::optional<std::vector<std::size_t>> near;
+        if (ring.edgeIndex) near = ring.edgeIndex->meeting(lo, hi);
+        const std::vector<std::size_t>* ids = near ? &*near : nullptr;
         impl.vertexEdgeContacts(objectVertices, body.convex, ring.vertices, ring.outwardNormals, ring.lengths,
-                                /*edgeIsEnvironment=*/true, static_cast<int>(r), found);
+                                /*edgeIsEnvironment=*/true, static_cast<int>(r), nullptr, ids, found);
         impl.vertexEdgeContacts(ring.vertices, ring.convex, objectVertices, objectNormals, body.lengths,
-                                /*edgeIsEnvironment=*/false, static_cast<int>(r), found);
+                                /*edgeIsEnvironment=*/false, static_cast<int>(r), ids, nullptr, found);
     }
 
     std::vector<Contact> merged;

@@ -330,6 +330,42 @@ TEST(ContactDetector, HalfBandGapIsFoundFarFromTheOriginAndRotated) {
     EXPECT_TRUE(contactSetIs(contacts, {{{699.9, 5e-5}, kUp, 5e-5}, {{700.1, 5e-5}, kUp, 5e-5}}, 1e-9));
 }
 
+// A floor of `teeth` unit-wide boxes from x = first, alternately 1.0 and 0.6 high: its union is one
+// outline with about two vertices per tooth.
+std::vector<Polygon> sawtoothFloor(int first, int teeth) {
+    std::vector<Polygon> pieces;
+    for (int k = first; k < first + teeth; ++k) pieces.push_back(box(k, 0, k + 1, k % 2 == 0 ? 1.0 : 0.6));
+    return pieces;
+}
+
+TEST(ContactDetector, LongOutlineGivesTheContactsOfItsNeighbourhood) {
+    // 40 teeth make an outline long enough for the edge index; 6 teeth around the same poses make
+    // a short one, examined edge by edge. Near the middle both must give the same contacts.
+    const ContactDetectorParameters parameters{1e-2, 1e-3};
+    const ContactDetector longFloor(kUnitSquare, sawtoothFloor(0, 40), parameters);
+    const ContactDetector shortFloor(kUnitSquare, sawtoothFloor(17, 6), parameters);
+    std::mt19937_64 random(5);
+    std::uniform_real_distribution<double> x(19.0, 21.0);
+    std::uniform_real_distribution<double> angle(-0.3, 0.3);
+    std::uniform_real_distribution<double> gap(-1e-3, 1.5e-2);
+    std::size_t contacts = 0;
+    for (int k = 0; k < 2000; ++k) {
+        const double top = k % 2 == 0 ? 1.0 : 0.6;
+        const Pose2 X = squareResting(x(random), angle(random), top + gap(random));
+        std::vector<Expected> expected;
+        for (const Contact& c : shortFloor.contacts(X)) expected.push_back({c.point, c.normal, c.distance});
+        const std::vector<Contact> actual = longFloor.contacts(X);
+        EXPECT_TRUE(contactSetIs(actual, expected, 0.0)) << "at " << X.x() << ", " << X.y() << ", " << X.theta;
+        contacts += actual.size();
+    }
+    EXPECT_GT(contacts, 500u);
+    // The square fits the slot of the low tooth 19 between the high teeth 18 and 20: its bottom
+    // corners on the slot's floor, and on each wall its corner and the wall's top corner.
+    EXPECT_TRUE(contactSetIs(longFloor.contacts(Pose2(19.5, 1.1, 0)),
+                             {{{19, 0.6}, kUp, 0.0}, {{20, 0.6}, kUp, 0.0}, {{19, 0.6}, {1, 0}, 0.0},
+                              {{19, 1.0}, {1, 0}, 0.0}, {{20, 0.6}, {-1, 0}, 0.0}, {{20, 1.0}, {-1, 0}, 0.0}}));
+}
+
 TEST(ContactDetector, OrderIsDeterministic) {
     const ContactDetector detector(kTallT, {box(0.5, 0, 1.2, 2), kTable}, kTableParameters);
     const Pose2 X(0, 2e-5, 1e-6);

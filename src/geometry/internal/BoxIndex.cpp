@@ -77,4 +77,8 @@ std::vector<std::size_t> BoxIndex::overlapping(std::size_t i) const {
     return sortedIndices(impl_->tree, bgi::intersects(impl_->boxes[i]));
 }
 
+std::vector<std::size_t> BoxIndex::meeting(const Vector2& lo, const Vector2& hi) const {
+    return sortedIndices(impl_->tree, bgi::intersects(BoostBox(BoostPoint(lo.x(), lo.y()), BoostPoint(hi.x(), hi.y()))));
+}
+
 }  // namespace cmgp::internal

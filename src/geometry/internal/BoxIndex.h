@@ -26,6 +26,9 @@ public:
     /// The polygons whose inflated box meets the inflated box of polygon `i` (`i` among them), ascending.
     std::vector<std::size_t> overlapping(std::size_t i) const;
 
+    /// The polygons whose inflated box meets the box [lo, hi] (boundary included), ascending.
+    std::vector<std::size_t> meeting(const Vector2& lo, const Vector2& hi) const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;

@@ -238,10 +238,13 @@ double faceSeparation(const Polygon& A, const Polygon& B) {
 }
 
 // Exact signed distance of two convex CCW polygons: minus the SAT penetration depth (the minimum
-// translation distance) when they overlap or touch, the Euclidean distance otherwise.
-double convexSignedDistance(const Polygon& A, const Polygon& B) {
+// translation distance) when they overlap or touch, the Euclidean distance otherwise. A distance
+// at or above `bound` is not needed: then the face separation, a lower bound of the distance that
+// is also at or above `bound`, is returned instead.
+double convexSignedDistance(const Polygon& A, const Polygon& B,
+                            double bound = std::numeric_limits<double>::infinity()) {
     const double separation = std::max(faceSeparation(A, B), faceSeparation(B, A));
-    if (separation <= 0.0) return separation;
+    if (separation <= 0.0 || separation >= bound) return separation;
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < A.size(); ++i) {
         for (std::size_t j = 0; j < B.size(); ++j) {
@@ -686,7 +689,7 @@ double ContactDetector::signedDistance(const Pose2& X_WO, double cap) const {
     double best = cap;
     for (const Polygon& objectPiece : posed) {
         for (std::size_t e : impl.candidates(objectPiece, std::max(cap, 0.0))) {
-            best = std::min(best, convexSignedDistance(objectPiece, impl.environmentPieces[e].vertices));
+            best = std::min(best, convexSignedDistance(objectPiece, impl.environmentPieces[e].vertices, best));
         }
     }
     return best;

@@ -18,7 +18,6 @@
 #include "cmgp/planners/CheckedParam.h"
 #include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/planners/ModeGuidedControlSampler.h"
-#include "cmgp/planners/PlannerRace.h"
 #include "cmgp/spaces/ManipulationGoal.h"
 #include "cmgp/spaces/ManipulationValidityChecker.h"
 #include "cmgp/spaces/QuasistaticPropagator.h"
@@ -230,8 +229,9 @@ ompl::base::PlannerPtr ManipulationSetup::allocatePlanner(const std::string& nam
     return makePlanner(name, getSpaceInformation());
 }
 
-ompl::base::PlannerStatus ManipulationSetup::solveInParallel(
-    unsigned int threads, const std::function<ompl::base::PlannerTerminationCondition(const ContactModeRRT&)>& limits) {
+ompl::base::PlannerStatus ManipulationSetup::solveInParallel(unsigned int threads,
+                                                             const PlannerRace::TerminationFactory& limits,
+                                                             PlannerRace::Rule rule) {
     CMGP_THROW_UNLESS(threads >= 1, "ManipulationSetup: solveInParallel needs at least one thread");
     setup();
     auto first = std::dynamic_pointer_cast<ContactModeRRT>(getPlanner());
@@ -251,7 +251,7 @@ ompl::base::PlannerStatus ManipulationSetup::solveInParallel(
         planners.push_back(std::move(planner));
     }
     const ompl::time::point start = ompl::time::now();
-    const PlannerRace::Outcome outcome = PlannerRace(planners).run(limits);
+    const PlannerRace::Outcome outcome = PlannerRace(planners).run(limits, rule);
     planTime_ = ompl::time::seconds(ompl::time::now() - start);
     planner_ = planners[outcome.winner];
     pdef_ = planner_->getProblemDefinition();

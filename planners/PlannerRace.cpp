@@ -17,27 +17,32 @@ PlannerRace::PlannerRace(std::vector<std::shared_ptr<ContactModeRRT>> planners) 
     for (const auto& planner : planners_) CMGP_THROW_UNLESS(planner != nullptr, "PlannerRace: a null planner");
 }
 
-PlannerRace::Outcome PlannerRace::run(const TerminationFactory& limits) {
+PlannerRace::Outcome PlannerRace::run(const TerminationFactory& limits, Rule rule) {
+    constexpr std::size_t kUnsolved = std::numeric_limits<std::size_t>::max();
     const std::size_t n = planners_.size();
-    // The fewest iterations an exact solution has needed so far; a planner past it stops.
-    std::atomic<std::size_t> bestIterations{std::numeric_limits<std::size_t>::max()};
+    // The rank of each exact solution (its iteration count, or its place in the order of finishing)
+    // and the best rank so far; a planner that can no longer beat it stops.
+    std::atomic<std::size_t> bestRank{kUnsolved};
     std::vector<ompl::base::PlannerStatus> statuses(n);
-    std::vector<std::size_t> solvedAt(n, std::numeric_limits<std::size_t>::max());
+    std::vector<std::size_t> rank(n, kUnsolved);
+    std::size_t finished = 0;
     std::mutex resultsMutex;
     const auto solveOne = [&](std::size_t k) {
         ContactModeRRT& planner = *planners_[k];
         const ompl::base::PlannerTerminationCondition own = limits(planner);
-        // Strictly more: during iteration c, iterations() is c, so a planner that may still tie the
-        // best count (and win on its lower index) finishes that iteration uncut.
+        // Fewest iterations: strictly more, since during iteration c iterations() is c, so a planner
+        // that may still tie the best count (and win on its lower index) finishes that iteration uncut.
         const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
-            own, ompl::base::PlannerTerminationCondition(
-                     [&planner, &bestIterations] { return planner.iterations() > bestIterations.load(); }));
+            own, ompl::base::PlannerTerminationCondition([&planner, &bestRank, rule] {
+                return rule == Rule::kFewestIterations ? planner.iterations() > bestRank.load()
+                                                       : bestRank.load() != kUnsolved;
+            }));
         const ompl::base::PlannerStatus status = planner.solve(ptc);
         std::lock_guard<std::mutex> lock(resultsMutex);
         statuses[k] = status;
         if (status == ompl::base::PlannerStatus::EXACT_SOLUTION) {
-            solvedAt[k] = planner.iterations();
-            if (solvedAt[k] < bestIterations.load()) bestIterations = solvedAt[k];
+            rank[k] = rule == Rule::kFewestIterations ? planner.iterations() : finished++;
+            if (rank[k] < bestRank.load()) bestRank = rank[k];
         }
     };
     std::vector<std::thread> threads;
@@ -47,9 +52,9 @@ PlannerRace::Outcome PlannerRace::run(const TerminationFactory& limits) {
 
     Outcome outcome;
     for (std::size_t k = 0; k < n; ++k) {
-        if (solvedAt[k] < solvedAt[outcome.winner]) outcome.winner = k;
+        if (rank[k] < rank[outcome.winner]) outcome.winner = k;
     }
-    if (solvedAt[outcome.winner] == std::numeric_limits<std::size_t>::max()) {
+    if (rank[outcome.winner] == kUnsolved) {
         // No exact solution: the approximate one closest to the goal.
         double closest = std::numeric_limits<double>::infinity();
         for (std::size_t k = 0; k < n; ++k) {

@@ -50,6 +50,7 @@ PEBBLE_SIZE = (0.06, 0.2)
 PEBBLE_EMBED = 0.02      # pebbles sink this far into the floor (they join the floor's outline)
 PEG_LENGTH = 0.3
 PEG_THICKNESS = 0.08
+VERTICAL_WORLD = ["  type: vertical", "  gravity: [0.0, -10.0]"]
 
 
 def number(x):
@@ -74,6 +75,33 @@ def square(side):
 def rectangle(w, h):
     a, b = w / 2.0, h / 2.0
     return "    - [[%s, %s], [%s, %s], [%s, %s], [%s, %s]]" % tuple(number(v) for v in (-a, -b, a, -b, a, b, -a, b))
+
+
+def problem_yaml(name, description, world, piece, environment, fingers, start, goal, tolerance, bounds):
+    """One problem file (docs/problem-format.md): `world` and `fingers` are the lines of those blocks,
+    `piece` the object's one convex piece, `start` and `goal` poses, `tolerance` the goal radii as YAML
+    text, `bounds` three (min, max) ranges."""
+    return "\n".join([
+        "format: " + FORMAT,
+        "name: " + name,
+        'description: "%s"' % description,
+        "world:",
+    ] + world + [
+        "object:",
+        "  pieces:",
+        piece,
+        "  mass: 1.0",
+        "environment:",
+    ] + environment + [
+        "friction: {environment: 0.3, manipulator: 0.8}",
+        "fingers:",
+    ] + fingers + [
+        "start: [%s]" % ", ".join(number(v) for v in start),
+        "goal:",
+        "  pose: [%s]" % ", ".join(number(v) for v in goal),
+        "  tolerance: " + tolerance,
+        "bounds: [%s]" % ", ".join("[%s, %s]" % (number(lo), number(hi)) for lo, hi in bounds),
+    ]) + "\n"
 
 
 def maze_walls(cells, rng):
@@ -120,32 +148,14 @@ def maze_problem(cells, rng, seed):
     centre = lambda i: (i + 0.5) * MAZE_CELL
     inner = MAZE_WALL / 2.0
     extent = cells * MAZE_CELL
-    return "\n".join([
-        "format: " + FORMAT,
-        "name: large_maze_push",
-        'description: "Generated (scripts/generate-large-problems.py --seed %d --maze-cells %d): planar pushing with one '
-        'finger of a 1 x 1 block through a %d x %d maze of %d bricks, from the corner cell to the opposite one."'
-        % (seed, cells, cells, cells, len(bricks)),
-        "world:",
-        "  type: planar",
-        "  support: {max_force: 1.0, max_torque: 2.23606797749979}",
-        "object:",
-        "  pieces:",
-        square(MAZE_BLOCK),
-        "  mass: 1.0",
-        "environment:",
-    ] + environment + [
-        "friction: {environment: 0.3, manipulator: 0.8}",
-        "fingers:",
-        "  count: 1",
-        "  radius: 0.125",
-        "start: [%s, %s, 0.0]" % (number(centre(0)), number(centre(0))),
-        "goal:",
-        "  pose: [%s, %s, 0.0]" % (number(centre(cells - 1)), number(centre(cells - 1))),
-        "  tolerance: [0.5, 0.5, null]",
-        "bounds: [[%s, %s], [%s, %s], [%s, %s]]" % (number(inner), number(extent - inner), number(inner),
-                                                   number(extent - inner), number(-math.pi), number(math.pi)),
-    ]) + "\n"
+    description = ("Generated (scripts/generate-large-problems.py --seed %d --maze-cells %d): planar pushing with one "
+                   "finger of a 1 x 1 block through a %d x %d maze of %d bricks, from the corner cell to the opposite "
+                   "one." % (seed, cells, cells, cells, len(bricks)))
+    return problem_yaml("large_maze_push", description,
+                        ["  type: planar", "  support: {max_force: 1.0, max_torque: 2.23606797749979}"],
+                        square(MAZE_BLOCK), environment, ["  count: 1", "  radius: 0.125"],
+                        (centre(0), centre(0), 0.0), (centre(cells - 1), centre(cells - 1), 0.0),
+                        "[0.5, 0.5, null]", ((inner, extent - inner), (inner, extent - inner), (-math.pi, math.pi)))
 
 
 def shelf_problem(books, rng, seed):
@@ -183,34 +193,14 @@ def shelf_problem(books, rng, seed):
     base = middle * pitch
     target_x = sum(rows[middle][0]) + SHELF_GAP + target_w / 2.0
     free_centre = target_x + target_w / 2.0 + SHELF_FREE / 2.0
-    return "\n".join([
-        "format: " + FORMAT,
-        "name: large_shelf_book",
-        'description: "Generated (scripts/generate-large-problems.py --seed %d --books %d): a %d-level bookshelf of %d '
-        'books; tip the last book of the middle level, its neighbour too close for a finger, out into the free space '
-        'and lay it flat."' % (seed, books, SHELF_LEVELS, SHELF_LEVELS * books),
-        "world:",
-        "  type: vertical",
-        "  gravity: [0.0, -10.0]",
-        "object:",
-        "  pieces:",
-        rectangle(target_w, target_h),
-        "  mass: 1.0",
-        "environment:",
-    ] + environment + [
-        "friction: {environment: 0.3, manipulator: 0.8}",
-        "fingers:",
-        "  count: 2",
-        "  radius: 0.15",
-        "  max_normal_force: 100.0",
-        "start: [%s, %s, 0.0]" % (number(target_x), number(base + target_h / 2.0)),
-        "goal:",
-        "  pose: [%s, %s, %s]" % (number(free_centre), number(base + target_w / 2.0), number(-math.pi / 2.0)),
-        "  tolerance: [%s, 0.2, 0.2]" % number(SHELF_FREE / 2.0 - target_h / 2.0),
-        "bounds: [[%s, %s], [%s, %s], [%s, %s]]" % (
-            number(target_x - target_w), number(shelf_length), number(base), number(base + SHELF_LEVEL_HEIGHT),
-            number(-math.pi), number(math.pi)),
-    ]) + "\n"
+    description = ("Generated (scripts/generate-large-problems.py --seed %d --books %d): a %d-level bookshelf of %d "
+                   "books; tip the last book of the middle level, its neighbour too close for a finger, out into the "
+                   "free space and lay it flat." % (seed, books, SHELF_LEVELS, SHELF_LEVELS * books))
+    return problem_yaml("large_shelf_book", description, VERTICAL_WORLD, rectangle(target_w, target_h), environment,
+                        ["  count: 2", "  radius: 0.15", "  max_normal_force: 100.0"],
+                        (target_x, base + target_h / 2.0, 0.0), (free_centre, base + target_w / 2.0, -math.pi / 2.0),
+                        "[%s, 0.2, 0.2]" % number(SHELF_FREE / 2.0 - target_h / 2.0),
+                        ((target_x - target_w, shelf_length), (base, base + SHELF_LEVEL_HEIGHT), (-math.pi, math.pi)))
 
 
 def pebble(rng, cx):
@@ -237,31 +227,12 @@ def bin_problem(pebbles, rng, seed):
     for k, y in enumerate((0.8, 1.4, 2.0)):
         environment.append(box("peg_%d" % k, BIN_WIDTH - PEG_LENGTH / 2.0, y, PEG_LENGTH, PEG_THICKNESS))
     start_x = BIN_CLEAR / 2.0
-    return "\n".join([
-        "format: " + FORMAT,
-        "name: large_bin_clutter",
-        'description: "Generated (scripts/generate-large-problems.py --seed %d --pebbles %d): a block resting in a bin '
-        'whose floor is covered with %d pebbles must be lifted out over the rim."' % (seed, pebbles, pebbles),
-        "world:",
-        "  type: vertical",
-        "  gravity: [0.0, -10.0]",
-        "object:",
-        "  pieces:",
-        square(BIN_BLOCK),
-        "  mass: 1.0",
-        "environment:",
-    ] + environment + [
-        "friction: {environment: 0.3, manipulator: 0.8}",
-        "fingers:",
-        "  count: 2",
-        "  radius: 0.15",
-        "start: [%s, %s, 0.0]" % (number(start_x), number(BIN_BLOCK / 2.0)),
-        "goal:",
-        "  pose: [%s, %s, 0.0]" % (number(BIN_WIDTH / 2.0), number(BIN_HEIGHT + 1.0)),
-        "  tolerance: [%s, 0.5, null]" % number(BIN_WIDTH / 2.0),
-        "bounds: [[0.0, %s], [0.0, %s], [%s, %s]]" % (number(BIN_WIDTH), number(BIN_HEIGHT + 2.0), number(-math.pi),
-                                                   number(math.pi)),
-    ]) + "\n"
+    description = ("Generated (scripts/generate-large-problems.py --seed %d --pebbles %d): a block resting in a bin "
+                   "whose floor is covered with %d pebbles must be lifted out over the rim." % (seed, pebbles, pebbles))
+    return problem_yaml("large_bin_clutter", description, VERTICAL_WORLD, square(BIN_BLOCK), environment,
+                        ["  count: 2", "  radius: 0.15"], (start_x, BIN_BLOCK / 2.0, 0.0),
+                        (BIN_WIDTH / 2.0, BIN_HEIGHT + 1.0, 0.0), "[%s, 0.5, null]" % number(BIN_WIDTH / 2.0),
+                        ((0.0, BIN_WIDTH), (0.0, BIN_HEIGHT + 2.0), (-math.pi, math.pi)))
 
 
 def main(argv):

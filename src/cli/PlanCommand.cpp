@@ -214,10 +214,14 @@ int runPlan(const std::vector<std::string>& arguments) {
     ompl::base::PlannerStatus status;
     {
         ProgressReporter progress(problem.name, modePlanner, !quiet);
+        // With an iteration or node limit, the parallel run is deterministic; without, the fastest.
+        const auto rule = limits.maxIterations || limits.maxNodes ? PlannerRace::Rule::kFewestIterations
+                                                                  : PlannerRace::Rule::kFirstInTime;
         status = limits.threads > 1 ? setup.solveInParallel(limits.threads,
                                                             [&limits](const ContactModeRRT& planner) {
                                                                 return terminationCondition(limits, &planner);
-                                                            })
+                                                            },
+                                                            rule)
                                     : setup.solve(ptc);
     }
     if (status == ompl::base::PlannerStatus::CRASH) {
@@ -271,10 +275,10 @@ const CommandRegistration registration({
     "                      another limit)\n"
     "  --max-nodes N       stop when the tree has N nodes (ContactModeRRT, ContactModeTree)\n"
     "  --max-iterations N  stop after N iterations (deterministic with --seed)\n"
-    "  --threads N         N independent planners, one thread each, in [1, 64] (default 1); the plan of\n"
-    "                      the one that solved in the fewest iterations (the lowest-numbered among\n"
-    "                      equals): deterministic with --seed and the same N (ContactModeRRT,\n"
-    "                      ContactModeTree)\n"
+    "  --threads N         N independent planners, one thread each, in [1, 64] (default 1); with\n"
+    "                      --max-iterations or --max-nodes the plan of the one that solved in the fewest\n"
+    "                      iterations (deterministic with --seed and the same N), otherwise of the first\n"
+    "                      to solve (ContactModeRRT, ContactModeTree)\n"
     "  --planner NAME      ContactModeRRT (default), ContactModeTree, OMPL's control RRT, KPIECE1, SST,\n"
     "                      EST, PDST (random contact modes, no mode guidance), or ModeGuidedRRT (OMPL's\n"
     "                      control RRT steering by contact modes)\n"

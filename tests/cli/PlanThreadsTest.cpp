@@ -1,6 +1,7 @@
-// `cmgp plan --threads N` (ManipulationSetup::solveInParallel, PlannerRace): with an iteration
-// limit the plan is the same on every run for a given seed and N, one thread is the serial run,
-// every plan passes the check, and bad values are usage errors.
+// `cmgp plan --threads N` (ManipulationSetup::solveInParallel, PlannerRace): with an iteration or
+// node limit the plan is the same on every run for a given seed and N, one thread is the serial run,
+// without a limit the first solution is kept, every plan passes the check, and bad values are usage
+// errors.
 
 #include <gtest/gtest.h>
 
@@ -46,6 +47,16 @@ TEST(PlanThreads, OneThreadIsTheSerialRun) {
 TEST(PlanThreads, FourThreadsWithANodeLimitAreDeterministic) {
     const std::string extra = "--threads 4 --max-nodes 150 --planner ContactModeTree";
     EXPECT_EQ(plan("04_block_up_cliff", 7, extra), plan("04_block_up_cliff", 7, extra));
+}
+
+TEST(PlanThreads, WithoutAnIterationLimitTheFirstSolutionIsKeptAndValid) {
+    // No iteration or node limit: the first planner to solve wins (timing-dependent, so only the
+    // exit status, solved and valid, is fixed).
+    for (int seed = 1; seed <= 3; ++seed) {
+        const auto r = test::runCmgp("plan " + quoted(test::problemPath("03_unpacking")) + " --seed " +
+                                     std::to_string(seed) + " --threads 3 --quiet --out /dev/null");
+        EXPECT_EQ(r.exitCode, 0) << "--seed " << seed << ": " << r.err;
+    }
 }
 
 TEST(PlanThreads, BadValuesAreUsageErrors) {

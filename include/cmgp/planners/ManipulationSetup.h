@@ -9,7 +9,6 @@
 #include <ompl/base/Planner.h>
 #include <ompl/control/SimpleSetup.h>
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -18,7 +17,7 @@
 #include "cmgp/common/NumericRange.h"
 #include "cmgp/io/Problem.h"
 #include "cmgp/mechanics/ManipulationModel.h"
-#include "cmgp/planners/ContactModeRRT.h"
+#include "cmgp/planners/PlannerRace.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 
@@ -92,8 +91,8 @@ public:
     /**
      * \brief Solves with `threads` independent planners of this setup's kind (ContactModeRRT or
      * ContactModeTree) on its SpaceInformation, each with its own problem definition (the same start
-     * and goal region) and random numbers, concurrently, and keeps the first solution (PlannerRace's
-     * rule: the fewest iterations, the lowest index among equals). Planner 0 is the setup's own
+     * and goal region) and random numbers, concurrently, and keeps the first solution by `rule`
+     * (PlannerRace::Rule). Planner 0 is the setup's own
      * planner; planners 1..threads-1 are made after it with its parameter values, in index order, so
      * their random numbers come from OMPL's seed sequence in a fixed order. Afterwards
      * getPlanner(), getProblemDefinition(), getSolutionPath() and getPlannerData() describe the
@@ -101,12 +100,12 @@ public:
      * thread it is solve() with that planner's termination condition.
      * @param[in] threads number of planners, >= 1
      * @param[in] limits the termination condition of one planner (time, its nodes and iterations)
+     * @param[in] rule which exact solution is kept
      * @return the chosen planner's status (CRASH when any planner crashed)
      * @throws cmgp::Exception if threads is 0 or the planner is not a ContactModeRRT (or ContactModeTree)
      */
-    ompl::base::PlannerStatus solveInParallel(
-        unsigned int threads,
-        const std::function<ompl::base::PlannerTerminationCondition(const ContactModeRRT&)>& limits);
+    ompl::base::PlannerStatus solveInParallel(unsigned int threads, const PlannerRace::TerminationFactory& limits,
+                                              PlannerRace::Rule rule);
 
     /// \brief Every parameter of the current planner and of the physics with its value.
     /// @return (name, value) pairs sorted by name

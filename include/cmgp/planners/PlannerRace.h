@@ -3,8 +3,9 @@
 /**
  * \file
  * \brief Several ContactModeRRT planners solving one problem concurrently, each with its own
- * problem definition and random numbers; the first solution wins, "first" defined so that the
- * winner does not depend on thread timing when the runs end by iteration or node limits.
+ * problem definition and random numbers; the first solution wins, "first" in iterations (so that
+ * the winner does not depend on thread timing when the runs end by iteration or node limits) or in
+ * wall-clock time.
  */
 
 #include <ompl/base/PlannerStatus.h>
@@ -20,18 +21,27 @@
 namespace cmgp {
 
 /**
- * \brief The race: planner k runs on thread k. The winner is the planner that found an exact
- * solution in the fewest iterations, the lowest index among equals; without an exact solution, the
- * approximate solution closest to the goal (OMPL's solution difference), the lowest index among
- * equals. A planner stops early once it has run more iterations than the best exact solution so far
- * needed (it can no longer win); before that, nothing another thread does reaches it, so each
- * planner's run up to the winning iteration count is the run it would make alone, and under
- * iteration or node limits (no time limit reached) the winner and its plan are the same on every run.
+ * \brief The race: planner k runs on thread k; which exact solution wins is the Rule's choice.
+ * Without an exact solution the winner is the approximate solution closest to the goal (OMPL's
+ * solution difference), the lowest index among equals.
  */
 class PlannerRace {
 public:
     /// \brief Builds a planner's own termination condition (e.g. time, nodes and iterations of that planner).
     using TerminationFactory = std::function<ompl::base::PlannerTerminationCondition(const ContactModeRRT&)>;
+
+    /// \brief Which exact solution wins.
+    enum class Rule {
+        /// The one found in the fewest iterations, the lowest index among equals. A planner stops
+        /// once it has run more iterations than the best exact solution so far needed (it can no
+        /// longer win); before that nothing another thread does reaches it, so each planner's run up
+        /// to the winning count is the run it would make alone, and under iteration or node limits
+        /// (no time limit reached) the winner and its plan are the same on every run.
+        kFewestIterations,
+        /// The first one found in wall-clock time; every other planner stops then (OMPL's
+        /// ParallelPlan). Fastest, and as timing-dependent as a time limit.
+        kFirstInTime,
+    };
 
     /// \brief What the race produced.
     struct Outcome {
@@ -50,9 +60,10 @@ public:
      * \brief Solves with every planner, one thread each (the calling thread runs planner 0), and
      * picks the winner.
      * @param[in] limits the termination condition of each planner, called once per planner
+     * @param[in] rule which exact solution wins
      * @return the winner's index and status
      */
-    Outcome run(const TerminationFactory& limits);
+    Outcome run(const TerminationFactory& limits, Rule rule);
 
 private:
     std::vector<std::shared_ptr<ContactModeRRT>> planners_;

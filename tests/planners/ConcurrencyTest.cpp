@@ -4,7 +4,8 @@
 //   propagator, validity checker and ManipulationModel with its integrator pool), as OMPL's
 //   ParallelPlan runs them, while a third thread keeps reading every progress property and the
 //   statistics; both solutions are valid plans;
-// - the same through ompl::tools::ParallelPlan on one shared ProblemDefinition;
+// - the same through ompl::tools::ParallelPlan on one shared ProblemDefinition, and through
+//   ManipulationSetup::solveInParallel (PlannerRace, `cmgp plan --threads`);
 // - for every planner ManipulationSetup offers, a termination fired from another thread while
 //   solve() is extending the tree ends the solve. Timing is not asserted here (the 50 ms latency
 //   bound is measured by benchmarks/TerminationBenchmark.cpp); the test only guards against a hang
@@ -167,6 +168,21 @@ TEST(Concurrency, ParallelPlanRunsTwoPlannersOnOneProblemDefinition) {
     EXPECT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(reader.badValues(), 0u);
     expectValidPlan(setup, pdef);
+}
+
+TEST(Concurrency, SolveInParallelKeepsTheSolutionOfOneOfItsPlanners) {
+    // `cmgp plan --threads 3`: three planners on the setup's SpaceInformation, each with its own
+    // problem definition and goal; afterwards the setup holds the winner's planner and solution.
+    for (const PlannerRace::Rule rule : {PlannerRace::Rule::kFewestIterations, PlannerRace::Rule::kFirstInTime}) {
+        ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+        setup.setup();
+        const ompl::base::PlannerStatus status = setup.solveInParallel(
+            3, [](const ContactModeRRT& planner) { return iterationLimit(planner, kIterationBudget); }, rule);
+        EXPECT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_TRUE(setup.haveSolutionPath());
+        EXPECT_EQ(setup.getPlanner()->getProblemDefinition(), setup.getProblemDefinition());
+        expectValidPlan(setup, setup.getProblemDefinition());
+    }
 }
 
 class TerminationTest : public ::testing::TestWithParam<std::string> {};

@@ -144,7 +144,8 @@ def maze_problem(cells, rng, seed):
                 bricks.add((i * per_cell + k, j * per_cell))
             else:
                 bricks.add((i * per_cell, j * per_cell + k))
-    environment = [box("brick_%d_%d" % b, b[0] * MAZE_WALL, b[1] * MAZE_WALL, MAZE_WALL, MAZE_WALL) for b in sorted(bricks)]
+    environment = [box("brick_%d_%d" % b, b[0] * MAZE_WALL, b[1] * MAZE_WALL, MAZE_WALL, MAZE_WALL)
+                   for b in sorted(bricks)]
     centre = lambda i: (i + 0.5) * MAZE_CELL
     inner = MAZE_WALL / 2.0
     extent = cells * MAZE_CELL
@@ -181,7 +182,8 @@ def shelf_problem(books, rng, seed):
         environment.append(box("board_%d" % level, shelf_length / 2.0, level * pitch - SHELF_BOARD / 2.0,
                                shelf_length + 2.0 * SHELF_BOARD, SHELF_BOARD))
     top = SHELF_LEVELS * pitch
-    environment.append(box("left_side", -SHELF_BOARD / 2.0, top / 2.0 - SHELF_BOARD / 2.0, SHELF_BOARD, top + SHELF_BOARD))
+    environment.append(box("left_side", -SHELF_BOARD / 2.0, top / 2.0 - SHELF_BOARD / 2.0, SHELF_BOARD,
+                           top + SHELF_BOARD))
     environment.append(box("right_side", shelf_length + SHELF_BOARD / 2.0, top / 2.0 - SHELF_BOARD / 2.0, SHELF_BOARD,
                            top + SHELF_BOARD))
     for level, (widths, heights) in enumerate(rows):

@@ -52,11 +52,10 @@ TEST(ComparePlans, ADifferentPlanIsReported) {
 TEST(ScalingPlot, DrawsEveryCurveOfTheCommittedMeasurements) {
     const std::string dir = test::makeTempDir();
     const std::string benchmarks = repository() + "/docs/benchmarks/";
-    const auto [status, out] = run(quoted(repository() + "/benchmarks/scaling-plot") + " " +
-                                   quoted(benchmarks + "scaling.csv") + " " + quoted(benchmarks + "scaling-contacts.csv") +
-                                   " --before " + quoted(benchmarks + "before/scaling.csv") + " " +
-                                   quoted(benchmarks + "before/scaling-contacts.csv") + " --out " +
-                                   quoted(dir + "/scaling.svg"));
+    const auto [status, out] =
+        run(quoted(repository() + "/benchmarks/scaling-plot") + " " + quoted(benchmarks + "scaling.csv") + " " +
+            quoted(benchmarks + "scaling-contacts.csv") + " --before " + quoted(benchmarks + "before/scaling.csv") +
+            " " + quoted(benchmarks + "before/scaling-contacts.csv") + " --out " + quoted(dir + "/scaling.svg"));
     ASSERT_EQ(status, 0) << out;
     const std::string svg = test::readFile(dir + "/scaling.svg");
     // Three panels, three objects, before and after: 18 curves of 4 points (10 to 10000 obstacles).

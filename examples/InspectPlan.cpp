@@ -12,7 +12,7 @@
 #include <iostream>
 #include <string>
 
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/io/PlanReader.h"
 #include "cmgp/io/ProblemLoader.h"
 

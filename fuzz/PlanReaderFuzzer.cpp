@@ -10,7 +10,7 @@
 #include <string>
 
 #include "cmgp/common/Exception.h"
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/io/PlanReader.h"
 #include "cmgp/io/ProblemLoader.h"
 

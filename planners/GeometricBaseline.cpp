@@ -8,7 +8,7 @@
 
 #include "cmgp/common/Exception.h"
 #include "cmgp/geometry/Contact.h"
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/spaces/ManipulationGoal.h"
 #include "cmgp/spaces/ManipulationValidityChecker.h"
 

@@ -31,7 +31,7 @@
 #include "PlannerSettings.h"
 #include "cmgp/common/Exception.h"
 #include "cmgp/io/AtomicFile.h"
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/planners/GeometricBaseline.h"

@@ -8,10 +8,10 @@
 
 #include "Command.h"
 #include "cmgp/common/Exception.h"
-#include "cmgp/io/Plan.h"
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/domain/Plan.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/io/PlanReader.h"
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Problem.h"
 #include "cmgp/io/ProblemLoader.h"
 
 namespace cmgp::cli {

@@ -18,7 +18,7 @@
 #include "cmgp/geometry/ContactDetector.h"
 #include "cmgp/geometry/Polygon.h"
 #include "cmgp/io/InputFile.h"
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "internal/YamlTree.h"
 
 namespace cmgp {

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/io/PlanReader.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "support/TestUtilities.h"

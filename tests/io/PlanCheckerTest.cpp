@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "cmgp/common/PlanTolerances.h"
-#include "cmgp/io/Plan.h"
-#include "cmgp/io/PlanChecker.h"
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Plan.h"
+#include "cmgp/checker/PlanChecker.h"
+#include "cmgp/domain/Problem.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/math/Pose2.h"
 #include "support/TestUtilities.h"

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "cmgp/common/Exception.h"
-#include "cmgp/io/Plan.h"
+#include "cmgp/domain/Plan.h"
 #include "cmgp/io/PlanReader.h"
 #include "cmgp/io/PlanWriter.h"
 #include "support/TestUtilities.h"

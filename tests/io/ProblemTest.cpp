@@ -1,4 +1,4 @@
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Problem.h"
 
 #include <cmath>
 

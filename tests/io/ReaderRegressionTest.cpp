@@ -9,7 +9,7 @@
 #include <string>
 
 #include "cmgp/common/Exception.h"
-#include "cmgp/io/Plan.h"
+#include "cmgp/domain/Plan.h"
 #include "cmgp/io/PlanReader.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "support/TestUtilities.h"

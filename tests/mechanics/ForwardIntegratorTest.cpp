@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "cmgp/common/PlanTolerances.h"
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/mechanics/ManipulationModel.h"
 #include "cmgp/modes/ModeEnumeration.h"

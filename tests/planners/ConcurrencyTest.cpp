@@ -23,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/planners/ManipulationSetup.h"

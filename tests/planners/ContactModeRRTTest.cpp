@@ -13,7 +13,7 @@
 #include <chrono>
 #include <thread>
 
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/planners/ManipulationSetup.h"

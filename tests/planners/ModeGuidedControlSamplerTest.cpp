@@ -12,7 +12,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/control/PathControl.h>
 
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/ManipulationSetup.h"
 #include "cmgp/planners/ModeGuidedControlSampler.h"

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <string>
 
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/planners/ContactModeRRT.h"
 #include "cmgp/planners/ManipulationSetup.h"

@@ -11,7 +11,7 @@
 #include <string>
 #include <tuple>
 
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/io/ProblemWriter.h"
 #include "cmgp/planners/ContactModeRRT.h"

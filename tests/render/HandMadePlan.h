@@ -9,9 +9,9 @@
 // Key steps (planKeySteps): 0 (start), 3 (modes r,r -> f,f), 4 (relocate), 5 (contacts s,f -> f),
 // 7 (last); intermediate steps 1, 2, 6.
 
-#include "cmgp/io/Plan.h"
-#include "cmgp/io/PlanVerdict.h"
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Plan.h"
+#include "cmgp/checker/PlanVerdict.h"
+#include "cmgp/domain/Problem.h"
 
 namespace cmgp::test {
 

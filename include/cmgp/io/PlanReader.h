@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "cmgp/io/Plan.h"
+#include "cmgp/domain/Plan.h"
 
 namespace cmgp {
 

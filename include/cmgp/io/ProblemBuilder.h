@@ -13,7 +13,7 @@
 
 #include "cmgp/common/Types.h"
 #include "cmgp/geometry/Polygon.h"
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Problem.h"
 #include "cmgp/io/ProblemLoader.h"
 #include "cmgp/math/Pose2.h"
 

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Problem.h"
 
 namespace cmgp {
 

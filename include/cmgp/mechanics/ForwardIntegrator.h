@@ -15,7 +15,7 @@
 
 #include "cmgp/geometry/Contact.h"
 #include "cmgp/geometry/ContactDetector.h"
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Problem.h"
 #include "cmgp/math/Pose2.h"
 #include "cmgp/mechanics/ModeQp.h"
 #include "cmgp/modes/ContactMode.h"

@@ -14,7 +14,7 @@
 
 #include "cmgp/geometry/Contact.h"
 #include "cmgp/geometry/ContactDetector.h"
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Problem.h"
 #include "cmgp/mechanics/ForwardIntegrator.h"
 #include "cmgp/mechanics/ModeQp.h"
 #include "cmgp/modes/ModeEnumeration.h"

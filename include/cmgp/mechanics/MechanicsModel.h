@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "cmgp/common/Types.h"
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Problem.h"
 
 namespace cmgp {
 

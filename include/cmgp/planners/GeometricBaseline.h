@@ -14,7 +14,7 @@
 #include <memory>
 #include <vector>
 
-#include "cmgp/io/Plan.h"
+#include "cmgp/domain/Plan.h"
 #include "cmgp/planners/ManipulationSetup.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 

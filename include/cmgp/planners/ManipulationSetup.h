@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "cmgp/common/NumericRange.h"
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Problem.h"
 #include "cmgp/mechanics/ManipulationModel.h"
 #include "cmgp/planners/PlannerRace.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"

@@ -9,8 +9,8 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/control/PathControl.h>
 
-#include "cmgp/io/Plan.h"
-#include "cmgp/render/PlanningTree.h"
+#include "cmgp/domain/Plan.h"
+#include "cmgp/domain/PlanningTree.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 
 namespace cmgp {

@@ -26,9 +26,9 @@
 
 #include <string>
 
-#include "cmgp/io/Plan.h"
-#include "cmgp/io/Problem.h"
-#include "cmgp/render/PlanningTree.h"
+#include "cmgp/domain/Plan.h"
+#include "cmgp/domain/Problem.h"
+#include "cmgp/domain/PlanningTree.h"
 
 namespace cmgp {
 

@@ -7,7 +7,7 @@
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Problem.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
 
 namespace cmgp {

@@ -12,10 +12,10 @@
 
 #include "cmgp/common/Types.h"
 #include "cmgp/geometry/Polygon.h"
-#include "cmgp/io/Plan.h"
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Plan.h"
+#include "cmgp/domain/Problem.h"
 #include "cmgp/modes/ContactMode.h"
-#include "cmgp/render/PlanningTree.h"
+#include "cmgp/domain/PlanningTree.h"
 
 namespace cmgp::internal {
 

@@ -5,9 +5,9 @@
  * \brief The verdict a plan carries (`valid`, `violations`): checkPlan()'s report in the plan's terms.
  */
 
-#include "cmgp/io/Plan.h"
-#include "cmgp/io/PlanChecker.h"
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Plan.h"
+#include "cmgp/checker/PlanChecker.h"
+#include "cmgp/domain/Problem.h"
 
 namespace cmgp {
 

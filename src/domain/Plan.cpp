@@ -1,4 +1,4 @@
-#include "cmgp/io/Plan.h"
+#include "cmgp/domain/Plan.h"
 
 namespace cmgp {
 

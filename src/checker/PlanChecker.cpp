@@ -1,4 +1,4 @@
-#include "cmgp/io/PlanChecker.h"
+#include "cmgp/checker/PlanChecker.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "cmgp/io/PlanVerdict.h"
+#include "cmgp/checker/PlanVerdict.h"
 
 #include <utility>
 

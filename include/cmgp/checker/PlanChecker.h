@@ -37,8 +37,8 @@
 
 #include "cmgp/common/PlanTolerances.h"
 #include "cmgp/common/Types.h"
-#include "cmgp/io/Plan.h"
-#include "cmgp/io/Problem.h"
+#include "cmgp/domain/Plan.h"
+#include "cmgp/domain/Problem.h"
 #include "cmgp/math/Pose2.h"
 
 namespace cmgp {

@@ -17,11 +17,12 @@
 
 namespace {
 
+using cmgp::kPi;
+
 constexpr int kRepetitions = 9;
 constexpr int kProblemCount = 7;
 constexpr int kPosesPerProblem = 64;
 constexpr unsigned kSeed = 5;
-constexpr double kPi = 3.14159265358979323846;
 
 // Perturbation of the query poses around the start pose (translation [m], rotation [rad]).
 constexpr double kTranslationJitter = 2e-3;

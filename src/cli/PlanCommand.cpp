@@ -43,6 +43,7 @@ namespace {
 
 constexpr double kDefaultTimeLimit = 30.0;        // [s]
 constexpr double kDefaultSimplifyTime = 1.0;      // [s] the path simplifier's budget
+constexpr std::uint64_t kMaxThreads = 64;         // --threads: planners (and threads) at most
 constexpr auto kProgressPeriod = std::chrono::seconds(1);
 
 // Prints "cmgp: planning P: 3 s of 30 s, 120 nodes, 400 iterations, closest goal distance 2.31"
@@ -104,6 +105,7 @@ struct PlanLimits {
     std::optional<std::uint64_t> maxNodes;
     std::optional<std::uint64_t> maxIterations;
     double simplifyTime{kDefaultSimplifyTime};     // [s]; 0: the path is not simplified
+    unsigned int threads{1};                      // independent planners (ManipulationSetup::solveInParallel)
 };
 
 PlanLimits parseLimits(const ArgumentParser& parser) {
@@ -118,6 +120,9 @@ PlanLimits parseLimits(const ArgumentParser& parser) {
     }
     if (const auto text = parser.value("--simplify-time")) {
         limits.simplifyTime = parseSimplifyTime(*text, "--simplify-time");
+    }
+    if (const auto text = parser.value("--threads")) {
+        limits.threads = static_cast<unsigned int>(parseInteger(*text, "--threads", 1, kMaxThreads));
     }
     return limits;
 }
@@ -223,7 +228,7 @@ void writeOutputs(const ArgumentParser& parser, const Problem& problem, const Pl
 
 int runPlan(const std::vector<std::string>& arguments) {
     ArgumentParser parser({"--seed", "--time-limit", "--max-nodes", "--max-iterations", "--simplify-time",
-                           "--objective", "--planner", "--out", "--svg", "--html"},
+                           "--objective", "--planner", "--out", "--svg", "--html", "--threads"},
                           {"--quiet", "--optimize"}, {"--set"});
     parser.parse(arguments, 1, 1);
     const std::string problemPath = parser.positional()[0];
@@ -248,6 +253,12 @@ int runPlan(const std::vector<std::string>& arguments) {
 
     const auto* modePlanner = dynamic_cast<const ContactModeRRT*>(setup.getPlanner().get());
     const ompl::base::PlannerTerminationCondition ptc = terminationCondition(limits, modePlanner);
+    if (limits.threads > 1 && modePlanner == nullptr) {
+        throw UsageError("--threads: only ContactModeRRT and ContactModeTree plan on several threads");
+    }
+    if (limits.threads > 1 && parser.flag("--optimize")) {
+        throw UsageError("--threads: not with --optimize (the anytime loop plans one run after another)");
+    }
     ompl::base::PlannerStatus status;
     std::optional<ManipulationSetup::AnytimeResult> anytime;
     const auto started = std::chrono::steady_clock::now();
@@ -255,9 +266,16 @@ int runPlan(const std::vector<std::string>& arguments) {
         ProgressReporter progress(problem.name, modePlanner,
                                   dynamic_cast<const ManipulationGoal*>(setup.getGoal().get()), limits.timeLimit,
                                   !quiet);
+        // With an iteration or node limit, the parallel run is deterministic; without, the fastest.
+        const auto rule = limits.maxIterations || limits.maxNodes ? PlannerRace::Rule::kFewestIterations
+                                                                  : PlannerRace::Rule::kFirstInTime;
         if (parser.flag("--optimize")) {
             anytime = setup.solveAnytime(ptc, {limits.simplifyTime, objective, 0});
             status = anytime->status;
+        } else if (limits.threads > 1) {
+            status = setup.solveInParallel(
+                limits.threads,
+                [&limits](const ContactModeRRT& planner) { return terminationCondition(limits, &planner); }, rule);
         } else {
             status = setup.solve(ptc);
         }
@@ -314,7 +332,7 @@ const CommandRegistration registration({
     "plan",
     "plans a problem and writes the plan, checked, with its verdict",
     "PROBLEM.yaml [--seed N] [--time-limit S] [--max-nodes N] [--max-iterations N] [--simplify-time S]\n"
-    "          [--objective NAME] [--optimize] [--planner NAME]\n"
+    "          [--objective NAME] [--optimize] [--threads N] [--planner NAME]\n"
     "          [--set KEY=VALUE]... [--out PLAN.json] [--svg FILE.svg] [--html FILE.html] [--quiet]",
     "Plans the problem and writes the plan (cmgp-plan/1 JSON) to --out, or to standard output.\n"
     "  --seed N            seed of OMPL's random number generator, in [1, 2^64 - 1] (default: random,\n"
@@ -331,6 +349,10 @@ const CommandRegistration registration({
     "                      relocations + mode switches), length, relocations or mode-switches\n"
     "  --optimize          anytime: plan, simplify, plan again from scratch until the time limit and\n"
     "                      keep the plan of lowest cost (--max-nodes and --max-iterations limit each run)\n"
+    "  --threads N         N independent planners, one thread each, in [1, 64] (default 1); with\n"
+    "                      --max-iterations or --max-nodes the plan of the one that solved in the fewest\n"
+    "                      iterations (deterministic with --seed and the same N), otherwise of the first\n"
+    "                      to solve (ContactModeRRT, ContactModeTree)\n"
     "  --planner NAME      ContactModeRRT (default), ContactModeTree, OMPL's control RRT, KPIECE1, SST,\n"
     "                      EST, PDST (random contact modes, no mode guidance), or ModeGuidedRRT (OMPL's\n"
     "                      control RRT steering by contact modes)\n"

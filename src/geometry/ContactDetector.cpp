@@ -53,6 +53,20 @@ constexpr double kRelativeAngleTolerance = 1e-12;
 constexpr double kObjectHalfThicknessFactor = 0.5;
 constexpr double kEnvironmentThicknessFactor = 2.0;
 
+// Environment rings with more edges than this get an edge index (a long outline, e.g. a floor with
+// many pebbles merged into it): contacts() then examines only the edges near the object.
+constexpr std::size_t kIndexedRingEdges = 32;
+
+// The feature reach (Impl::featureReach()) is this multiple of the farthest a vertex can be from an
+// edge segment and still make a contact, so that rounding never drops a candidate.
+constexpr double kFeatureReachSafety = 2.0;
+
+// The nearest-piece search of fingerClearance() grows its square by this factor per query; with at
+// most kExhaustiveSearchPieces environment pieces, measuring all of them is cheaper than searching
+// (~0.05 us per piece against ~2 us for the search, ContactScalingBenchmark).
+constexpr double kSearchGrowth = 2.0;
+constexpr std::size_t kExhaustiveSearchPieces = 24;
+
 using Vector3d = fcl::Vector3d;
 
 /// One convex piece in 2D with its FCL geometry and the transform from the piece geometry's frame
@@ -69,6 +83,11 @@ struct Ring {
     std::vector<Vector2> outwardNormals;  // right-hand normals of the edges, unit
     std::vector<double> lengths;
     std::vector<char> convex;             // vertex i is a convex corner of the material
+    Vector2 lo{Vector2::Zero()};          // bounding box of the vertices
+    Vector2 hi{Vector2::Zero()};
+    // Environment rings of more than kIndexedRingEdges edges: edge i as the segment (vertex i,
+    // vertex i + 1), boxes grown by the feature reach (Impl::featureReach()).
+    std::unique_ptr<internal::BoxIndex> edgeIndex;
 };
 
 Ring makeRing(Polygon vertices) {
@@ -88,6 +107,11 @@ Ring makeRing(Polygon vertices) {
         const Vector2 e0 = vertices[i] - vertices[prev];
         const Vector2 e1 = vertices[(i + 1) % n] - vertices[i];
         ring.convex[i] = cross2(e0, e1) > kRelativeAngleTolerance * ring.lengths[prev] * ring.lengths[i];
+    }
+    ring.lo = ring.hi = vertices.empty() ? Vector2::Zero() : vertices[0];
+    for (const Vector2& v : vertices) {
+        ring.lo = ring.lo.cwiseMin(v);
+        ring.hi = ring.hi.cwiseMax(v);
     }
     ring.vertices = std::move(vertices);
     return ring;
@@ -193,6 +217,9 @@ bool collectCandidate(fcl::CollisionObjectd* treeObject, fcl::CollisionObjectd* 
     return false;  // keep going: every overlapping AABB is a candidate
 }
 
+// The square of half-size h centred at p, as the two corners of its box (enough for aabbOf()).
+Polygon squareAround(const Vector2& p, double h) { return {p - Vector2::Constant(h), p + Vector2::Constant(h)}; }
+
 // Signed separation of B from A along A's edge normals: the largest over A's edges of
 // min_{w in B} (w - a) . n. Positive means separated by a face of A.
 double faceSeparation(const Polygon& A, const Polygon& B) {
@@ -211,10 +238,13 @@ double faceSeparation(const Polygon& A, const Polygon& B) {
 }
 
 // Exact signed distance of two convex CCW polygons: minus the SAT penetration depth (the minimum
-// translation distance) when they overlap or touch, the Euclidean distance otherwise.
-double convexSignedDistance(const Polygon& A, const Polygon& B) {
+// translation distance) when they overlap or touch, the Euclidean distance otherwise. A distance
+// at or above `bound` is not needed: then the face separation, a lower bound of the distance that
+// is also at or above `bound`, is returned instead.
+double convexSignedDistance(const Polygon& A, const Polygon& B,
+                            double bound = std::numeric_limits<double>::infinity()) {
     const double separation = std::max(faceSeparation(A, B), faceSeparation(B, A));
-    if (separation <= 0.0) return separation;
+    if (separation <= 0.0 || separation >= bound) return separation;
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < A.size(); ++i) {
         for (std::size_t j = 0; j < B.size(); ++j) {
@@ -270,6 +300,9 @@ struct ContactDetector::Impl {
     std::vector<Ring> environmentRings;     // world frame, material on the left
     std::vector<std::vector<std::size_t>> ringsOfPiece;  // environment piece -> rings of its polygon
 
+    Vector2 environmentLo{Vector2::Zero()};  // bounding box of every environment piece, world frame
+    Vector2 environmentHi{Vector2::Zero()};
+
     std::vector<std::unique_ptr<EnvironmentObject>> environmentObjects;
     fcl::DynamicAABBTreeCollisionManagerd manager;
     std::shared_ptr<fcl::CollisionGeometryd> queryGeometry;  // never read; the broadphase needs one
@@ -283,12 +316,42 @@ struct ContactDetector::Impl {
             QueryObject query(queryGeometry, aabbOf(vertices, inflation, objectHalfThickness));
             manager.collide(&query, &found, collectCandidate);
         } catch (const std::exception&) {
-            found.resize(environmentPieces.size());
-            for (std::size_t i = 0; i < found.size(); ++i) found[i] = i;
+            found = allPieces();
         }
         std::sort(found.begin(), found.end());
         found.erase(std::unique(found.begin(), found.end()), found.end());
         return found;
+    }
+
+    // The exact 2D signed distance of p_W to the nearest of `pieces`; +infinity when there is none.
+    double smallestDistance(const Vector2& p_W, const std::vector<std::size_t>& pieces) const {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t e : pieces) best = std::min(best, signedDistanceToConvex(p_W, environmentPieces[e].vertices));
+        return best;
+    }
+
+    // A set of environment pieces that contains every piece nearest to p_W, for a point whose square
+    // of half-size `reach` meets no inflated AABB. The square grows until it meets a piece at some
+    // distance D; every piece at most D away has its AABB within the square of half-size D, which
+    // the second query returns. All pieces in a small scene, or when the square never meets one
+    // (p_W not finite).
+    std::vector<std::size_t> nearestCandidates(const Vector2& p_W, double reach) const {
+        if (environmentPieces.size() <= kExhaustiveSearchPieces) return allPieces();
+        const double farthest =
+            std::max((p_W - environmentLo).cwiseAbs().maxCoeff(), (p_W - environmentHi).cwiseAbs().maxCoeff());
+        std::vector<std::size_t> found;
+        for (double h = std::max(reach, parameters.contactBand); found.empty() && h <= kSearchGrowth * farthest;
+             h *= kSearchGrowth) {
+            found = candidates(squareAround(p_W, h), 0.0);
+        }
+        if (found.empty()) return allPieces();
+        return candidates(squareAround(p_W, smallestDistance(p_W, found)), 0.0);
+    }
+
+    std::vector<std::size_t> allPieces() const {
+        std::vector<std::size_t> all(environmentPieces.size());
+        for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+        return all;
     }
 
     // Environment pieces near any posed object piece.
@@ -326,23 +389,37 @@ struct ContactDetector::Impl {
         return posed;
     }
 
+    // How far [m] (in x and in y) a vertex can be from the bounding box of an edge segment and still
+    // make a contact with it, with a safety factor: the vertex lies at most contactBand beyond an
+    // end along the edge and at most max(contactBand, maxPenetration) from its line (contacts.md 3.3).
+    double featureReach() const {
+        return kFeatureReachSafety * (2.0 * parameters.contactBand + parameters.maxPenetration);
+    }
+
     // Vertex-edge contacts of the convex vertices of `vertices` against the edges of `edgeVertices`
     // (contacts.md 3.3), with environment ring `ring` on one side. The emitted normal is the edge's
     // outward normal when the edge belongs to the environment (`edgeIsEnvironment`), its opposite
-    // when it belongs to the object.
+    // when it belongs to the object. `vertexIds` / `edgeIds`, when given, are the only vertices /
+    // edges examined (ascending; the others must be unable to make a contact), so the contacts come
+    // in the order of a scan over all of them.
     void vertexEdgeContacts(const Polygon& vertices, const std::vector<char>& convex, const Polygon& edgeVertices,
                             const std::vector<Vector2>& normals, const std::vector<double>& lengths,
-                            bool edgeIsEnvironment, int ring, std::vector<Contact>& out) const {
+                            bool edgeIsEnvironment, int ring, const std::vector<std::size_t>* vertexIds,
+                            const std::vector<std::size_t>* edgeIds, std::vector<Contact>& out) const {
         const double band = parameters.contactBand;
         const double maxPen = parameters.maxPenetration;
         const std::size_t n = vertices.size();
         const std::size_t m = edgeVertices.size();
-        for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t vertexCount = vertexIds != nullptr ? vertexIds->size() : n;
+        const std::size_t edgeCount = edgeIds != nullptr ? edgeIds->size() : m;
+        for (std::size_t vi = 0; vi < vertexCount; ++vi) {
+            const std::size_t i = vertexIds != nullptr ? (*vertexIds)[vi] : vi;
             if (!convex[i]) continue;
             const Vector2& v = vertices[i];
             const Vector2& prev = vertices[(i + n - 1) % n];
             const Vector2& next = vertices[(i + 1) % n];
-            for (std::size_t j = 0; j < m; ++j) {
+            for (std::size_t ej = 0; ej < edgeCount; ++ej) {
+                const std::size_t j = edgeIds != nullptr ? (*edgeIds)[ej] : ej;
                 if (lengths[j] == 0.0) continue;
                 const Vector2& a = edgeVertices[j];
                 const Vector2& normal = normals[j];
@@ -426,6 +503,15 @@ ContactDetector::ContactDetector(const std::vector<Polygon>& objectPieces, const
                 aabbOf(piece.vertices, parameters.contactBand, environmentHalfThickness), i));
             registered.push_back(impl.environmentObjects.back().get());
         }
+        if (!environmentPieces.empty()) {
+            impl.environmentLo = impl.environmentHi = environmentPieces[0][0];
+            for (const Polygon& piece : environmentPieces) {
+                for (const Vector2& v : piece) {
+                    impl.environmentLo = impl.environmentLo.cwiseMin(v);
+                    impl.environmentHi = impl.environmentHi.cwiseMax(v);
+                }
+            }
+        }
         impl.manager.registerObjects(registered);
         impl.manager.setup();
     } catch (const std::exception& e) {
@@ -442,6 +528,14 @@ ContactDetector::ContactDetector(const std::vector<Polygon>& objectPieces, const
             if (outer || groups.empty()) groups.emplace_back(impl.environmentRings.size(), impl.environmentRings.size());
             impl.environmentRings.push_back(makeRing(std::move(ring)));
             groups.back().second = impl.environmentRings.size();
+            Ring& added = impl.environmentRings.back();
+            const std::size_t n = added.vertices.size();
+            if (n > kIndexedRingEdges) {
+                std::vector<Polygon> edges;
+                edges.reserve(n);
+                for (std::size_t j = 0; j < n; ++j) edges.push_back({added.vertices[j], added.vertices[(j + 1) % n]});
+                added.edgeIndex = std::make_unique<internal::BoxIndex>(edges, impl.featureReach());
+            }
         }
     }
     // Only the polygons whose outer ring's box contains a centroid can contain it (the box index
@@ -487,13 +581,26 @@ std::vector<Contact> ContactDetector::contacts(const Pose2& X_WO) const {
     std::vector<Vector2> objectNormals(body.outwardNormals.size());
     for (std::size_t i = 0; i < objectNormals.size(); ++i) objectNormals[i] = X_WO.rotateVector(body.outwardNormals[i]);
 
+    // Only rings and edges whose boxes, grown by the feature reach, meet the object's box can make a
+    // contact; vertex k of a ring is in the box of its edge k.
+    Vector2 lo = objectVertices[0];
+    Vector2 hi = lo;
+    for (const Vector2& v : objectVertices) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+    const double reach = impl.featureReach();
     std::vector<Contact> found;
     for (std::size_t r : rings) {
         const Ring& ring = impl.environmentRings[r];
+        if ((ring.lo.array() - reach > hi.array()).any() || (ring.hi.array() + reach < lo.array()).any()) continue;
+        std::optional<std::vector<std::size_t>> near;
+        if (ring.edgeIndex) near = ring.edgeIndex->meeting(lo, hi);
+        const std::vector<std::size_t>* ids = near ? &*near : nullptr;
         impl.vertexEdgeContacts(objectVertices, body.convex, ring.vertices, ring.outwardNormals, ring.lengths,
-                                /*edgeIsEnvironment=*/true, static_cast<int>(r), found);
+                                /*edgeIsEnvironment=*/true, static_cast<int>(r), nullptr, ids, found);
         impl.vertexEdgeContacts(ring.vertices, ring.convex, objectVertices, objectNormals, body.lengths,
-                                /*edgeIsEnvironment=*/false, static_cast<int>(r), found);
+                                /*edgeIsEnvironment=*/false, static_cast<int>(r), ids, nullptr, found);
     }
 
     std::vector<Contact> merged;
@@ -582,7 +689,7 @@ double ContactDetector::signedDistance(const Pose2& X_WO, double cap) const {
     double best = cap;
     for (const Polygon& objectPiece : posed) {
         for (std::size_t e : impl.candidates(objectPiece, std::max(cap, 0.0))) {
-            best = std::min(best, convexSignedDistance(objectPiece, impl.environmentPieces[e].vertices));
+            best = std::min(best, convexSignedDistance(objectPiece, impl.environmentPieces[e].vertices, best));
         }
     }
     return best;
@@ -618,16 +725,11 @@ bool ContactDetector::overlaps(const Pose2& X_WO) const {
 double ContactDetector::fingerClearance(const Vector2& p_W, double radius) const {
     const Impl& impl = *impl_;
     if (impl.environmentPieces.empty()) return std::numeric_limits<double>::infinity();
-    const Polygon disk = {p_W - Vector2::Constant(radius), p_W + Vector2::Constant(radius)};
-    std::vector<std::size_t> near = impl.candidates(disk, 0.0);
-    if (near.empty()) {
-        // Nothing within the disk's box: the clearance is positive; measure it exactly anyway.
-        near.resize(impl.environmentPieces.size());
-        for (std::size_t i = 0; i < near.size(); ++i) near[i] = i;
-    }
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t e : near) best = std::min(best, signedDistanceToConvex(p_W, impl.environmentPieces[e].vertices));
-    return best - radius;
+    std::vector<std::size_t> near = impl.candidates(squareAround(p_W, radius), 0.0);
+    // Nothing within the disk's box: the clearance is positive; measure it exactly anyway, on the
+    // pieces that can be nearest (the minimum over them is the minimum over every piece).
+    if (near.empty()) near = impl.nearestCandidates(p_W, radius);
+    return impl.smallestDistance(p_W, near) - radius;
 }
 
 }  // namespace cmgp

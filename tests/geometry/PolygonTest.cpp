@@ -11,7 +11,6 @@
 namespace cmgp {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Polygon box(double xmin, double ymin, double xmax, double ymax) {
     return {{xmin, ymin}, {xmax, ymin}, {xmax, ymax}, {xmin, ymax}};

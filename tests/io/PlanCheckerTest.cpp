@@ -21,7 +21,6 @@ namespace {
 
 using Fingers = std::vector<std::optional<Vector2>>;
 
-constexpr double kPi = 3.14159265358979323846;
 
 PlanStep makeStep(const Pose2& pose, const Fingers& fingers, PlanEvent event = PlanEvent::kMove) {
     PlanStep step;

@@ -13,7 +13,6 @@
 namespace cmgp {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A plan exercising every field: null fingers, steps with and without finger forces, contacts
 // with and without forces, every mode and event, and doubles that are hard to print exactly.

@@ -16,7 +16,6 @@
 namespace cmgp {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A valid vertical-world problem using every optional field; each test below breaks one thing.
 // The 2 x 2 block rests on the table at (2, 1); the box obstacle spans x in [4.5, 5.5], y in [0, 2].

@@ -7,7 +7,6 @@
 namespace cmgp {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 GoalRegion goalAt(const Pose2& pose, std::optional<double> rx, std::optional<double> ry, std::optional<double> rt) {
     GoalRegion goal;

@@ -12,7 +12,6 @@
 namespace cmgp {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 using Matrix3L = Eigen::Matrix<long double, 3, 3>;
 

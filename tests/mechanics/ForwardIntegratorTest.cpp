@@ -28,7 +28,6 @@ namespace {
 
 using test::matricesNear;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kWindow = 1e-4;  // ForwardIntegratorParameters::backoffWindow
 
 Polygon box(double xmin, double ymin, double xmax, double ymax) {

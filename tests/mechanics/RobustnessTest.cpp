@@ -261,7 +261,6 @@ private:
         return X;
     }
 
-    static constexpr double kPi = 3.14159265358979323846;
     static constexpr int kAttempts = 50;
     static constexpr int kBisections = 60;
     static constexpr double kRotationShare = 0.3;

@@ -14,7 +14,6 @@
 namespace cmgp {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kWeight = 10.0;  // m g [N] of the reference problems
 
 Contact makeContact(double px, double py, double nx, double ny) {

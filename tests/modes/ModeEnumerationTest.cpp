@@ -16,7 +16,6 @@
 namespace cmgp {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Contact makeContact(double px, double py, double nx, double ny) {
     Contact c;

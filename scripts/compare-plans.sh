@@ -3,8 +3,8 @@
 #   scripts/compare-plans.sh OLD_CMGP NEW_CMGP [SEEDS] [MAX_ITERATIONS] [PROBLEM.yaml...]
 # Plans every problem (default: examples/problems/*.yaml) for seeds 1..SEEDS (default 20) with
 # `cmgp plan P --seed S --max-iterations MAX_ITERATIONS` (default 2000) under both executables and
-# compares the outputs with every "time_s" field (planning and simplification time) removed. Extra arguments for NEW_CMGP only (e.g.
-# `--threads 1`) go in the environment variable NEW_ARGS.
+# compares the outputs with every "time_s" field (planning and simplification time) removed. Extra
+# arguments for NEW_CMGP only (e.g. `--threads 1`) go in the environment variable NEW_ARGS.
 # Prints one line per differing run and a summary; exit status 1 when any run differs.
 set -euo pipefail
 

@@ -22,8 +22,8 @@ using Kind = ContactModeControlSpace::Kind;
 constexpr double kNodeReachTolerance = 0.05;
 // Costs and lengths closer than this are equal (a shortcut must lower the cost by more).
 constexpr double kCostTolerance = 1e-9;
-// Greedy passes over the node pairs at most: the simplifier's work is bounded without a clock,
-// so a simplification that no time limit cuts is deterministic.
+// Greedy passes over the node pairs at most, per phase: the simplifier's work is bounded without a
+// clock, so a simplification that no time limit cuts is deterministic.
 constexpr int kMaxPasses = 8;
 
 std::vector<double> fingersOf(const ManipulationStateSpace& space, const ompl::base::State* state) {
@@ -173,7 +173,7 @@ bool ContactModePathSimplifier::finishFrom(std::vector<Hop>& hops, const std::ve
 }
 
 bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vector<Hop>& hops, std::size_t i,
-                                        std::size_t j, double& cost, PlanQuality& quality,
+                                        std::size_t j, bool relocateAnywhere, double& cost, PlanQuality& quality,
                                         const ompl::base::PlannerTerminationCondition& ptc) {
     const ManipulationModel& model = space_->model();
     const double l = model.mechanics().characteristicLength;
@@ -213,7 +213,8 @@ bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vec
         held.fingers = source_;
         held.motion = extension_.extendHeld(source, mode.mode, target, terminate);
         if (held.motion.steps() > 0 && replaces(held)) return true;
-        if (extension_.extendRelocated(source, mode.mode, target, directions, false, rng_, replaces, terminate)) {
+        if ((toGoal || relocateAnywhere) &&
+            extension_.extendRelocated(source, mode.mode, target, directions, false, rng_, replaces, terminate)) {
             return true;
         }
     }
@@ -231,19 +232,23 @@ ContactModePathSimplifier::Report ContactModePathSimplifier::simplify(
     const std::vector<double> startFingers = fingersOf(*space_, start);
     PlanQuality current = report.before;
     double cost = costOf(current);
-    bool changed = true;
-    for (int pass = 0; pass < kMaxPasses && changed && !ptc; ++pass) {
-        changed = false;
-        for (std::size_t i = 0; i < hops.size() && !ptc; ++i) {
-            const std::vector<double>& arriving = i == 0 ? startFingers : hops[i - 1].fingers;
-            for (std::size_t j = hops.size(); j > i && !ptc; --j) {
-                // A single hop without a relocation is already the shortest way to its end.
-                if (j == i + 1 && hops[i].fingers == arriving) continue;
-                ++report.attempts;
-                if (connect(start, hops, i, j, cost, current, ptc)) {
-                    ++report.shortcuts;
-                    changed = true;
-                    break;
+    // Two phases: first the cheap shortcuts (relocations only toward the goal, the fingers held
+    // toward every other node), then, once those change nothing, relocations toward every node.
+    for (const bool relocateAnywhere : {false, true}) {
+        bool changed = true;
+        for (int pass = 0; pass < kMaxPasses && changed && !ptc; ++pass) {
+            changed = false;
+            for (std::size_t i = 0; i < hops.size() && !ptc; ++i) {
+                const std::vector<double>& arriving = i == 0 ? startFingers : hops[i - 1].fingers;
+                for (std::size_t j = hops.size(); j > i && !ptc; --j) {
+                    // A single hop without a relocation is already the shortest way to its end.
+                    if (j == i + 1 && hops[i].fingers == arriving) continue;
+                    ++report.attempts;
+                    if (connect(start, hops, i, j, relocateAnywhere, cost, current, ptc)) {
+                        ++report.shortcuts;
+                        changed = true;
+                        break;
+                    }
                 }
             }
         }

@@ -344,7 +344,7 @@ const CommandRegistration registration({
     "  --simplify-time S   budget of the path simplifier in seconds (default 1; 0: the planner's own\n"
     "                      path); it shortcuts with the planner's extension step and stops earlier when\n"
     "                      no shortcut helps; with --max-iterations or --max-nodes it runs to its end\n"
-    "                      (at most 8 passes), so the plan stays deterministic\n"
+    "                      (at most 8 passes per phase), so the plan stays deterministic\n"
     "  --objective NAME    the plan cost the simplifier lowers: weighted (default: length / l +\n"
     "                      relocations + mode switches), length, relocations or mode-switches\n"
     "  --optimize          anytime: plan, simplify, plan again from scratch until the time limit and\n"

@@ -38,9 +38,12 @@ namespace cmgp {
  * fingers, a relocation inserted where the fingers differ (held only if the kept fingers hold the
  * object). The candidate replaces the path when it reaches the goal, costs less and is not
  * longer. This removes detours, relocations that a kept grasp makes unnecessary (j = i + 1) and
- * merges consecutive moves under one mode. Passes repeat until one changes nothing, the
- * termination condition holds or eight passes are done (so that the work is bounded without a
- * clock, and a simplification that no time limit cuts is deterministic).
+ * merges consecutive moves under one mode. It works in two phases, cheap first: relocated
+ * fingers only for hops to the goal (the fingers held toward every other node), then relocated
+ * fingers toward every node, so that a small budget still gets the cheap shortcuts. In each phase,
+ * passes repeat until one changes nothing, the termination condition holds or eight passes are
+ * done (so that the work is bounded without a clock, and a simplification that no time limit cuts
+ * is deterministic).
  *
  * Every candidate is built and costed as the plan it would be; the result is checked with the plan
  * rules (checkPlan()), and a result that would fail them is discarded for the path given.
@@ -110,7 +113,8 @@ private:
     std::unique_ptr<ompl::control::PathControl> pathOf(const ompl::base::State* start,
                                                       const std::vector<Hop>& hops) const;
     bool connect(const ompl::base::State* start, std::vector<Hop>& hops, std::size_t i, std::size_t j,
-                 double& cost, PlanQuality& quality, const ompl::base::PlannerTerminationCondition& ptc);
+                 bool relocateAnywhere, double& cost, PlanQuality& quality,
+                 const ompl::base::PlannerTerminationCondition& ptc);
     bool finishFrom(std::vector<Hop>& hops, const std::vector<Hop>& rest, const std::function<bool()>& terminate);
     bool relocationHolds(const Pose2& pose, const std::vector<double>& from, const std::vector<double>& to) const;
     bool inGoal(const Pose2& X_WO) const;

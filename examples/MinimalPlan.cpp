@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     cmgp::ManipulationSetup setup(cmgp::loadProblem(argv[1]));  // an ompl::control::SimpleSetup
     setup.setup();
     setup.solve(10.0);  // wall-time limit [s]; ContactModeRRT stops at the first exact solution
+    setup.simplifySolution(1.0);  // fewer regrasps and mode switches, as `cmgp plan` does; budget [s]
 
     const cmgp::Plan plan = cmgp::buildPlan(setup);  // the solution path (or the start), planner recorded
     cmgp::writePlan(argv[2], plan);  // cmgp-plan/1 JSON, for `cmgp check` and `cmgp render`

@@ -256,6 +256,9 @@ int runPlan(const std::vector<std::string>& arguments) {
     if (limits.threads > 1 && modePlanner == nullptr) {
         throw UsageError("--threads: only ContactModeRRT and ContactModeTree plan on several threads");
     }
+    if (parser.flag("--optimize") && limits.timeLimit >= kUnlimitedTimeSeconds) {
+        throw UsageError("--optimize: needs a time limit (--time-limit S below 1e9): the anytime loop runs until it");
+    }
     if (limits.threads > 1 && parser.flag("--optimize")) {
         throw UsageError("--threads: not with --optimize (the anytime loop plans one run after another)");
     }

@@ -96,6 +96,9 @@ TEST(CmgpCli, BadUsageIsOneErrorLineAndExitOne) {
         {"plan " + p + " --simplify-time -1", "cmgp: error: --simplify-time: must be >= 0 seconds, got -1"},
         {"plan " + p + " --simplify-time x", "cmgp: error: --simplify-time: \"x\" is not a finite number"},
         {"plan " + p + " --objective shortest", "cmgp: error: --objective: unknown objective \"shortest\""},
+        {"plan " + p + " --optimize --time-limit 1e9", "cmgp: error: --optimize: needs a time limit"},
+        {"plan " + p + " --optimize --threads 2", "cmgp: error: --threads: not with --optimize"},
+        {"plan " + p + " --simplify-time inf", "cmgp: error: --simplify-time: \"inf\" is not a finite number"},
     };
     for (const Case& c : cases) {
         const auto r = runCmgp(c.arguments);

@@ -89,6 +89,33 @@ std::string problemName(const ::testing::TestParamInfo<std::string>& info) {
 INSTANTIATE_TEST_SUITE_P(ReferenceProblems, SimplifiedReferenceProblem,
                          ::testing::ValuesIn(test::referenceProblemPaths()), problemName);
 
+// solveAnytime() with three iteration-limited runs: each run solves problem 01 afresh, the cheapest
+// simplified plan is kept as the solution path and its cost is the one reported.
+TEST(Anytime, KeepsTheCheapestOfItsRunsAsTheSolution) {
+    constexpr std::size_t kRuns = 3;
+    const Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
+    ManipulationSetup setup(problem);
+    setup.setup();
+    const auto& planner = dynamic_cast<const ContactModeRRT&>(*setup.getPlanner());
+    ManipulationSetup::AnytimeSettings settings;
+    settings.simplifyTime = 1e9;  // [s]: each simplification runs to its end (deterministic)
+    settings.maxRuns = kRuns;
+    const ManipulationSetup::AnytimeResult result = setup.solveAnytime(
+        ompl::base::PlannerTerminationCondition([&planner] { return planner.iterations() >= kIterationLimit; }),
+        settings);
+    EXPECT_EQ(result.runs, kRuns);
+    ASSERT_GE(result.solutions, 1u);
+    EXPECT_EQ(result.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_TRUE(setup.haveExactSolutionPath());
+    const Plan plan = buildPlan(*setup.manipulationSpace(), &setup.getSolutionPath(), {});
+    EXPECT_TRUE(plan.solved);
+    EXPECT_TRUE(checkPlan(problem, plan).valid());
+    const double l = setup.model().mechanics().characteristicLength;
+    EXPECT_NEAR(settings.objective.cost(planQuality(plan), l), result.bestCost, kTolerance);
+    ASSERT_TRUE(result.simplification.has_value());
+    EXPECT_NEAR(settings.objective.cost(result.simplification->after, l), result.bestCost, kTolerance);
+}
+
 // Problem 01 with its goal moved to the block pushed 0.5 m right, unrotated.
 class DetourTest : public ::testing::Test {
 protected:

@@ -48,12 +48,16 @@ ContactModePathSimplifier::ContactModePathSimplifier(ompl::control::SpaceInforma
     CMGP_THROW_UNLESS(space_ != nullptr, "ContactModePathSimplifier: the state space must be a ManipulationStateSpace");
     scratch_ = si_->allocState();
     source_ = si_->allocState();
+    tail_ = si_->allocState();
+    grasp_ = si_->allocState();
     extension_.setGoal([this](const Pose2& X_WO) { return inGoal(X_WO); });
 }
 
 ContactModePathSimplifier::~ContactModePathSimplifier() {
     si_->freeState(scratch_);
     si_->freeState(source_);
+    si_->freeState(tail_);
+    si_->freeState(grasp_);
 }
 
 bool ContactModePathSimplifier::inGoal(const Pose2& X_WO) const {
@@ -150,10 +154,22 @@ bool ContactModePathSimplifier::relocationHolds(const Pose2& pose, const std::ve
 
 bool ContactModePathSimplifier::finishFrom(std::vector<Hop>& hops, const std::vector<Hop>& rest,
                                            const std::function<bool()>& terminate) {
+    const double l = space_->model().mechanics().characteristicLength;
     Pose2 pose = hops.back().end;
     std::vector<double> fingers = hops.back().fingers;
     for (const Hop& hop : rest) {
         if (inGoal(pose)) return true;
+        if (hop.steps > 0 && hop.fingers != fingers) {
+            // Keep the grasp the object arrives with if it still makes this move: one relocation fewer.
+            setFingers(tail_, fingers);
+            const IntegrationResult kept = extension_.integrate(pose, hop.command, tail_, 0, terminate);
+            if (kept.steps() > 0 &&
+                weightedDistance(kept.path.back().pose, hop.end, l) <= kNodeReachTolerance * l) {
+                pose = kept.path.back().pose;
+                hops.push_back(Hop{fingers, hop.command, kept.steps(), pose});
+                continue;
+            }
+        }
         if (hop.fingers != fingers && !relocationHolds(pose, fingers, hop.fingers)) return false;
         fingers = hop.fingers;
         if (hop.steps == 0) {
@@ -163,8 +179,8 @@ bool ContactModePathSimplifier::finishFrom(std::vector<Hop>& hops, const std::ve
             hops.push_back(std::move(relocation));
             continue;
         }
-        setFingers(source_, fingers);
-        const IntegrationResult motion = extension_.integrate(pose, hop.command, source_, 0, terminate);
+        setFingers(tail_, fingers);
+        const IntegrationResult motion = extension_.integrate(pose, hop.command, tail_, 0, terminate);
         if (motion.steps() == 0) return false;
         pose = motion.path.back().pose;
         hops.push_back(Hop{fingers, hop.command, motion.steps(), pose});
@@ -180,9 +196,10 @@ bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vec
     const Pose2 from = i == 0 ? ManipulationStateSpace::pose(start) : hops[i - 1].end;
     const bool toGoal = j == hops.size();
     const Pose2 target = toGoal ? goalTarget(from, hops.back().end) : hops[j - 1].end;
+    const std::vector<double> arriving = i == 0 ? fingersOf(*space_, start) : hops[i - 1].fingers;
     si_->copyState(source_, start);
     ManipulationStateSpace::setPose(source_, from);
-    if (i > 0) setFingers(source_, hops[i - 1].fingers);
+    setFingers(source_, arriving);
     const std::vector<Contact> contacts_W = model.contacts(from);
     const ExtensionSource source = extension_.source(source_, contacts_W);
     const std::vector<Hop> rest(hops.begin() + static_cast<std::ptrdiff_t>(j), hops.end());
@@ -213,6 +230,21 @@ bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vec
         held.fingers = source_;
         held.motion = extension_.extendHeld(source, mode.mode, target, terminate);
         if (held.motion.steps() > 0 && replaces(held)) return true;
+        // Relocate now to a grasp the path uses at node j (arriving or leaving), so that what
+        // follows needs no relocation of its own.
+        for (std::size_t k = j - 1; relocateAnywhere && k <= j && k < hops.size(); ++k) {
+            const std::vector<double>& grasp = hops[k].fingers;
+            if (grasp == arriving || !relocationHolds(from, arriving, grasp)) continue;
+            si_->copyState(grasp_, source_);
+            setFingers(grasp_, grasp);
+            ExtensionSource regrasped = source;
+            regrasped.state = grasp_;
+            ExtensionEdge early;
+            early.relocated = true;
+            early.fingers = grasp_;
+            early.motion = extension_.extendHeld(regrasped, mode.mode, target, terminate);
+            if (early.motion.steps() > 0 && replaces(early)) return true;
+        }
         if ((toGoal || relocateAnywhere) &&
             extension_.extendRelocated(source, mode.mode, target, directions, false, rng_, replaces, terminate)) {
             return true;

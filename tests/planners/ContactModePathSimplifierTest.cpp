@@ -33,6 +33,9 @@ using Kind = ContactModeControlSpace::Kind;
 
 // Iterations per solve: enough for most runs of every reference problem.
 constexpr std::size_t kIterationLimit = 500;
+// Iterations for the solves the invariants need a solution of: enough for every run seen (problem
+// 07's tail needs thousands).
+constexpr std::size_t kSolvedIterationLimit = 20000;
 // Lengths and costs closer than this are equal.
 constexpr double kTolerance = 1e-9;
 constexpr std::uint_fast32_t kRelocationSeed = 11;
@@ -52,7 +55,7 @@ TEST_P(SimplifiedReferenceProblem, KeepsStartAndGoalPassesTheCheckerAndIsNeverLo
     setup.setup();
     const auto& planner = dynamic_cast<const ContactModeRRT&>(*setup.getPlanner());
     setup.solve(ompl::base::PlannerTerminationCondition(
-        [&planner] { return planner.iterations() >= kIterationLimit; }));
+        [&planner] { return planner.iterations() >= kSolvedIterationLimit; }));
     ASSERT_TRUE(setup.haveExactSolutionPath());
     ompl::control::PathControl& path = setup.getSolutionPath();
     const ompl::base::ScopedState<> start(setup.getStateSpace(), path.getState(0));

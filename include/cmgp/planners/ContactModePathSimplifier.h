@@ -34,9 +34,11 @@ namespace cmgp {
  * tries to reach node j from node i in ONE hop: under every contact mode at node i, first with
  * node i's fingers held, then with relocated fingers (ModeGuidedExtension, the planner's own
  * step). A hop that ends in the goal (j the last node) or near node j is followed by the rest of
- * the path re-integrated from where it ended: each later move's command integrated again with its
- * fingers, a relocation inserted where the fingers differ (held only if the kept fingers hold the
- * object). The candidate replaces the path when it reaches the goal, costs less and is not
+ * the path re-integrated from where it ended: each later move's command integrated again, with
+ * the fingers the object arrives with when they still make the move, else with its own fingers
+ * and a relocation inserted (held only if the kept fingers hold the object). Besides node i's
+ * fingers and random relocations, a hop may start by regrasping to the fingers the path uses at
+ * node j, so that what follows needs no relocation of its own. The candidate replaces the path when it reaches the goal, costs less and is not
  * longer. This removes detours, relocations that a kept grasp makes unnecessary (j = i + 1) and
  * merges consecutive moves under one mode. It works in two phases, cheap first: relocated
  * fingers only for hops to the goal (the fingers held toward every other node), then relocated
@@ -127,7 +129,9 @@ private:
     PlanObjective objective_;
     ModeGuidedExtension extension_;
     mutable ompl::base::State* scratch_;  ///< a state for goal tests and for building paths
-    ompl::base::State* source_;  ///< the node a shortcut starts from, and the fingers of re-integrated moves
+    ompl::base::State* source_;  ///< the node a shortcut starts from
+    ompl::base::State* tail_;    ///< the fingers of a move of the rest of the path, integrated again
+    ompl::base::State* grasp_;   ///< the node a shortcut starts from, regrasped to a later node's fingers
     ompl::RNG rng_;
 };
 

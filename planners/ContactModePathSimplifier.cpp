@@ -22,8 +22,9 @@ using Kind = ContactModeControlSpace::Kind;
 constexpr double kNodeReachTolerance = 0.05;
 // Costs and lengths closer than this are equal (a shortcut must lower the cost by more).
 constexpr double kCostTolerance = 1e-9;
-// Greedy passes over the node pairs at most, per phase: the simplifier's work is bounded without a
-// clock, so a simplification that no time limit cuts is deterministic.
+// Greedy passes over the node pairs at most, per phase: with the step budget (the header's
+// kStepBudgetPerPlanStep), the simplifier's work is bounded without a clock, so a simplification
+// that no time limit cuts is deterministic.
 constexpr int kMaxPasses = 8;
 
 std::vector<double> fingersOf(const ManipulationStateSpace& space, const ompl::base::State* state) {
@@ -254,10 +255,18 @@ bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vec
 }
 
 ContactModePathSimplifier::Report ContactModePathSimplifier::simplify(
-    ompl::control::PathControl& path, const ompl::base::PlannerTerminationCondition& ptc) {
+    ompl::control::PathControl& path, const ompl::base::PlannerTerminationCondition& given) {
     Report report;
-    report.before = quality(path);
+    const Plan original = buildPlan(*space_, &path, {});
+    report.before = planQuality(original);
     report.after = report.before;
+    // The work budget: integration steps in proportion to the plan, counted, not timed.
+    const std::size_t stepsAtStart = extension_.statistics().integrationSteps.load();
+    const std::size_t stepBudget = kStepBudgetPerPlanStep * original.steps.size();
+    const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
+        given, ompl::base::PlannerTerminationCondition([this, stepsAtStart, stepBudget] {
+            return extension_.statistics().integrationSteps.load() - stepsAtStart >= stepBudget;
+        }));
     std::vector<Hop> hops = hopsOf(path);
     if (hops.empty() || !inGoal(hops.back().end)) return report;
     ompl::base::State* start = si_->cloneState(path.getState(0));

@@ -44,8 +44,9 @@ namespace cmgp {
  * fingers only for hops to the goal (the fingers held toward every other node), then relocated
  * fingers toward every node, so that a small budget still gets the cheap shortcuts. In each phase,
  * passes repeat until one changes nothing, the termination condition holds or eight passes are
- * done (so that the work is bounded without a clock, and a simplification that no time limit cuts
- * is deterministic).
+ * done; and all of it stops once the integrations have taken kStepBudgetPerPlanStep steps per step
+ * of the plan given. So the work is bounded without a clock, in proportion to the plan, and a
+ * simplification that no time limit cuts is deterministic.
  *
  * Every candidate is built and costed as the plan it would be; the result is checked with the plan
  * rules (checkPlan()), and a result that would fail them is discarded for the path given.
@@ -61,6 +62,10 @@ public:
         std::size_t attempts{0};      ///< node pairs tried
         bool checked{true};           ///< the result passed the plan rules (false: the path is unchanged)
     };
+
+    /// Integration steps the simplifier may take per step of the plan it is given (a large
+    /// world's long plan would otherwise keep it busy for many seconds).
+    static constexpr std::size_t kStepBudgetPerPlanStep = 200;
 
     /**
      * \brief A simplifier for paths of `si` toward `goal`.

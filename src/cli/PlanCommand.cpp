@@ -347,7 +347,7 @@ const CommandRegistration registration({
     "  --simplify-time S   budget of the path simplifier in seconds (default 1; 0: the planner's own\n"
     "                      path); it shortcuts with the planner's extension step and stops earlier when\n"
     "                      no shortcut helps; with --max-iterations or --max-nodes it runs to its end\n"
-    "                      (at most 8 passes per phase and 200 integration steps per plan step), so\n"
+    "                      (at most 8 passes per phase and 1000 integration steps per plan step), so\n"
     "                      the plan stays deterministic\n"
     "  --objective NAME    the plan cost the simplifier lowers: weighted (default: length / l +\n"
     "                      relocations + mode switches), length, relocations or mode-switches\n"

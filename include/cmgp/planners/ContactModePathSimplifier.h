@@ -65,7 +65,7 @@ public:
 
     /// Integration steps the simplifier may take per step of the plan it is given (a large
     /// world's long plan would otherwise keep it busy for many seconds).
-    static constexpr std::size_t kStepBudgetPerPlanStep = 200;
+    static constexpr std::size_t kStepBudgetPerPlanStep = 1000;
 
     /**
      * \brief A simplifier for paths of `si` toward `goal`.

@@ -27,16 +27,6 @@ constexpr double kCostTolerance = 1e-9;
 // that no time limit cuts is deterministic.
 constexpr int kMaxPasses = 8;
 
-std::vector<double> fingersOf(const ManipulationStateSpace& space, const ompl::base::State* state) {
-    std::vector<double> fingers(space.fingerCount());
-    for (unsigned int i = 0; i < space.fingerCount(); ++i) fingers[i] = ManipulationStateSpace::finger(state, i);
-    return fingers;
-}
-
-void setFingers(ompl::base::State* state, const std::vector<double>& fingers) {
-    for (unsigned int i = 0; i < fingers.size(); ++i) ManipulationStateSpace::setFinger(state, i, fingers[i]);
-}
-
 }  // namespace
 
 ContactModePathSimplifier::ContactModePathSimplifier(ompl::control::SpaceInformationPtr si, ompl::base::GoalPtr goal,
@@ -89,7 +79,7 @@ PlanQuality ContactModePathSimplifier::quality(const ompl::control::PathControl&
 std::vector<ContactModePathSimplifier::Hop> ContactModePathSimplifier::hopsOf(
     const ompl::control::PathControl& path) const {
     std::vector<Hop> hops;
-    std::vector<double> fingers = fingersOf(*space_, path.getState(0));
+    std::vector<double> fingers = space_->fingers(path.getState(0));
     bool relocationPending = false;
     for (std::size_t i = 0; i < path.getControlCount(); ++i) {
         const auto* control = path.getControl(i)->as<ControlType>();
@@ -118,13 +108,13 @@ std::unique_ptr<ompl::control::PathControl> ContactModePathSimplifier::pathOf(co
     ompl::control::Control* control = si_->allocControl();
     auto* c = control->as<ControlType>();
     si_->copyState(scratch_, start);
-    std::vector<double> fingers = fingersOf(*space_, start);
+    std::vector<double> fingers = space_->fingers(start);
     for (const Hop& hop : hops) {
         if (hop.fingers != fingers) {
             c->kind = Kind::kRelocate;
             c->move = MoveCommand{};
             c->fingers = hop.fingers;
-            setFingers(scratch_, hop.fingers);
+            ManipulationStateSpace::setFingers(scratch_, hop.fingers);
             path->append(scratch_, control, 1.0);
             fingers = hop.fingers;
         }
@@ -162,7 +152,7 @@ bool ContactModePathSimplifier::finishFrom(std::vector<Hop>& hops, const std::ve
         if (inGoal(pose)) return true;
         if (hop.steps > 0 && hop.fingers != fingers) {
             // Keep the grasp the object arrives with if it still makes this move: one relocation fewer.
-            setFingers(tail_, fingers);
+            ManipulationStateSpace::setFingers(tail_, fingers);
             const IntegrationResult kept = extension_.integrate(pose, hop.command, tail_, 0, terminate);
             if (kept.steps() > 0 &&
                 weightedDistance(kept.path.back().pose, hop.end, l) <= kNodeReachTolerance * l) {
@@ -180,7 +170,7 @@ bool ContactModePathSimplifier::finishFrom(std::vector<Hop>& hops, const std::ve
             hops.push_back(std::move(relocation));
             continue;
         }
-        setFingers(tail_, fingers);
+        ManipulationStateSpace::setFingers(tail_, fingers);
         const IntegrationResult motion = extension_.integrate(pose, hop.command, tail_, 0, terminate);
         if (motion.steps() == 0) return false;
         pose = motion.path.back().pose;
@@ -197,10 +187,10 @@ bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vec
     const Pose2 from = i == 0 ? ManipulationStateSpace::pose(start) : hops[i - 1].end;
     const bool toGoal = j == hops.size();
     const Pose2 target = toGoal ? goalTarget(from, hops.back().end) : hops[j - 1].end;
-    const std::vector<double> arriving = i == 0 ? fingersOf(*space_, start) : hops[i - 1].fingers;
+    const std::vector<double> arriving = i == 0 ? space_->fingers(start) : hops[i - 1].fingers;
     si_->copyState(source_, start);
     ManipulationStateSpace::setPose(source_, from);
-    setFingers(source_, arriving);
+    ManipulationStateSpace::setFingers(source_, arriving);
     const std::vector<Contact> contacts_W = model.contacts(from);
     const ExtensionSource source = extension_.source(source_, contacts_W);
     const std::vector<Hop> rest(hops.begin() + static_cast<std::ptrdiff_t>(j), hops.end());
@@ -210,7 +200,7 @@ bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vec
         const Pose2 end = edge.motion.path.back().pose;
         if (!toGoal && weightedDistance(end, target, l) > kNodeReachTolerance * l) return false;
         std::vector<Hop> candidate(hops.begin(), hops.begin() + static_cast<std::ptrdiff_t>(i));
-        candidate.push_back(Hop{fingersOf(*space_, edge.fingers), edge.motion.command, edge.motion.steps(), end});
+        candidate.push_back(Hop{space_->fingers(edge.fingers), edge.motion.command, edge.motion.steps(), end});
         if (!finishFrom(candidate, rest, terminate)) return false;
         const PlanQuality candidateQuality = this->quality(*pathOf(start, candidate));
         const double candidateCost = costOf(candidateQuality);
@@ -237,7 +227,7 @@ bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vec
             const std::vector<double>& grasp = hops[k].fingers;
             if (grasp == arriving || !relocationHolds(from, arriving, grasp)) continue;
             si_->copyState(grasp_, source_);
-            setFingers(grasp_, grasp);
+            ManipulationStateSpace::setFingers(grasp_, grasp);
             ExtensionSource regrasped = source;
             regrasped.state = grasp_;
             ExtensionEdge early;
@@ -270,7 +260,7 @@ ContactModePathSimplifier::Report ContactModePathSimplifier::simplify(
     std::vector<Hop> hops = hopsOf(path);
     if (hops.empty() || !inGoal(hops.back().end)) return report;
     ompl::base::State* start = si_->cloneState(path.getState(0));
-    const std::vector<double> startFingers = fingersOf(*space_, start);
+    const std::vector<double> startFingers = space_->fingers(start);
     PlanQuality current = report.before;
     double cost = costOf(current);
     // Two phases: first the cheap shortcuts (relocations only toward the goal, the fingers held

@@ -285,11 +285,7 @@ ContactModeRRT::Motion* ContactModeRRT::addEdge(Motion* node, const ExtensionEdg
         // The relocated state is the first half of the new node's edge, not a node itself.
         parent = addMotion(node, edge.fingers, Kind::kRelocate, 1);
         parent->intermediate = true;
-        auto* relocation = parent->control->as<ControlType>();
-        relocation->fingers.resize(space_->fingerCount());
-        for (unsigned int i = 0; i < space_->fingerCount(); ++i) {
-            relocation->fingers[i] = ManipulationStateSpace::finger(edge.fingers, i);
-        }
+        parent->control->as<ControlType>()->fingers = space_->fingers(edge.fingers);
     }
     Motion* added = addMotion(parent, reached.get(), Kind::kMove, static_cast<unsigned int>(edge.motion.steps()));
     added->control->as<ControlType>()->move = edge.motion.command;

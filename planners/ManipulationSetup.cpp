@@ -306,7 +306,11 @@ ManipulationSetup::AnytimeResult ManipulationSetup::solveAnytime(const ompl::bas
         ++result.solutions;
         std::optional<PlanSimplification> simplification;
         if (settings.simplifyTime > 0.0) simplification = simplifySolution(settings.simplifyTime, settings.objective);
-        const double cost = settings.objective.cost(planQuality(buildPlan(*manipulationSpace_, &getSolutionPath(), {})), l);
+        // The simplification reports the quality of the path it leaves; without one, build the plan.
+        const PlanQuality quality = simplification
+                                        ? simplification->after
+                                        : planQuality(buildPlan(*manipulationSpace_, &getSolutionPath(), {}));
+        const double cost = settings.objective.cost(quality, l);
         if (best == nullptr || cost < result.bestCost) {
             best = std::make_shared<ompl::control::PathControl>(getSolutionPath());
             result.bestCost = cost;

@@ -95,8 +95,7 @@ bool ModeGuidedControlSampler::relocate(ompl::control::Control* control, const o
         auto* c = control->as<ControlType>();
         c->kind = Kind::kRelocate;
         c->move = MoveCommand{};
-        c->fingers.resize(n);
-        for (unsigned int i = 0; i < n; ++i) c->fingers[i] = ManipulationStateSpace::finger(relocated_, i);
+        c->fingers = space_->fingers(relocated_);
         return true;
     }
     return false;

@@ -184,16 +184,14 @@ bool ModeGuidedExtension::extendRelocated(const ExtensionSource& source, const C
             if (offer(subset != 0, std::move(motion))) return true;
             continue;
         }
-        std::vector<double> fingers(n);
-        for (unsigned int i = 0; i < n; ++i) fingers[i] = ManipulationStateSpace::finger(candidate_, i);
         const double distance = weightedDistance(motion.path.back().pose, target, l);
-        grasps.push_back(Grasp{distance, std::move(fingers), subset != 0, std::move(motion)});
+        grasps.push_back(Grasp{distance, space_->fingers(candidate_), subset != 0, std::move(motion)});
         if (grasps.size() >= settings_.graspCandidates) break;
     }
     std::stable_sort(grasps.begin(), grasps.end(),
                      [](const Grasp& a, const Grasp& b) { return a.distance < b.distance; });
     for (Grasp& grasp : grasps) {
-        for (unsigned int i = 0; i < n; ++i) ManipulationStateSpace::setFinger(candidate_, i, grasp.fingers[i]);
+        ManipulationStateSpace::setFingers(candidate_, grasp.fingers);
         if (offer(grasp.relocated, std::move(grasp.motion))) return true;
     }
     return false;

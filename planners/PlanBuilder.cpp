@@ -33,12 +33,6 @@ struct Draft {
     std::optional<Outgoing> outgoing;
 };
 
-std::vector<double> fingerCoordinates(const ManipulationStateSpace& space, const ompl::base::State* state) {
-    std::vector<double> fingers(space.fingerCount());
-    for (unsigned int i = 0; i < space.fingerCount(); ++i) fingers[i] = ManipulationStateSpace::finger(state, i);
-    return fingers;
-}
-
 std::vector<Contact> fingerContactsOf(const ManipulationModel& model, const std::vector<double>& fingers) {
     std::vector<Contact> contacts;
     for (double s : fingers) {
@@ -109,7 +103,7 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
     } else {
         Draft start;
         start.pose = ManipulationStateSpace::pose(path->getState(0));
-        start.fingers = fingerCoordinates(space, path->getState(0));
+        start.fingers = space.fingers(path->getState(0));
         start.event = PlanEvent::kStart;
         drafts.push_back(start);
         for (std::size_t i = 0; i < path->getControlCount(); ++i) {
@@ -125,7 +119,7 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
             }
             if (control->kind != Kind::kMove) continue;
             const auto steps = static_cast<std::size_t>(path->getControlDuration(i) + 0.5);
-            const std::vector<double> fingers = fingerCoordinates(space, from);
+            const std::vector<double> fingers = space.fingers(from);
             const IntegrationResult result = model.leaseIntegrator()->replay(
                 ManipulationStateSpace::pose(from), fingerContactsOf(model, fingers), control->move, steps);
             for (std::size_t k = 0; k < result.path.size(); ++k) {

@@ -86,6 +86,16 @@ void ManipulationStateSpace::setFinger(ompl::base::State* state, unsigned int i,
     (*state->as<StateType>()->fingers())[i] = s;
 }
 
+std::vector<double> ManipulationStateSpace::fingers(const ompl::base::State* state) const {
+    std::vector<double> coordinates(fingerCount());
+    for (unsigned int i = 0; i < fingerCount(); ++i) coordinates[i] = finger(state, i);
+    return coordinates;
+}
+
+void ManipulationStateSpace::setFingers(ompl::base::State* state, const std::vector<double>& fingers) {
+    for (unsigned int i = 0; i < fingers.size(); ++i) setFinger(state, i, fingers[i]);
+}
+
 std::vector<Contact> ManipulationStateSpace::fingerContacts(const ompl::base::State* state) const {
     std::vector<Contact> contacts;
     for (unsigned int i = 0; i < fingerCount(); ++i) {

@@ -19,9 +19,7 @@ void QuasistaticPropagator::propagate(const ompl::base::State* state, const ompl
         case Kind::kHold:
             return;
         case Kind::kRelocate:
-            for (unsigned int i = 0; i < space_->fingerCount(); ++i) {
-                ManipulationStateSpace::setFinger(result, i, c->fingers[i]);
-            }
+            ManipulationStateSpace::setFingers(result, c->fingers);
             return;
         case Kind::kMove: {
             const std::vector<Contact> fingers = space_->fingerContacts(result);

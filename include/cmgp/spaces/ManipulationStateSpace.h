@@ -103,6 +103,15 @@ public:
     /// @param[in] i finger index, < fingerCount() (not checked)
     /// @param[in] s arc coordinate in [0, L) [m], or PerimeterStateSpace::kOffObject
     static void setFinger(ompl::base::State* state, unsigned int i, double s);
+    /// \brief The coordinates of every finger.
+    /// @param[in] state a state of this space
+    /// @return one arc coordinate [m] or PerimeterStateSpace::kOffObject per finger, in finger order
+    std::vector<double> fingers(const ompl::base::State* state) const;
+    /// \brief Sets the coordinate of every finger.
+    /// @param[in,out] state a state of this space
+    /// @param[in] fingers one arc coordinate [m] or PerimeterStateSpace::kOffObject per finger
+    /// (fingerCount() of them; not checked)
+    static void setFingers(ompl::base::State* state, const std::vector<double>& fingers);
 
     /// \brief The on-object fingers of a state as contacts.
     /// @param[in] state a state of this space

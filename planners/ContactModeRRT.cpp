@@ -246,12 +246,12 @@ void ContactModeRRT::iterate(const ompl::base::PlannerTerminationCondition& ptc)
         Motion* node = goalQueue_.begin()->second;
         goalQueue_.erase(goalQueue_.begin());
         node->goalExpanded = true;
-        growNode(node, goalTargetFor(*node), false, ptc);
+        growNode(node, goalTargetFor(*node), Relocation::kWhenHeldFallsShort, ptc);
         return;
     }
     Motion query;
     query.pose = sampleTargetPose();
-    growNode(nn_->nearest(&query), query.pose, false, ptc);
+    growNode(nn_->nearest(&query), query.pose, Relocation::kWhenHeldCannotMove, ptc);
 }
 
 ContactModePlannerStatistics ContactModeRRT::statistics() const {
@@ -293,7 +293,7 @@ ContactModeRRT::Motion* ContactModeRRT::addEdge(Motion* node, const ExtensionEdg
     return added;
 }
 
-bool ContactModeRRT::growNode(Motion* node, const Pose2& target, bool alwaysRelocate,
+bool ContactModeRRT::growNode(Motion* node, const Pose2& target, Relocation relocation,
                               const ompl::base::PlannerTerminationCondition& ptc) {
     const std::vector<EnumeratedMode>& modes = modesOf(node);
     const ExtensionSource source = extension_->source(node->state, *node->contacts_W);
@@ -305,15 +305,22 @@ bool ContactModeRRT::growNode(Motion* node, const Pose2& target, bool alwaysRelo
         // the target with any forces is skipped before fingers are tried or relocated.
         const std::vector<Twist2> directions = extension_->progressDirections(source, mode.mode, target);
         if (directions.empty()) continue;
-        if (!alwaysRelocate) {
+        if (relocation != Relocation::kAlways) {
             ExtensionEdge held;
             held.fingers = node->state;
             held.motion = extension_->extendHeld(source, mode.mode, target, terminate);
-            if (held.motion.steps() > 0 && accept(held)) continue;
+            const bool arrived = held.motion.stop == IntegrationStop::kReachedTarget ||
+                                 held.motion.stop == IntegrationStop::kEnteredGoal;
+            if (held.motion.steps() > 0 && accept(held) &&
+                (arrived || relocation == Relocation::kWhenHeldCannotMove)) {
+                continue;
+            }
         }
-        // CHANGE-MANIP-CONTACT: the fingers cannot move the object in this mode (Algorithm 3:
-        // before every integration, keeping all fingers allowed).
-        extension_->extendRelocated(source, mode.mode, target, directions, alwaysRelocate, rng_, accept, terminate);
+        // CHANGE-MANIP-CONTACT: the fingers cannot move the object in this mode, or (goal
+        // expansion) they stop short of the goal; Algorithm 3 relocates before every integration,
+        // keeping all fingers allowed.
+        extension_->extendRelocated(source, mode.mode, target, directions, relocation == Relocation::kAlways, rng_,
+                                    accept, terminate);
     }
     return solution_ == nullptr;
 }
@@ -405,7 +412,7 @@ void ContactModeTree::iterate(const ompl::base::PlannerTerminationCondition& ptc
     const std::size_t nodes = motions_.size();
     for (std::size_t i = 0; i < nodes && !ptc; ++i) {
         if (motions_[i]->intermediate) continue;
-        if (!growNode(motions_[i].get(), goalDraw ? goalTargetFor(*motions_[i]) : random, true, ptc)) return;
+        if (!growNode(motions_[i].get(), goalDraw ? goalTargetFor(*motions_[i]) : random, Relocation::kAlways, ptc)) return;
     }
 }
 

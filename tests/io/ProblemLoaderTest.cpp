@@ -1,9 +1,7 @@
 #include "cmgp/io/ProblemLoader.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -770,9 +768,6 @@ TEST(ProblemLoader, RejectsNonScalarPlannerValues) {
 
 // ---------------------------------------------------------------- scaling
 
-// Tries per timing; the fastest is the one least disturbed by other load on the machine.
-constexpr int kTimingTries = 3;
-
 // kBase with `count` more obstacles: 0.1 m boxes, each turned a little more, in rows of 50 spaced
 // 0.4 m apart above the bounds (y >= 5), so they stay apart from each other and from the block.
 std::string withSmallBoxes(int count) {
@@ -783,17 +778,6 @@ std::string withSmallBoxes(int count) {
                  "}}\n";
     }
     return replaced(kBase, "friction: {environment", boxes + "friction: {environment");
-}
-
-double fastestParseSeconds(const std::string& yaml) {
-    double fastest = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < kTimingTries; ++i) {
-        const auto start = std::chrono::steady_clock::now();
-        const Problem problem = parseProblem(yaml, "p.yaml");
-        fastest = std::min(fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-        EXPECT_GT(problem.environment.size(), 2u);
-    }
-    return fastest;
 }
 
 // Numbers at the edges of the ranges of ProblemLoader.h load, and the geometry at the edge of the
@@ -884,17 +868,13 @@ TEST(ProblemLoader, StreamedAndKeptEnvironmentsAgree) {
     expectRejected(mutated("friction: {", "environment: []\nfriction: {"), "environment: duplicate key");
 }
 
-TEST(ProblemLoader, LoadingTimeGrowsNearLinearlyWithTheObstacleCount) {
-    // 8 times the obstacles (500 -> 4000): the near-linear load takes 5 to 8 times as long; the
-    // quadratic union and snapping it replaced took about 50 times as long (0.13 s -> 6.5 s). The
-    // bound lies between the two, a factor of 2 or more from each.
-    constexpr int kFewObstacles = 500;
-    constexpr int kGrowth = 8;
-    constexpr double kMaxTimeGrowth = 24.0;
-    const double few = fastestParseSeconds(withSmallBoxes(kFewObstacles));
-    const double many = fastestParseSeconds(withSmallBoxes(kGrowth * kFewObstacles));
-    EXPECT_LT(many / few, kMaxTimeGrowth) << kFewObstacles << " obstacles: " << few << " s, " << kGrowth * kFewObstacles
-                                          << ": " << many << " s";
+TEST(ProblemLoader, ThousandsOfSeparateObstaclesStaySeparate) {
+    // The near-linear load (its time is measured by scripts/load-scaling.sh) must not merge or drop
+    // obstacles that do not touch: every box is an environment outline of its own.
+    constexpr int kObstacles = 4000;
+    const std::size_t base = parseProblem(kBase, "p.yaml").environment.size();
+    const Problem problem = parseProblem(withSmallBoxes(kObstacles), "p.yaml");
+    EXPECT_EQ(problem.environment.size(), base + kObstacles);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <ompl/control/PathControl.h>
 #include <ompl/control/PlannerData.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -190,8 +191,8 @@ TEST(ContactModeRRT, SetupParametersRouteToPlannerAndPhysics) {
 
 TEST(ContactModeRRT, HonoursATerminationFiredFromAnotherThread) {
     // Problem 06 is the hardest reference problem: the search is still running when another thread
-    // terminates it; solve() must return promptly (the 50 ms bound is measured in benchmarks/; this
-    // test only guards against ignoring the request).
+    // terminates it; solve() must return (ctest's timeout catches one that ignores the request; the
+    // 50 ms bound is measured in benchmarks/).
     ManipulationSetup setup(loadProblem(test::problemPath("06_inhand_t_shape")));
     setup.setup();
     ompl::base::PlannerTerminationCondition ptc(ompl::base::plannerNonTerminatingCondition());
@@ -199,12 +200,82 @@ TEST(ContactModeRRT, HonoursATerminationFiredFromAnotherThread) {
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
         ptc.terminate();
     });
-    const auto start = std::chrono::steady_clock::now();
     const ompl::base::PlannerStatus status = setup.getPlanner()->solve(ptc);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stopper.join();
     EXPECT_NE(status, ompl::base::PlannerStatus::CRASH);
-    EXPECT_LT(seconds, 5.0);
+}
+
+// One goal expansion of the start node and nothing else, under a chosen relocation policy.
+class GoalExpansionProbe : public ContactModeRRT {
+public:
+    GoalExpansionProbe(const ompl::control::SpaceInformationPtr& si, Relocation relocation)
+        : ContactModeRRT(si, "GoalExpansionProbe"), relocation_(relocation) {}
+
+    // A child of the start node: whether its fingers were relocated first, the environment
+    // contact states of its move, and whether it ended in the goal.
+    struct Child {
+        bool relocated;
+        std::vector<ContactState> mode;
+        bool inGoal;
+    };
+    std::vector<Child> children() const {
+        std::vector<Child> children;
+        const Motion* root = motions_.front().get();
+        for (const std::unique_ptr<Motion>& motion : motions_) {
+            if (motion->intermediate || motion->parent == nullptr) continue;
+            Child child{motion->parent != root, {}, pdef_->getGoal()->isSatisfied(motion->state)};
+            for (const FeatureMode& contact : motion->control->as<ControlType>()->move.mode) {
+                child.mode.push_back(contact.state);
+            }
+            children.push_back(std::move(child));
+        }
+        return children;
+    }
+
+protected:
+    // The first iteration grows the start node; the iteration limit stops the search after it.
+    void iterate(const ompl::base::PlannerTerminationCondition& ptc) override {
+        if (iterations_++ > 0) return;
+        Motion* root = motions_.front().get();
+        growNode(root, goalTargetFor(*root), relocation_, ptc);
+    }
+
+private:
+    Relocation relocation_;
+};
+
+TEST(ContactModeRRT, AGoalExpansionRegraspsWhereTheHeldFingersStopShortOfTheGoal) {
+    // Problem 01 with one finger high on the left face and one on the top face: they pivot the
+    // block about its right corner toward the goal but cannot lower it past the balance point, so
+    // the held motion stops short of the goal. Under kWhenHeldFallsShort (goal expansion) the same
+    // mode is also tried with relocated grasps; under kWhenHeldCannotMove (growth toward a random
+    // sample) a mode whose held motion moved the block is never relocated.
+    Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
+    problem.initialFingers = {Vector2(-1.0, 0.8), Vector2(0.38, 1.0)};
+    for (const bool fallsShort : {true, false}) {
+        SCOPED_TRACE(fallsShort ? "kWhenHeldFallsShort" : "kWhenHeldCannotMove");
+        ManipulationSetup setup(problem);
+        const auto relocation = fallsShort ? ContactModeRRT::Relocation::kWhenHeldFallsShort
+                                           : ContactModeRRT::Relocation::kWhenHeldCannotMove;
+        auto probe = std::make_shared<GoalExpansionProbe>(setup.getSpaceInformation(), relocation);
+        setup.setPlanner(probe);
+        setup.setup();
+        // The limit is tested inside the integrations: a limit of 2 lets the first iteration finish.
+        setup.solve(iterationLimit(*probe, 2));
+        const std::vector<GoalExpansionProbe::Child> children = probe->children();
+        std::size_t heldShort = 0;
+        std::size_t relocatedAfterHeld = 0;
+        for (const GoalExpansionProbe::Child& held : children) {
+            if (held.relocated) continue;
+            EXPECT_FALSE(held.inGoal);
+            ++heldShort;
+            relocatedAfterHeld += std::count_if(children.begin(), children.end(), [&](const auto& other) {
+                return other.relocated && other.mode == held.mode;
+            });
+        }
+        EXPECT_GT(heldShort, 0u) << "the held fingers move the block";
+        EXPECT_EQ(relocatedAfterHeld > 0, fallsShort);
+    }
 }
 
 TEST(ContactModeRRT, ReportsAnInvalidStart) {

@@ -73,6 +73,15 @@ struct ContactModePlannerStatistics {
  */
 class ContactModeRRT : public ompl::base::Planner {
 public:
+    /// When growNode() tries CHANGE-MANIP-CONTACT under a mode.
+    enum class Relocation {
+        kWhenHeldCannotMove,    ///< only when the held fingers cannot move the object (Algorithm 2)
+        /// also when the held fingers' motion stops short of the target: the grasp the motion
+        /// still ahead needs is chosen while the object can still be regrasped (goal expansion)
+        kWhenHeldFallsShort,
+        kAlways,  ///< before every integration, keeping all fingers allowed (Algorithm 3)
+    };
+
     /// \brief A parameter ContactModeRRT declares to OMPL and the values its setter accepts.
     struct ParameterRange {
         const char* name;             ///< e.g. "goal_bias"
@@ -216,12 +225,11 @@ protected:
      * \brief Grows `node` toward `target` under every mode of its contacts.
      * @param[in,out] node the tree node to grow (its contacts and modes are computed once)
      * @param[in] target target pose X_WO
-     * @param[in] alwaysRelocate relocate (keeping all fingers allowed) before every integration, as
-     * Algorithm 3 does; otherwise relocate only when the held fingers cannot move the object
+     * @param[in] relocation when to relocate the fingers
      * @param[in] ptc termination condition
      * @return false once a node satisfies the goal
      */
-    bool growNode(Motion* node, const Pose2& target, bool alwaysRelocate,
+    bool growNode(Motion* node, const Pose2& target, Relocation relocation,
                   const ompl::base::PlannerTerminationCondition& ptc);
 
     /// \brief Draws a target pose uniformly in the problem's bounds.

@@ -76,34 +76,30 @@ struct PlanCheckerTolerances {
     double normalMatchCosine{0.98};
 };
 
-/// \brief One broken rule at one step.
 struct PlanViolation {
     /// Index into Plan::steps: the later step of a transition (rules 3, 4, 6), the step that
     /// declares them (rule 7: its labels and forces belong to the motion to the next step).
     std::size_t step{0};
     std::string rule;     ///< stable id, see the file comment
-    std::string message;  ///< what is wrong, with the numbers and their limits
+    std::string message;  ///< with the numbers and their limits
 };
 
 /// \brief The outcome of checkPlan(): at most one violation per (step, rule), ordered by step.
 struct PlanCheckReport {
-    std::vector<PlanViolation> violations;  ///< every broken rule, ordered by step
-    std::size_t steps{0};  ///< number of steps checked
+    std::vector<PlanViolation> violations;
+    std::size_t steps{0};
     /// The largest gap [m], at either pose of its motion, of an environment contact the plan loads
     /// with a force (empty when it declares none): what rule 3 holds to eps_gap.
     std::optional<double> largestLoadedGap;
     double gapLimit{0.0};  ///< eps_gap of the problem [m]
-    /// \brief Whether the plan passed.
-    /// @return true when there are no violations
     bool valid() const { return violations.empty(); }
-    /// \brief The number of violations of one rule.
-    /// @param[in] rule a stable rule id, e.g. "penetration"
-    /// @return how many steps break it
+    /// How many steps break `rule`, a stable id such as "penetration".
     std::size_t count(const std::string& rule) const;
 };
 
 /**
- * \brief Checks a plan against every validity rule of the plan format.
+ * \brief Checks a plan against every validity rule of the plan format. `problem`'s name is not
+ * compared; any plan content is accepted (bad content is reported, never thrown).
  *
  * Move k -> k+1 (rule 3): the candidate pairs are ContactDetector::contacts() at X_k within the
  * pairing band, each measured to its edge segment (followPair) at X_k and X_k+1; a pair carries
@@ -120,10 +116,6 @@ struct PlanCheckReport {
  * relocation and at the last step; declared environment contacts are matched to the pairs of step k
  * by point and normal, and their forces applied there.
  *
- * @param[in] problem the loaded problem the plan claims to solve (its name is not compared)
- * @param[in] plan the plan; any content is accepted (bad content is reported, never thrown)
- * @param[in] tolerances the rule limits and the checker's numerical tolerances
- * @return the violations found and the number of steps checked
  * @throws cmgp::Exception only if the problem's geometry or tolerances.pairingBand are rejected by
  *         ContactDetector (never for a loaded problem and the default tolerances)
  */
@@ -133,23 +125,18 @@ PlanCheckReport checkPlan(const Problem& problem, const Plan& plan, const PlanCh
  * \brief Rule 5, and the loader's at-rest rule: whether the object is in static equilibrium at X_WO
  * with the fingers `fingers_O` and the environment pairs whose gap is at most eps_gap, all sticking
  * (vertical world; in the planar world the support holds a resting object).
- * @param[in] problem a loaded problem (outline, centre of mass and environment derived)
- * @param[in] X_WO object pose in the world
- * @param[in] fingers_O finger contact points p_OF [m], object frame; nullopt (or no entry) = not touching
+ * `problem` must be loaded (outline, centre of mass and environment derived). `fingers_O` are the
+ * finger contact points p_OF [m] in the object frame; nullopt (or no entry) = not touching.
  * @return nothing when at rest; else one clause with the unbalanced force and torque and their limits
  */
 std::optional<std::string> restViolation(const Problem& problem, const Pose2& X_WO,
                                          const std::vector<std::optional<Vector2>>& fingers_O);
 
-/// \brief One line for a violation.
-/// @param[in] violation a violation from checkPlan()
-/// @return "step <k>: <rule>: <message>", e.g. "step 12: penetration: the object penetrates the
-/// environment by 3.1 mm (limit 2 mm)"
+/// "step <k>: <rule>: <message>", e.g. "step 12: penetration: the object penetrates the environment
+/// by 3.1 mm (limit 2 mm)".
 std::string formatViolation(const PlanViolation& violation);
 
-/// \brief One line for a report.
-/// @param[in] report a report from checkPlan()
-/// @return "valid: 234 steps, 0 violations" or "invalid: 3 violations in 234 steps"
+/// "valid: 234 steps, 0 violations" or "invalid: 3 violations in 234 steps".
 std::string formatSummary(const PlanCheckReport& report);
 
 }  // namespace cmgp

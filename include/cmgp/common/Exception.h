@@ -27,17 +27,11 @@ namespace cmgp {
  * error lines), so a line break quoted from a file, a key or an argument cannot break the one-line
  * "cmgp: error: <file>: <field path>: <what>" contract, and a 10 MB name or a 400-digit number is
  * not echoed whole.
- * @param[in] text any bytes
- * @return `text` with its control characters escaped and its quoted values capped
  */
 std::string singleLine(const std::string& text);
 
-/**
- * \brief `text` as the readers quote a key or a value of a file in a message: at most 60 bytes, cut
- * at a UTF-8 character boundary and marked "… (N more bytes)".
- * @param[in] text any bytes
- * @return `text`, or its cut
- */
+/// `text` as the readers quote a key or a value of a file in a message: at most 60 bytes, cut at a
+/// UTF-8 character boundary and marked "… (N more bytes)".
 std::string clipForMessage(const std::string& text);
 
 /**
@@ -48,17 +42,15 @@ std::string clipForMessage(const std::string& text);
  */
 class Exception : public std::runtime_error {
 public:
-    /// \brief An exception with the message `what`.
-    /// @param[in] what the message; what() returns singleLine(what)
+    /// what() returns singleLine(what).
     explicit Exception(const std::string& what) : std::runtime_error(singleLine(what)) {}
 };
 
 }  // namespace cmgp
 
 /**
- * \brief Throws cmgp::Exception unless `condition` holds.
- * @param condition the expression that must be true
- * @param message streamed into the exception's text, e.g. `"mu = " << mu << " is negative"`
+ * \brief Throws cmgp::Exception unless `condition` holds; `message` is streamed into its text, e.g.
+ * `"mu = " << mu << " is negative"`.
  * @throws cmgp::Exception with the streamed message when `condition` is false
  */
 #define CMGP_THROW_UNLESS(condition, message)        \
@@ -70,8 +62,5 @@ public:
         }                                            \
     } while (false)
 
-/**
- * \brief Checks an internal invariant with assert(): debug builds only, compiled out under NDEBUG.
- * @param condition the invariant
- */
+/// An internal invariant: assert(), compiled out under NDEBUG.
 #define CMGP_ASSERT(condition) assert(condition)

@@ -22,13 +22,9 @@ namespace cmgp {
 using Vector2 = Eigen::Vector2d;
 /// A 3-vector of doubles, e.g. a pose (x [m], y [m], theta [rad]).
 using Vector3 = Eigen::Vector3d;
-/// A 2x2 matrix of doubles, e.g. a rotation R(theta).
 using Matrix2 = Eigen::Matrix2d;
-/// A 3x3 matrix of doubles.
 using Matrix3 = Eigen::Matrix3d;
-/// A dynamic-size vector of doubles (QP variables, multipliers).
 using VectorX = Eigen::VectorXd;
-/// A dynamic-size matrix of doubles (QP data).
 using MatrixX = Eigen::MatrixXd;
 
 /// Body twist (v_x [m/s], v_y [m/s], omega [rad/s]), or a per-step displacement in the same units
@@ -41,26 +37,14 @@ using Wrench2 = Eigen::Vector3d;
 /// pi [rad]; angles are wrapped to [-pi, pi) (wrapAngle() in cmgp/math/Pose2.h, OMPL's SO(2) range).
 constexpr double kPi = 3.14159265358979323846;
 
-/**
- * \brief The 2D cross product.
- * @param[in] a first vector
- * @param[in] b second vector, in the same frame as a
- * @return a x b = a_x b_y - a_y b_x, positive when b is counter-clockwise from a
- */
+/// a x b = a_x b_y - a_y b_x (a and b in one frame): positive when b is counter-clockwise from a.
 inline double cross2(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-/**
- * \brief Rotates a vector by +90 degrees.
- * @param[in] r any 2-vector
- * @return J r = (-r_y, r_x), in the frame of r
- */
+/// J r = (-r_y, r_x): `r` rotated by +90 degrees, in its frame.
 inline Vector2 perpendicular(const Vector2& r) { return Vector2(-r.y(), r.x()); }
 
-/**
- * \brief The contact tangent of a normal (docs/mechanics.md 1.3); right-slide moves along +t.
- * @param[in] n unit contact normal pointing into the object, in any frame
- * @return t = (n_y, -n_x), the normal rotated by -90 degrees, in the frame of n
- */
+/// The contact tangent t = (n_y, -n_x) of a unit normal `n` pointing into the object, in the frame
+/// of n (docs/mechanics.md 1.3): right-slide moves along +t.
 inline Vector2 contactTangent(const Vector2& n) { return Vector2(n.y(), -n.x()); }
 
 }  // namespace cmgp

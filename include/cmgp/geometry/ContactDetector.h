@@ -35,31 +35,22 @@ struct ContactDetectorParameters {
 class ContactDetector {
 public:
     /**
-     * \brief Builds the outlines (unions) and the FCL broadphase once.
-     * @param[in] objectPieces convex CCW pieces [m], object frame O; the object is their union
-     * @param[in] environmentPieces convex CCW obstacles [m], world frame W; the environment is their
-     * union (may be empty)
-     * @param[in] parameters contact band and tolerated penetration [m]
+     * \brief Builds the outlines and the FCL broadphase once. The object is the union of
+     * `objectPieces` (convex CCW, object frame O [m]), the environment the union of
+     * `environmentPieces` (convex CCW, world frame W [m]; may be empty).
      * @throws cmgp::Exception if contactBand is not positive and finite, maxPenetration is negative
      * or not finite, the object has no pieces, a piece is not convex counter-clockwise, or the
      * object pieces do not form one connected region without holes
      */
     ContactDetector(const std::vector<Polygon>& objectPieces, const std::vector<Polygon>& environmentPieces,
                     ContactDetectorParameters parameters = {});
-    /// \brief Releases the FCL objects.
     ~ContactDetector();
-    /// \brief Takes over another detector's geometry; `other` is left empty and must not be queried.
-    /// @param[in,out] other the detector moved from
+    /// A moved-from detector must not be queried.
     ContactDetector(ContactDetector&& other) noexcept;
-    /// \brief Takes over another detector's geometry; `other` is left empty and must not be queried.
-    /// @param[in,out] other the detector moved from
-    /// @return *this
     ContactDetector& operator=(ContactDetector&& other) noexcept;
     ContactDetector(const ContactDetector&) = delete;
     ContactDetector& operator=(const ContactDetector&) = delete;
 
-    /// \brief The tolerances given at construction.
-    /// @return contact band and tolerated penetration [m]
     const ContactDetectorParameters& parameters() const;
 
     /**
@@ -68,7 +59,6 @@ public:
      * pairs, then vertex and edge index. A pair counts when -maxPenetration <= d <= contactBand
      * (docs/contacts.md 3.3): a deeper vertex gives no contact, so callers that must reject
      * penetration use penetrationDepth(). Every contact carries the features that touch.
-     * @param[in] X_WO object pose in the world
      * @return contacts with points p_WC [m], unit normals n_W into the object and signed distances [m]
      */
     std::vector<Contact> contacts(const Pose2& X_WO) const;
@@ -81,8 +71,7 @@ public:
      * for an environment vertex against an object edge, the same with the roles swapped (normal =
      * the object edge's inward normal, world frame). A vertex whose projection falls past an end of
      * the segment has left that edge: its distance is the (positive) distance to that end.
-     * @param[in] feature a feature reported by contacts() of this detector
-     * @param[in] X_WO object pose in the world
+     * `feature` must come from contacts() of this detector.
      * @return point p_W [m] on the edge segment, unit normal n_W into the object, signed distance [m],
      * `feature` copied through
      * @throws cmgp::Exception if an index of `feature` is out of range
@@ -94,11 +83,7 @@ public:
      * moves relative to the environment along t = (n_y, -n_x) of the pair's normal at X1 (positive =
      * right-slide, docs/contacts.md). Object vertex on an environment edge: (p_W(X2) - p_W(X1)) . t_W
      * of the vertex. Environment vertex v on an object edge: -(X2^-1 v - X1^-1 v) . t_O (t_O in the
-     * object frame).
-     * @param[in] feature a feature reported by contacts() of this detector
-     * @param[in] X1 object pose at the start of the motion
-     * @param[in] X2 object pose at its end
-     * @return the slip along +t [m]
+     * object frame). `feature` must come from contacts() of this detector.
      * @throws cmgp::Exception if an index of `feature` is out of range
      */
     double pairSlip(const ContactFeature& feature, const Pose2& X1, const Pose2& X2) const;
@@ -106,10 +91,7 @@ public:
     /**
      * \brief The exact signed distance of the object to the environment [m]: minus the largest
      * penetration depth (per convex pair, by SAT) when overlapping, else the separation; capped at
-     * `cap` (returned when nothing is closer than cap).
-     * @param[in] X_WO object pose in the world
-     * @param[in] cap largest distance of interest [m]; pieces farther than max(cap, 0) are not measured
-     * @return min(signed distance, cap) [m], negative when penetrating
+     * `cap` [m] (returned when nothing is closer; pieces farther than max(cap, 0) are not measured).
      */
     double signedDistance(const Pose2& X_WO, double cap) const;
 
@@ -117,35 +99,21 @@ public:
      * \brief True when `a` and `b` are the two descriptions of one corner contact: object vertex i
      * on environment edge j, and environment vertex k on object edge e, with i an end of e and k an
      * end of j (the same ring). A contact sliding past a corner hands over from one to the other.
-     * @param[in] a a feature reported by contacts()
-     * @param[in] b another feature reported by contacts()
-     * @return true when a and b are of different kinds, on the same environment ring, and describe
-     * one corner; false otherwise (also for a ring index out of range)
+     * False for a ring index out of range.
      */
     bool sameCorner(const ContactFeature& a, const ContactFeature& b) const;
 
-    /**
-     * \brief Largest penetration depth of the object into any environment piece (exact SAT).
-     * @param[in] X_WO object pose in the world
-     * @return max(0, -signedDistance(X_WO, 0)) [m]: 0 when clear or touching
-     */
+    /// Largest penetration depth [m] into any environment piece (exact SAT):
+    /// max(0, -signedDistance(X_WO, 0)), 0 when clear or touching.
     double penetrationDepth(const Pose2& X_WO) const;
 
-    /**
-     * \brief Boolean overlap test (FCL collide with libccd; the exact 2D test if FCL throws).
-     * @param[in] X_WO object pose in the world
-     * @return true when some object piece overlaps or touches some environment piece
-     */
+    /// Whether some object piece overlaps or touches some environment piece (FCL collide with
+    /// libccd; the exact 2D test if FCL throws).
     bool overlaps(const Pose2& X_WO) const;
 
-    /**
-     * \brief Clearance of a finger disk centred at p_W: the distance from p_W to the environment
-     * minus the radius [m]; negative when the disk penetrates.
-     * @param[in] p_W centre of the finger disk, world frame [m]
-     * @param[in] radius disk radius [m]
-     * @return the signed distance of p_W to the nearest environment piece minus radius [m];
-     * +infinity when the environment is empty
-     */
+    /// Clearance [m] of a finger disk of `radius` [m] centred at p_W: the signed distance of p_W to
+    /// the nearest environment piece minus the radius, negative when the disk penetrates, +infinity
+    /// when the environment is empty.
     double fingerClearance(const Vector2& p_W, double radius) const;
 
 private:

@@ -19,9 +19,7 @@ namespace cmgp {
  * replaced (the link stays a link); a character device, pipe or socket (`/dev/null`, a FIFO) is
  * written straight through, and so is an inherited descriptor named through `/dev/stdout`,
  * `/dev/fd/N` or `/proc/self/fd/N`. While a temporary file exists its name is registered for
- * unlinkPendingTemporaries().
- * @param[in] path destination file; its directory must exist
- * @param[in] contents the complete new contents (bytes, written unchanged)
+ * unlinkPendingTemporaries(). The directory of `path` must exist; `contents` are written unchanged.
  * @throws cmgp::Exception "<path>: cannot write: <reason>" on any failure; the temporary file is
  *         removed and `path` is left as it was
  */
@@ -31,8 +29,6 @@ void writeFileAtomically(const std::string& path, const std::string& contents);
  * \brief The file writeFileAtomically(path, ...) writes: `path` with its symbolic links followed
  * (through links that do not exist yet, too), or `path` itself when it names an inherited
  * descriptor (`/dev/stdout`, `/dev/fd/N`).
- * @param[in] path an output path
- * @return the path of the file that would be written
  */
 std::string writeTarget(const std::string& path);
 

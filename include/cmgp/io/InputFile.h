@@ -12,17 +12,17 @@
 
 namespace cmgp {
 
-/// \brief The default limit on the size of one input file [bytes]: 256 MiB, three times the 82 MB
+/// The default limit on the size of one input file [bytes]: 256 MiB, three times the 82 MB
 /// of a problem with 10^6 boxes, and small enough that reading it (and parsing it, a few times its
 /// size) fits the memory of a small machine.
 inline constexpr std::size_t kDefaultMaxInputBytes = std::size_t{256} << 20;
 
-/// \brief The environment variable that overrides kDefaultMaxInputBytes: a whole number of bytes >= 1.
+/// Overrides kDefaultMaxInputBytes: a whole number of bytes >= 1.
 inline constexpr const char* kMaxInputBytesVariable = "CMGP_MAX_INPUT_BYTES";
 
 /**
- * \brief The input size limit in force.
- * @return the value of CMGP_MAX_INPUT_BYTES when it is set, else kDefaultMaxInputBytes [bytes]
+ * \brief The input size limit in force [bytes]: CMGP_MAX_INPUT_BYTES when it is set, else
+ * kDefaultMaxInputBytes.
  * @throws cmgp::Exception "CMGP_MAX_INPUT_BYTES: expected a whole number of bytes >= 1, got \"...\""
  *         when the variable is set to anything else
  */
@@ -31,9 +31,6 @@ std::size_t maxInputBytes();
 /**
  * \brief Reads a whole input file (bytes unchanged), refusing one larger than `maxBytes`. Reading
  * stops as soon as the limit is passed, so an endless input (a device, a pipe) ends promptly.
- * @param[in] path file to read
- * @param[in] maxBytes the largest accepted size [bytes]
- * @return the file's contents
  * @throws cmgp::Exception "<path>: cannot read: <reason>" when the file is missing, is a directory
  *         or cannot be read, and "<path>: cannot read: larger than the input limit of N bytes
  *         (set CMGP_MAX_INPUT_BYTES to raise it)" when it is too large
@@ -42,8 +39,6 @@ std::string readInputFile(const std::string& path, std::size_t maxBytes);
 
 /**
  * \brief readInputFile() with the limit in force, maxInputBytes().
- * @param[in] path file to read
- * @return the file's contents
  * @throws cmgp::Exception as maxInputBytes() and readInputFile(path, maxBytes)
  */
 std::string readInputFile(const std::string& path);

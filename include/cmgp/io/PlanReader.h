@@ -21,9 +21,7 @@ namespace cmgp {
  * [normal, tangential] per finger; null where the finger is null). `planner` is optional; when
  * present it has `name`, `seed` and `tree_nodes` (non-negative integers), `time_s` (>= 0) and
  * `parameters` (an object of strings, kept in file order). Every number must be finite.
- * @param[in] json the JSON text
- * @param[in] sourceName stands for the file in messages
- * @return the plan, in the units and frames of Plan
+ * `sourceName` stands for the file in messages.
  * @throws cmgp::Exception "<file>: <field path>: <what is wrong>" for anything else, e.g.
  *         "plan.json: steps[3].pose: expected [x, y, theta] (3 finite numbers), got [1,2]",
  *         unknown or duplicate keys, wrong types, missing fields, lists and objects nested
@@ -33,9 +31,7 @@ namespace cmgp {
 Plan parsePlan(const std::string& json, const std::string& sourceName);
 
 /**
- * \brief Reads and parses a plan file.
- * @param[in] path the `cmgp-plan/1` JSON file
- * @return the plan
+ * \brief Reads and parses a `cmgp-plan/1` JSON file.
  * @throws cmgp::Exception "<path>: cannot read: <reason>" (also for a file larger than the input
  *         limit, see readInputFile()) or as parsePlan()
  */

@@ -17,8 +17,6 @@ namespace cmgp {
  * always gives the same bytes. `valid` and `violations` follow `solved` when the plan carries a
  * verdict (Plan::verdict), one violation per line. `finger_forces` is written only for steps that have forces;
  * `force` only for contacts that have one; a finger off the object is `null`.
- * @param[in] plan the plan, e.g. from buildPlan() or readPlan()
- * @return the JSON text
  * @throws cmgp::Exception "planToJson: <field path>: <what>" for a plan that could not be read
  *         back: no steps, a non-finite number, a finger_forces list whose length differs from
  *         fingers, or a force for a finger that is off the object.
@@ -26,9 +24,7 @@ namespace cmgp {
 std::string planToJson(const Plan& plan);
 
 /**
- * \brief Writes planToJson(plan) to `path` atomically (see writeFileAtomically()).
- * @param[in] path destination file; its directory must exist
- * @param[in] plan the plan to write
+ * \brief Writes planToJson(plan) to `path` (whose directory must exist) with writeFileAtomically().
  * @throws cmgp::Exception as planToJson(), or "<path>: cannot write: <reason>"
  */
 void writePlan(const std::string& path, const Plan& plan);

@@ -48,174 +48,89 @@ namespace cmgp {
  */
 class ProblemBuilder {
 public:
-    /** \brief A closed interval [min, max] of one pose axis: [m] for x and y, [rad] for theta. */
+    /// A closed interval [min, max] of one pose axis: [m] for x and y, [rad] for theta.
     using Range = std::pair<double, double>;
 
-    /**
-     * \brief An empty problem named `name`; every other field is unset.
-     * @param[in] name the problem's `name` ([a-z0-9_]+, checked by build())
-     */
+    /// An empty problem; `name` ([a-z0-9_]+) is checked by build().
     explicit ProblemBuilder(std::string name);
 
-    /**
-     * \brief `description`.
-     * @param[in] text one line of text
-     * @return *this, for chaining
-     */
+    // Each setter names its field of the problem format; all return *this.
+
+    /// `description`: one line of text.
     ProblemBuilder& description(std::string text);
 
-    /**
-     * \brief `world: {type: vertical, gravity}`.
-     * @param[in] gravity_W gravity in the world frame [m/s^2]
-     * @return *this, for chaining
-     */
+    /// `world: {type: vertical, gravity}`, gravity_W [m/s^2].
     ProblemBuilder& verticalWorld(const Vector2& gravity_W);
 
-    /**
-     * \brief `world: {type: planar, support: {max_force, max_torque}}`: a table top seen from
-     * above whose support is the ellipsoidal limit surface with these limits.
-     * @param[in] maxForce f_max [N], > 0
-     * @param[in] maxTorque m_max [N m] about the centre of mass, > 0
-     * @return *this, for chaining
-     */
+    /// `world: {type: planar, support: {max_force, max_torque}}`: a table top seen from above whose
+    /// support is the ellipsoidal limit surface with f_max [N] > 0 and m_max [N m] > 0 about the
+    /// centre of mass.
     ProblemBuilder& planarWorld(double maxForce, double maxTorque);
 
-    /**
-     * \brief `world: {type: planar, support: {friction}}`: Coulomb support friction with uniform
-     * pressure; the loader derives f_max = mu m g and m_max = mu m g c (see the problem format).
-     * @param[in] mu support friction coefficient (dimensionless), >= 0
-     * @return *this, for chaining
-     */
+    /// `world: {type: planar, support: {friction}}`: Coulomb support friction `mu` >= 0 with
+    /// uniform pressure; the loader derives f_max = mu m g and m_max = mu m g c (see the problem format).
     ProblemBuilder& planarWorldWithFriction(double mu);
 
-    /**
-     * \brief Appends to `object.pieces`.
-     * @param[in] piece_O a convex counter-clockwise polygon, body frame [m]
-     * @return *this, for chaining
-     */
+    /// Appends to `object.pieces` a convex counter-clockwise polygon, body frame [m].
     ProblemBuilder& addObjectPiece(Polygon piece_O);
 
-    /**
-     * \brief `object.mass`.
-     * @param[in] mass the object's mass [kg], > 0
-     * @return *this, for chaining
-     */
+    /// `object.mass` [kg], > 0.
     ProblemBuilder& mass(double mass);
 
-    /**
-     * \brief `object.center_of_mass` (default: the area centroid).
-     * @param[in] p_OCm body frame [m]
-     * @return *this, for chaining
-     */
+    /// `object.center_of_mass`, body frame [m] (default: the area centroid).
     ProblemBuilder& centerOfMass(const Vector2& p_OCm);
 
-    /**
-     * \brief Appends `{name, polygon}` to `environment`.
-     * @param[in] name the obstacle's name (may be empty: no name)
-     * @param[in] polygon_W a convex counter-clockwise polygon, world frame [m]
-     * @return *this, for chaining
-     */
+    /// Appends `{name, polygon}` to `environment`: a convex counter-clockwise polygon, world frame
+    /// [m]; an empty name means no name.
     ProblemBuilder& addObstacle(std::string name, Polygon polygon_W);
 
-    /**
-     * \brief Appends `{name, box: {center, size, angle}}` to `environment`.
-     * @param[in] name the obstacle's name (may be empty: no name)
-     * @param[in] center_W the box centre, world frame [m]
-     * @param[in] size full width and height [m], both > 0
-     * @param[in] angle rotation of the box about its centre [rad]
-     * @return *this, for chaining
-     */
+    /// Appends `{name, box: {center, size, angle}}` to `environment`: centre in the world frame [m],
+    /// full width and height [m] (both > 0), rotation about the centre [rad].
     ProblemBuilder& addBoxObstacle(std::string name, const Vector2& center_W, const Vector2& size,
                                    double angle = 0.0);
 
-    /**
-     * \brief `friction: {environment, manipulator}`.
-     * @param[in] muEnvironment Coulomb coefficient object-environment (dimensionless), >= 0
-     * @param[in] muManipulator Coulomb coefficient object-finger (dimensionless), >= 0
-     * @return *this, for chaining
-     */
+    /// `friction: {environment, manipulator}`: Coulomb coefficients object-environment and
+    /// object-finger, each >= 0.
     ProblemBuilder& friction(double muEnvironment, double muManipulator);
 
-    /**
-     * \brief `fingers: {count, radius}`.
-     * @param[in] count number of point fingers, >= 1
-     * @param[in] radius radius [m] of the disk around each contact point that must clear the environment, >= 0
-     * @return *this, for chaining
-     */
+    /// `fingers: {count, radius}`: count >= 1 point fingers; `radius` [m] >= 0 is the disk around
+    /// each contact point that must clear the environment.
     ProblemBuilder& fingers(int count, double radius);
 
-    /**
-     * \brief `fingers.max_normal_force` (default: unlimited).
-     * @param[in] force limit per finger [N], > 0
-     * @return *this, for chaining
-     */
+    /// `fingers.max_normal_force` [N] per finger, > 0 (default: unlimited).
     ProblemBuilder& maxFingerNormalForce(double force);
 
-    /**
-     * \brief Appends to `fingers.forbidden_segments`.
-     * @param[in] segment_O a part of the outline, body frame [m]
-     * @return *this, for chaining
-     */
+    /// Appends to `fingers.forbidden_segments` a part of the outline, body frame [m].
     ProblemBuilder& addForbiddenSegment(const Segment& segment_O);
 
-    /**
-     * \brief Appends to `fingers.workspaces` (give one per finger).
-     * @param[in] box_W world-frame box [m]
-     * @return *this, for chaining
-     */
+    /// Appends to `fingers.workspaces` a world-frame box [m] (give one per finger).
     ProblemBuilder& addFingerWorkspace(const Box2& box_W);
 
-    /**
-     * \brief `fingers.initial`.
-     * @param[in] p_OF one contact point per finger on the outline, body frame [m]
-     * @return *this, for chaining
-     */
+    /// `fingers.initial`: one contact point per finger on the outline, body frame [m].
     ProblemBuilder& initialFingers(std::vector<Vector2> p_OF);
 
-    /**
-     * \brief `start`.
-     * @param[in] X_WO the object's start pose: x [m], y [m], theta [rad]
-     * @return *this, for chaining
-     */
+    /// `start`: x [m], y [m], theta [rad].
     ProblemBuilder& start(const Pose2& X_WO);
 
-    /**
-     * \brief `goal: {pose, tolerance}`.
-     * @param[in] X_WO the goal pose: x [m], y [m], theta [rad]
-     * @param[in] tolerance radii r_x [m], r_y [m], r_theta [rad] of the goal ellipsoid, each > 0;
-     *            an empty radius ignores that axis
-     * @return *this, for chaining
-     */
+    /// `goal: {pose, tolerance}`: radii r_x [m], r_y [m], r_theta [rad] of the goal ellipsoid, each
+    /// > 0; an empty radius ignores that axis.
     ProblemBuilder& goal(const Pose2& X_WO, const std::array<std::optional<double>, 3>& tolerance);
 
-    /**
-     * \brief `bounds`.
-     * @param[in] xyTheta sampling ranges of x [m], y [m] and theta [rad], each min < max
-     * @return *this, for chaining
-     */
+    /// `bounds`: sampling ranges of x [m], y [m] and theta [rad], each min < max.
     ProblemBuilder& bounds(const std::array<Range, 3>& xyTheta);
 
-    /**
-     * \brief Appends `key: value` to the `planner:` block: a planner parameter override.
-     * @param[in] key a parameter name the planner declares to OMPL, e.g. "goal_bias"
-     * @param[in] value its value as a string, e.g. "0.25" (its unit is the parameter's)
-     * @return *this, for chaining
-     */
+    /// Appends `key: value` to the `planner:` block, e.g. ("goal_bias", "0.25"): a parameter the
+    /// planner declares to OMPL, in that parameter's unit.
     ProblemBuilder& plannerParameter(std::string key, std::string value);
 
-    /**
-     * \brief The `cmgp-problem/1` YAML file the fields describe (fields never set are absent).
-     * Numbers are written in their shortest exact form, so they read back bit for bit; a
-     * non-finite number is written as YAML's .inf or .nan, which build() rejects.
-     * @return the YAML text
-     */
+    /// The `cmgp-problem/1` YAML the fields describe (fields never set are absent). Numbers are
+    /// written in their shortest exact form, so they read back bit for bit; a non-finite number is
+    /// written as YAML's .inf or .nan, which build() rejects.
     std::string toYaml() const;
 
     /**
-     * \brief parseProblem(toYaml(), "<name> (ProblemBuilder)", options): the validated problem
-     * with every derived field filled as loadProblem() fills it.
-     * @param[in] options the tolerated start penetration [m]
-     * @return the validated problem; sourcePath is "<name> (ProblemBuilder)"
+     * \brief parseProblem(toYaml(), "<name> (ProblemBuilder)", options): the validated problem with
+     * every derived field filled as loadProblem() fills it; sourcePath is "<name> (ProblemBuilder)".
      * @throws cmgp::Exception "<name> (ProblemBuilder): <field path>: <what is wrong>" for a field
      *         that breaks a rule of the format or a required field never set
      */

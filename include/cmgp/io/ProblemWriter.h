@@ -19,16 +19,12 @@ namespace cmgp {
  * written as polygons (boxes are not recovered), the centre of mass and the planar support limits
  * explicitly (`support: {max_force, max_torque}`, or `{friction: 0}` for a support without
  * friction), and optional fields only when set. The problem is not validated here: a problem that
- * breaks a rule of the format is written as it is and rejected when read.
- * @param[in] problem any problem, e.g. from ProblemBuilder or loadProblem()
- * @return the YAML text, ending with a newline
+ * breaks a rule of the format is written as it is and rejected when read. The text ends with a newline.
  */
 std::string problemToYaml(const Problem& problem);
 
 /**
- * \brief Writes problemToYaml(problem) to `path` atomically (see writeFileAtomically()).
- * @param[in] path destination file; its directory must exist
- * @param[in] problem the problem to write
+ * \brief Writes problemToYaml(problem) to `path` (whose directory must exist) with writeFileAtomically().
  * @throws cmgp::Exception "<path>: cannot write: <reason>"
  */
 void writeProblem(const std::string& path, const Problem& problem);

@@ -23,8 +23,8 @@
 
 namespace cmgp {
 
-/// \brief Where a planner's time goes (seconds of wall time) and how much work it did; safe to read
-/// while solve() runs.
+/// Where a planner's time goes (seconds of wall time) and how much work it did; safe to read while
+/// solve() runs.
 struct ContactModePlannerStatistics {
     std::size_t modeEnumerations{0};  ///< tree nodes whose contacts and modes were computed
     std::size_t integrations{0};      ///< FORWARD-INTEGRATE calls
@@ -73,35 +73,28 @@ struct ContactModePlannerStatistics {
  */
 class ContactModeRRT : public ompl::base::Planner {
 public:
-    /// \brief A parameter ContactModeRRT declares to OMPL and the values its setter accepts.
+    /// A parameter declared to OMPL and the values its setter accepts (anything else throws).
     struct ParameterRange {
         const char* name;             ///< e.g. "goal_bias"
-        NumericRange range;           ///< what the setter accepts; anything else throws
+        NumericRange range;
         const char* rangeSuggestion;  ///< OMPL's "low:step:high" suggestion for tuning tools
     };
-    /// \brief Every parameter declared to OMPL with its accepted range (the table the setters check).
-    /// @return goal_bias, rotation_weight, relocation_attempts, stability_margin_threshold,
-    /// duplicate_distance, grasp_candidates
+    /// The table the setters check, one row per parameter named in the class comment.
     static const std::vector<ParameterRange>& parameterRanges();
 
-    /**
-     * \brief A planner on `si`; the spaces are checked by setup().
-     * @param[in] si control space information over a ManipulationStateSpace and ContactModeControlSpace
-     * @param[in] name the planner's name (getName(), Benchmark and log output)
-     */
+    /// `si` must be over a ManipulationStateSpace and a ContactModeControlSpace; setup() checks.
     explicit ContactModeRRT(const ompl::control::SpaceInformationPtr& si, const std::string& name = "ContactModeRRT");
-    /// \brief Frees the tree.
     ~ContactModeRRT() override;
 
     /**
-     * \brief Grows the tree until a node satisfies the goal or `ptc` holds. Nothing escapes: an
-     * exception inside is logged with OMPL_ERROR and returned as CRASH.
-     * @param[in] ptc termination condition, polled between node expansions and inside integrations
+     * \brief Grows the tree until a node satisfies the goal or `ptc` holds (polled between node
+     * expansions and inside integrations). Nothing escapes: an exception inside is logged with
+     * OMPL_ERROR and returned as CRASH.
      * @return EXACT_SOLUTION (the path to the goal node is added to the problem definition),
      * APPROXIMATE_SOLUTION (the path to the node nearest the goal), INVALID_START, TIMEOUT or CRASH
      */
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
-    /// \brief Frees the tree and resets every counter and statistic; the parameters stay.
+    /// Frees the tree and resets every counter and statistic; the parameters stay.
     void clear() override;
     /**
      * \brief Checks the spaces and creates the nearest-neighbour structure.
@@ -114,129 +107,92 @@ public:
      * `data` is an ompl::control::PlannerData; the relocated state inside a relocation edge is a
      * vertex too, though not a tree node), the goal vertex when solved, and the properties
      * "tree nodes", "path nodes", "path contact modes" and "relocations".
-     * @param[out] data the planner data to fill
      */
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
-    /// \brief Sets `goal_bias`: the probability of drawing the goal as the target.
-    /// @param[in] goalBias probability in [0, 1]
-    /// @throws cmgp::Exception if goalBias is outside [0, 1] (parameterRanges())
+    // Each setter throws cmgp::Exception for a value outside its parameterRanges() row.
+
+    /// `goal_bias`: the probability in [0, 1] of drawing the goal as the target.
     void setGoalBias(double goalBias);
-    /// \brief `goal_bias`.
-    /// @return the probability of drawing the goal as the target
     double getGoalBias() const { return goalBias_; }
-    /// \brief Sets `rotation_weight`: w_r of the nearest-neighbour metric |dp| + w_r |dtheta|.
-    /// @param[in] rotationWeight w_r [m/rad], > 0; read by the nearest-neighbour metric at every
-    /// query, so change it only on an empty tree
-    /// @throws cmgp::Exception if rotationWeight <= 0 (parameterRanges())
+    /// `rotation_weight`: w_r [m/rad] > 0 of the nearest-neighbour metric |dp| + w_r |dtheta|. Read
+    /// by the metric at every query, so change it only on an empty tree.
     void setRotationWeight(double rotationWeight);
-    /// \brief `rotation_weight`.
-    /// @return w_r [m/rad]
     double getRotationWeight() const { return rotationWeight_; }
-    /// \brief Sets `relocation_attempts`: finger relocations tried per mode when the fingers cannot
-    /// move the object.
-    /// @param[in] attempts number of attempts, >= 0
+    /// `relocation_attempts`: finger relocations tried per mode when the fingers cannot move the object.
     void setRelocationAttempts(unsigned int attempts);
-    /// \brief `relocation_attempts`.
-    /// @return finger relocations tried per mode
     unsigned int getRelocationAttempts() const { return relocationAttempts_; }
-    /// \brief Sets `stability_margin_threshold`: the minimum geometric stability margin of an edge's
-    /// mode and fingers.
-    /// @param[in] threshold margin [N, scaled wrench units]; negative = no filter
-    /// @throws cmgp::Exception if threshold is not finite (parameterRanges())
+    /// `stability_margin_threshold`: the minimum geometric stability margin [N, scaled wrench
+    /// units] of an edge's mode and fingers; negative = no filter.
     void setStabilityMarginThreshold(double threshold);
-    /// \brief `stability_margin_threshold`.
-    /// @return the minimum margin [N]; negative = no filter
     double getStabilityMarginThreshold() const { return stabilityMarginThreshold_; }
-    /// \brief Sets `duplicate_distance`: a new node closer than this times the object's
-    /// characteristic length l (eq. 8 metric) to a node with the same fingers is a duplicate and
-    /// not added. Relative, so that a problem scaled down keeps distinct nodes distinct.
-    /// @param[in] distance [l], >= 0
-    /// @throws cmgp::Exception if distance < 0 (parameterRanges())
+    /// `duplicate_distance` [l] >= 0: a new node closer than this times the object's characteristic
+    /// length l (eq. 8 metric) to a node with the same fingers is a duplicate and not added.
+    /// Relative, so that a problem scaled down keeps distinct nodes distinct.
     void setDuplicateDistance(double distance);
-    /// \brief `duplicate_distance`.
-    /// @return the duplicate distance [l]
     double getDuplicateDistance() const { return duplicateDistance_; }
-    /// \brief Sets `grasp_candidates`: the grasp choice of a relocation, how many relocated grasps
+    /// `grasp_candidates` in [1, 1000]: the grasp choice of a relocation, how many relocated grasps
     /// are integrated before the one whose motion ends nearest the target is kept
-    /// (ModeGuidedExtension::Settings::graspCandidates).
-    /// @param[in] candidates in [1, 1000]; 1 keeps the first grasp that moves the object
-    /// @throws cmgp::Exception outside [1, 1000] (parameterRanges())
+    /// (ModeGuidedExtension::Settings::graspCandidates); 1 keeps the first grasp that moves the object.
     void setGraspCandidates(unsigned int candidates);
-    /// \brief `grasp_candidates`.
-    /// @return relocated grasps integrated per choice
     unsigned int getGraspCandidates() const { return graspCandidates_; }
 
-    /// \brief The number of nodes in the tree (safe to read while solve() runs).
-    /// @return tree nodes, including the start
+    // The counters are safe to read while solve() runs.
+
+    /// Including the start.
     std::size_t treeNodes() const { return treeNodes_.load(); }
-    /// \brief The number of iterations since the last clear() (safe to read while solve() runs).
-    /// @return iterations
+    /// Since the last clear().
     std::size_t iterations() const { return iterations_.load(); }
-    /// \brief The number of finger relocations integrated: candidates whose kept fingers held the
-    /// object, whose fingers were placed and whose first step moves the object (safe to read while
-    /// solve() runs).
-    /// @return relocations
+    /// Relocations integrated: candidates whose kept fingers held the object, whose fingers were
+    /// placed and whose first step moves the object.
     std::size_t relocations() const;
-    /// \brief The number of integration steps taken (safe to read while solve() runs).
-    /// @return integration steps
     std::size_t integrationSteps() const;
-    /// \brief The number of nodes on the last solution path (exact or approximate).
-    /// @return path nodes, including the start; 0 before a solution
+    /// Nodes on the last solution path (exact or approximate), including the start; 0 before one.
     std::size_t pathNodes() const { return pathNodes_.load(); }
-    /// \brief The number of contact modes on the last solution path (pathStatistics()).
-    /// @return contact modes; 0 before a solution
+    /// Contact modes on the last solution path (pathStatistics()); 0 before one.
     std::size_t pathContactModes() const { return pathContactModes_.load(); }
-    /// \brief Work and time spent so far (reset by clear()).
-    /// @return counters and wall-time totals [s]
+    /// Reset by clear().
     ContactModePlannerStatistics statistics() const;
 
 protected:
-    /// \brief A tree node: the state reached, the edge (control, duration in steps) from its parent.
+    /// A tree node: the state reached and the edge (control, duration in steps) from its parent.
     struct Motion {
-        ompl::base::State* state{nullptr};          ///< the state reached, owned by the planner
-        ompl::control::Control* control{nullptr};   ///< the edge's control; null for a start node
-        unsigned int steps{0};                      ///< the edge's duration in propagation steps
+        ompl::base::State* state{nullptr};          ///< owned by the planner
+        ompl::control::Control* control{nullptr};   ///< null for a start node
+        unsigned int steps{0};                      ///< in propagation steps
         Motion* parent{nullptr};                    ///< null for a start node
-        Pose2 pose;                      ///< object pose of `state`
-        bool goalExpanded{false};        ///< already grown toward the goal
+        Pose2 pose;                      ///< X_WO of `state`
+        bool goalExpanded{false};
         /// A relocation's state (the parent's pose, new fingers): the first half of its child's
         /// edge, as the fingers of an edge in the authors' tree. Not a tree node: not counted, never
         /// grown, not a nearest neighbour.
         bool intermediate{false};
-        std::optional<std::vector<Contact>> contacts_W;  ///< environment contacts (lazily)
-        std::optional<std::vector<EnumeratedMode>> modes;  ///< their modes (lazily)
+        std::optional<std::vector<Contact>> contacts_W;  ///< environment contacts, computed lazily
+        std::optional<std::vector<EnumeratedMode>> modes;  ///< computed lazily
     };
 
-    /// \brief One iteration of Algorithm 2: pick a target and the nodes to grow, and grow them.
-    /// @param[in] ptc termination condition
+    /// One iteration of Algorithm 2: pick a target and the nodes to grow, and grow them.
     virtual void iterate(const ompl::base::PlannerTerminationCondition& ptc);
 
     /**
-     * \brief Grows `node` toward `target` under every mode of its contacts.
-     * @param[in,out] node the tree node to grow (its contacts and modes are computed once)
-     * @param[in] target target pose X_WO
-     * @param[in] alwaysRelocate relocate (keeping all fingers allowed) before every integration, as
-     * Algorithm 3 does; otherwise relocate only when the held fingers cannot move the object
-     * @param[in] ptc termination condition
+     * \brief Grows `node` toward the pose `target` under every mode of its contacts (computed once
+     * per node). With `alwaysRelocate`, relocates (keeping all fingers allowed) before every
+     * integration, as Algorithm 3 does; otherwise only when the held fingers cannot move the object.
      * @return false once a node satisfies the goal
      */
     bool growNode(Motion* node, const Pose2& target, bool alwaysRelocate,
                   const ompl::base::PlannerTerminationCondition& ptc);
 
-    /// \brief Draws a target pose uniformly in the problem's bounds.
-    /// @return X_WO with x, y, theta uniform in the problem's bounds
+    /// X_WO with x, y, theta uniform in the problem's bounds.
     Pose2 sampleTargetPose();
-    /// \brief The goal as a target for `node`; the goal must be a GoalSampleableRegion.
-    /// @param[in] node the node to grow
-    /// @return a ManipulationGoal's pose with its unconstrained axes taken from the node's pose, or
-    /// the pose of one sample of another goal
+    /// The goal (a GoalSampleableRegion) as a target for `node`: a ManipulationGoal's pose with its
+    /// unconstrained axes taken from the node's pose, or the pose of one sample of another goal.
     Pose2 goalTargetFor(const Motion& node) const;
 
-    std::vector<std::unique_ptr<Motion>> motions_;  ///< every node, in insertion order
-    std::atomic<std::size_t> iterations_{0};  ///< iterations since the last clear()
-    ompl::RNG rng_;                 ///< the planner's random numbers (seeded through ompl::RNG)
-    const ManipulationStateSpace* space_{nullptr};  ///< the state space, set by setup()
+    std::vector<std::unique_ptr<Motion>> motions_;  ///< in insertion order
+    std::atomic<std::size_t> iterations_{0};
+    ompl::RNG rng_;                 ///< seeded through ompl::RNG
+    const ManipulationStateSpace* space_{nullptr};  ///< set by setup()
 
 private:
     /// A node reached from `parent` (null: a start) by an edge of `kind` lasting `steps`; the
@@ -261,7 +217,7 @@ private:
     unsigned int graspCandidates_{1};
 
     const ompl::control::SpaceInformation* siC_{nullptr};  ///< si_ as control space information (setup())
-    std::unique_ptr<ModeGuidedExtension> extension_;  ///< the extension step (setup())
+    std::unique_ptr<ModeGuidedExtension> extension_;  ///< set by setup()
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     std::multimap<double, Motion*> goalQueue_;  ///< not yet goal-expanded nodes by goal distance
@@ -288,14 +244,12 @@ private:
  */
 class ContactModeTree : public ContactModeRRT {
 public:
-    /// \brief A planner named "ContactModeTree" on `si`.
-    /// @param[in] si control space information over a ManipulationStateSpace and ContactModeControlSpace
+    /// Named "ContactModeTree"; `si` as for ContactModeRRT.
     explicit ContactModeTree(const ompl::control::SpaceInformationPtr& si);
 
 protected:
-    /// \brief One iteration of Algorithm 3: one target (the goal with probability goal_bias), every
-    /// node present at the start of the iteration grown toward it.
-    /// @param[in] ptc termination condition
+    /// One iteration of Algorithm 3: one target (the goal with probability goal_bias), every node
+    /// present at the start of the iteration grown toward it.
     void iterate(const ompl::base::PlannerTerminationCondition& ptc) override;
 };
 

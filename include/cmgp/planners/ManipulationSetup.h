@@ -25,10 +25,10 @@
 
 namespace cmgp {
 
-/// \brief One "key = value" parameter setting and where it came from (for error messages).
+/// One "key = value" parameter setting and where it came from (for error messages).
 struct ParameterSetting {
     std::string key;     ///< a physics parameter or a parameter the planner declares, e.g. "goal_bias"
-    std::string value;   ///< its value as text, e.g. "0.25"
+    std::string value;   ///< as text, e.g. "0.25"
     std::string origin;  ///< e.g. "p.yaml: planner.goal_bias" or "--set goal_bias"
 };
 
@@ -44,16 +44,12 @@ struct ParameterSetting {
  */
 class ManipulationSetup : public ompl::control::SimpleSetup {
 public:
-    /// \brief The planners `plannerName` accepts: ContactModeRRT, ContactModeTree, OMPL's control
-    /// RRT, KPIECE1, SST, EST and PDST (random contact modes, no mode guidance) and ModeGuidedRRT
-    /// (OMPL's control RRT steering by contact modes). The geometric baseline's planners run on a
-    /// geometric setup instead: geometricPlannerNames() and allocateGeometricPlanner() of
-    /// cmgp/planners/GeometricBaseline.h.
-    /// @return the names, in that order
+    /// The planners `plannerName` accepts, in this order: ContactModeRRT, ContactModeTree, OMPL's
+    /// control RRT, KPIECE1, SST, EST and PDST (random contact modes, no mode guidance) and
+    /// ModeGuidedRRT (OMPL's control RRT steering by contact modes). The geometric baseline's
+    /// planners run on a geometric setup instead (cmgp/planners/GeometricBaseline.h).
     static const std::vector<std::string>& plannerNames();
 
-    /// \brief Refuses a name that is not one of plannerNames().
-    /// @param[in] name a planner name
     /// @throws cmgp::Exception `unknown planner "NAME" (known: ContactModeRRT, ...)`
     static void checkPlannerName(const std::string& name);
 
@@ -61,35 +57,23 @@ public:
      * \brief Builds the model, the spaces (propagation step size 1, control durations 1 to 20
      * steps), the propagator, the validity checker, the start (the problem's pose and initial
      * fingers), the goal and the planner. The problem's own `planner:` block (problemSettings()) is
-     * applied first, then `settings`.
-     * @param[in] problem a loaded problem
-     * @param[in] settings parameter overrides, applied in order after the problem's block (later
-     *            ones win)
-     * @param[in] plannerName one of plannerNames()
+     * applied first, then `settings` in order (later ones win).
      * @throws cmgp::Exception "<origin>: <what>" for an unknown key or a bad value; checkPlannerName()'s
      *         message for an unknown planner; also if ManipulationModel rejects the problem
      */
     explicit ManipulationSetup(Problem problem, const std::vector<ParameterSetting>& settings = {},
                                const std::string& plannerName = "ContactModeRRT");
 
-    /// \brief The problem prepared for planning.
-    /// @return the model shared by the spaces, propagator and checker
+    /// The problem prepared for planning, shared by the spaces, propagator and checker.
     const ManipulationModel& model() const { return *model_; }
-    /// \brief The model, shared.
-    /// @return the shared pointer held by the state space
     const std::shared_ptr<const ManipulationModel>& modelPointer() const { return model_; }
-    /// \brief The state space.
-    /// @return the ManipulationStateSpace of the SpaceInformation
     const std::shared_ptr<ManipulationStateSpace>& manipulationSpace() const { return manipulationSpace_; }
-    /// \brief The name of the planner built at construction.
-    /// @return one of plannerNames()
+    /// The planner built at construction.
     const std::string& plannerName() const { return plannerName_; }
 
-    /// \brief Allocates a planner on this setup's SpaceInformation (for tools::Benchmark or
-    /// tools::ParallelPlan), with its default parameters.
-    /// @param[in] name one of plannerNames()
-    /// @return the new planner
-    /// @throws cmgp::Exception for an unknown name
+    /// A planner with default parameters on this setup's SpaceInformation (for tools::Benchmark or
+    /// tools::ParallelPlan).
+    /// @throws cmgp::Exception for a name not in plannerNames()
     ompl::base::PlannerPtr allocatePlanner(const std::string& name) const;
 
     /**
@@ -101,34 +85,26 @@ public:
      * their random numbers come from OMPL's seed sequence in a fixed order. Afterwards
      * getPlanner(), getProblemDefinition(), getSolutionPath() and getPlannerData() describe the
      * chosen run and getLastPlanComputationTime() is the wall time of the whole race. With one
-     * thread it is solve() with that planner's termination condition.
-     * @param[in] threads number of planners, >= 1
-     * @param[in] limits the termination condition of one planner (time, its nodes and iterations)
-     * @param[in] rule which exact solution is kept
+     * thread it is solve() with that planner's termination condition. `limits` makes the termination
+     * condition of one planner (time, its nodes and iterations).
      * @return the chosen planner's status (CRASH when any planner crashed)
      * @throws cmgp::Exception if threads is 0 or the planner is not a ContactModeRRT (or ContactModeTree)
      */
     ompl::base::PlannerStatus solveInParallel(unsigned int threads, const PlannerRace::TerminationFactory& limits,
                                               PlannerRace::Rule rule);
 
-    /// \brief Every parameter of the current planner and of the physics with its value.
-    /// @return (name, value) pairs sorted by name
+    /// Every parameter of the current planner and of the physics, sorted by name.
     std::vector<std::pair<std::string, std::string>> parameterValues() const;
 
-    /// \brief The physics parameter names (set only at construction).
-    /// @return contact_band, max_penetration, step_size, friction_margin, velocity_margin,
-    /// force_regularization
+    /// The parameters set only at construction, listed in the class comment.
     static const std::vector<std::string>& physicsParameterNames();
 
-    /// \brief The physics parameters with the values physicsFrom() accepts (its own table).
-    /// @return (name, range) pairs in physicsParameterNames() order
+    /// The values physicsFrom() accepts (its own table), in physicsParameterNames() order.
     static std::vector<std::pair<std::string, NumericRange>> physicsParameterRanges();
 
     /**
-     * \brief The physics parameters among `settings`; other keys are ignored.
-     * @param[in] problem the problem whose defaults (PhysicsParameters::forProblem()) they override
-     * @param[in] settings parameter settings, applied in order
-     * @return the problem's defaults with the physics settings applied
+     * \brief The problem's defaults (PhysicsParameters::forProblem()) overridden, in order, by the
+     * physics parameters among `settings`; other keys are ignored.
      * @throws cmgp::Exception "<origin>: ..." for a value that is not a finite number or is outside
      *         its range: contact_band [1e-6, 1e-2] m, max_penetration [1e-7, 1.9e-3] m, step_size
      *         [1e-3, 1], friction_margin [0, 0.5], velocity_margin [0, 0.1], force_regularization
@@ -139,53 +115,42 @@ public:
     /**
      * \brief Applies one setting to a parameter `planner` declares, strictly (for planners allocated
      * with allocatePlanner() or allocateGeometricPlanner(), which start with default parameters).
-     * @param[in,out] planner the planner
-     * @param[in] setting the setting; its origin starts every error message
      * @throws cmgp::Exception "<origin>: <planner> has no parameter "KEY"", or "<origin>: <why the
      *         value is refused>"
      */
     static void applyPlannerSetting(ompl::base::Planner& planner, const ParameterSetting& setting);
 
-    /// \brief The settings of a problem file's `planner:` block.
-    /// @param[in] problem a loaded problem
-    /// @return one setting per entry, in file order, with origin "<file>: planner.<key>"
+    /// A problem file's `planner:` block, in file order, with origin "<file>: planner.<key>".
     static std::vector<ParameterSetting> problemSettings(const Problem& problem);
 
     /**
      * \brief Simplifies the exact solution path in place with a ContactModePathSimplifier (what
      * SimpleSetup::simplifySolution() is for geometric paths), with the planner's relocation
      * attempts and stability filter when it is a ContactModeRRT. Nothing happens without an exact
-     * solution.
-     * @param[in] maxSeconds time budget [s]; the simplifier also stops when no shortcut helps
-     * @param[in] objective the plan cost to lower
+     * solution. The simplifier stops after `maxSeconds` [s] or when no shortcut helps.
      * @return before and after with the time taken, or nothing without an exact solution
      */
     std::optional<PlanSimplification> simplifySolution(double maxSeconds, const PlanObjective& objective = {});
 
-    /// \brief How solveAnytime() spends its time.
     struct AnytimeSettings {
         double simplifyTime{1.0};  ///< [s] the simplifier's budget after each solution; 0: none
-        PlanObjective objective;   ///< the plan cost to lower
-        std::size_t maxRuns{0};    ///< planner runs at most; 0: until the termination condition
+        PlanObjective objective;
+        std::size_t maxRuns{0};    ///< 0: until the termination condition
     };
-    /// \brief What solveAnytime() found.
     struct AnytimeResult {
         ompl::base::PlannerStatus status;  ///< the best run's status (the last run's if none solved)
-        std::size_t runs{0};               ///< planner runs started
+        std::size_t runs{0};               ///< started
         std::size_t solutions{0};          ///< runs that found an exact solution
-        double bestCost{0.0};              ///< the plan cost of the kept solution
-        std::optional<PlanSimplification> simplification;  ///< the kept solution's simplification
+        double bestCost{0.0};              ///< plan cost of the kept solution
+        std::optional<PlanSimplification> simplification;  ///< of the kept solution
     };
     /**
      * \brief Anytime planning, as OMPL's asymptotically optimal planners improve a solution until the
      * time is up: solves, simplifies the solution, and solves again from an empty tree with the
      * planner's next random numbers, keeping the solution of lowest plan cost, until `ptc` holds
      * (or settings.maxRuns runs). The kept solution is left as the solution path; the planner's
-     * tree is the last run's.
-     * @param[in] ptc ends the whole loop; it is also each run's termination condition, so a
-     * condition on the planner's iterations (reset by clear()) limits each run
-     * @param[in] settings simplification budget, objective and run limit
-     * @return the runs, the solutions found and the kept solution's cost and simplification
+     * tree is the last run's. `ptc` is also each run's termination condition, so a condition on the
+     * planner's iterations (reset by clear()) limits each run.
      */
     AnytimeResult solveAnytime(const ompl::base::PlannerTerminationCondition& ptc, const AnytimeSettings& settings);
 

@@ -76,22 +76,24 @@ struct PlanCheckerTolerances {
     double normalMatchCosine{0.98};
 };
 
+/// One broken rule at one step.
 struct PlanViolation {
     /// Index into Plan::steps: the later step of a transition (rules 3, 4, 6), the step that
     /// declares them (rule 7: its labels and forces belong to the motion to the next step).
     std::size_t step{0};
     std::string rule;     ///< stable id, see the file comment
-    std::string message;  ///< with the numbers and their limits
+    std::string message;  ///< what is wrong, with the numbers and their limits
 };
 
 /// \brief The outcome of checkPlan(): at most one violation per (step, rule), ordered by step.
 struct PlanCheckReport {
-    std::vector<PlanViolation> violations;
-    std::size_t steps{0};
+    std::vector<PlanViolation> violations;  ///< every broken rule, ordered by step
+    std::size_t steps{0};  ///< number of steps checked
     /// The largest gap [m], at either pose of its motion, of an environment contact the plan loads
     /// with a force (empty when it declares none): what rule 3 holds to eps_gap.
     std::optional<double> largestLoadedGap;
     double gapLimit{0.0};  ///< eps_gap of the problem [m]
+    /// No violations.
     bool valid() const { return violations.empty(); }
     /// How many steps break `rule`, a stable id such as "penetration".
     std::size_t count(const std::string& rule) const;

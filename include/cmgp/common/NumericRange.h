@@ -12,15 +12,13 @@
 
 namespace cmgp {
 
-/// \brief An interval [low, high], or (low, high] when lowOpen; infinite ends are open.
+/// [low, high], or (low, high] when lowOpen; infinite ends are open.
 struct NumericRange {
     double low{-std::numeric_limits<double>::infinity()};  ///< lower end
     double high{std::numeric_limits<double>::infinity()};  ///< upper end (included when finite)
     bool lowOpen{false};                                     ///< whether `low` itself is excluded
 
-    /// \brief Whether `value` lies in the interval.
-    /// @param[in] value a number
-    /// @return true when inside (NaN never is)
+    /// NaN never lies inside.
     bool contains(double value) const {
         constexpr double kInfinity = std::numeric_limits<double>::infinity();
         const bool aboveLow = lowOpen || low == -kInfinity ? value > low : value >= low;
@@ -28,8 +26,7 @@ struct NumericRange {
         return aboveLow && belowHigh;
     }
 
-    /// \brief The interval as text: "[0, 1]", "(0, inf)", "[0, inf)", "(-inf, inf)".
-    /// @return the text
+    /// "[0, 1]", "(0, inf)", "[0, inf)", "(-inf, inf)".
     std::string text() const {
         constexpr double kInfinity = std::numeric_limits<double>::infinity();
         // Enough digits for any 32-bit integer bound, few enough that 0.1 prints as 0.1.

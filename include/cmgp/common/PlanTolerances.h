@@ -11,17 +11,17 @@
 
 namespace cmgp {
 
-/// \brief Rule 1: the first pose equals the problem's start within this, per component [m, m, rad].
+/// Rule 1: the first pose equals the problem's start within this, per component [m, m, rad].
 inline constexpr double kPlanStartTolerance = 1e-6;
-/// \brief Rule 3: object-environment pairs closer than this at the first pose of a step are candidates [m].
+/// Rule 3: object-environment pairs closer than this at the first pose of a step are candidates [m].
 inline constexpr double kPlanPairingBand = 1e-2;
-/// \brief Rule 2: a finger point lies within this of the object outline [m].
+/// Rule 2: a finger point lies within this of the object outline [m].
 inline constexpr double kPlanOnOutlineTolerance = 1e-6;
-/// \brief Rule 6: consecutive poses differ by at most this in |dx| + |dy| + |dtheta| (dtheta wrapped).
+/// Rule 6: consecutive poses differ by at most this in |dx| + |dy| + |dtheta| (dtheta wrapped).
 inline constexpr double kPlanMaxStepLength = 0.25;
-/// \brief Rule 7: poses at most this far apart (per component) count as "unchanged" [m, rad].
+/// Rule 7: poses at most this far apart (per component) count as "unchanged" [m, rad].
 inline constexpr double kPlanUnchangedPose = 1e-9;
-/// \brief Rule 7: a plan whose numbers are rounded to this stays valid [m, rad].
+/// Rule 7: a plan whose numbers are rounded to this stays valid [m, rad].
 inline constexpr double kPlanRounding = 1e-6;
 
 /**
@@ -33,9 +33,7 @@ struct ObjectTolerances {
     double gap{1e-3};          ///< eps_gap: a pair carries force only within this gap at both poses [m]
     double slip{1e-4};         ///< eps_slip: a pair moving farther along the surface is sliding [m]
 
-    /// \brief The tolerances of an object of area `area`.
-    /// @param[in] area the object's area [m^2], > 0
-    /// @return eps_pen, eps_gap and eps_slip for L = sqrt(area)
+    /// `area` [m^2] > 0.
     static ObjectTolerances forArea(double area) {
         const double L = std::sqrt(area);
         ObjectTolerances tolerances;

@@ -10,13 +10,12 @@
 
 namespace cmgp {
 
-/// \brief Adds the wall time from construction to destruction to an atomic total [s].
+/// Adds the wall time from construction to destruction to an atomic total [s], which must outlive
+/// the timer.
 class ScopedTimer {
 public:
-    /// \brief Starts timing.
-    /// @param[in] total the accumulator [s]; must outlive the timer
+    /// Starts timing.
     explicit ScopedTimer(std::atomic<double>& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-    /// \brief Adds the elapsed wall time to the total.
     ~ScopedTimer() {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         double current = total_.load();

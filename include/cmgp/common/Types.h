@@ -22,9 +22,13 @@ namespace cmgp {
 using Vector2 = Eigen::Vector2d;
 /// A 3-vector of doubles, e.g. a pose (x [m], y [m], theta [rad]).
 using Vector3 = Eigen::Vector3d;
+/// e.g. a rotation R(theta).
 using Matrix2 = Eigen::Matrix2d;
+/// e.g. a QP block.
 using Matrix3 = Eigen::Matrix3d;
+/// QP variables and multipliers.
 using VectorX = Eigen::VectorXd;
+/// QP data.
 using MatrixX = Eigen::MatrixXd;
 
 /// Body twist (v_x [m/s], v_y [m/s], omega [rad/s]), or a per-step displacement in the same units

@@ -17,19 +17,17 @@
 
 namespace cmgp {
 
-/// \brief How a step was reached from the previous one.
+/// How a step was reached from the previous one.
 enum class PlanEvent {
     kStart,    ///< the first step
     kMove,     ///< the object moved with the fingers held on it
     kRelocate  ///< the object at rest while the fingers change
 };
 
-/// \brief The plan format's name of an event.
-/// @param[in] event a plan event
-/// @return "start", "move" or "relocate" (a static string)
+/// The plan format's name: "start", "move" or "relocate" (a static string).
 const char* planEventName(PlanEvent event);
 
-/// \brief An object-environment contact of a step, world frame.
+/// An object-environment contact of a step, world frame.
 struct PlanContact {
     Vector2 point{Vector2::Zero()};   ///< [m]
     Vector2 normal{Vector2::UnitY()}; ///< unit, from the environment into the object
@@ -37,7 +35,7 @@ struct PlanContact {
     std::optional<Vector2> force;     ///< [normal, tangential] [N] in the contact frame (t = (n_y, -n_x))
 };
 
-/// \brief One step of the trajectory.
+/// One step of the dense trajectory.
 struct PlanStep {
     Pose2 pose;                                   ///< X_WO
     /// One entry per finger: its contact point p_OF, body frame [m]; nullopt = not touching.
@@ -62,14 +60,14 @@ struct PlanQuality {
     double length{0.0};           ///< sum over steps of |dx| + |dy| + |dtheta| [m, m, rad]
 };
 
-/// \brief What the path simplifier did to a plan: the quality before and after, and its time.
+/// What the path simplifier did to a plan.
 struct PlanSimplification {
     double timeSeconds{0.0};  ///< wall time of the simplification [s]
     PlanQuality before;       ///< the planner's own path
     PlanQuality after;        ///< the path written
 };
 
-/// \brief What the planner reports about itself (the plan's `planner` object).
+/// What the planner reports about itself (the plan's `planner` object).
 struct PlanPlannerInfo {
     std::string name;            ///< planner name, e.g. "ContactModeRRT"
     unsigned long seed{0};       ///< OMPL's random seed of the run
@@ -79,22 +77,21 @@ struct PlanPlannerInfo {
     std::optional<PlanSimplification> simplification;  ///< when the path was simplified
 };
 
-/// \brief One broken validity rule, as a plan file records it (`{"step": k, "rule": ..., "what": ...}`).
+/// One broken validity rule, as a plan file records it (`{"step": k, "rule": ..., "what": ...}`).
 struct PlanVerdictViolation {
     std::size_t step{0};  ///< index into Plan::steps
     std::string rule;     ///< the checker's stable rule id, e.g. "quasistatic"
     std::string what;     ///< what is wrong, with the numbers
 };
 
-/// \brief The writer's own verdict on a plan (the plan's `valid` and `violations` fields).
+/// The writer's own verdict on a plan (the plan's `valid` and `violations` fields).
 struct PlanVerdict {
     std::vector<PlanVerdictViolation> violations;  ///< every broken rule, ordered by step
-    /// \brief Whether the plan passed its check.
-    /// @return true when there are no violations
+    /// No violations.
     bool valid() const { return violations.empty(); }
 };
 
-/// \brief A whole plan.
+/// A whole `cmgp-plan/1` plan.
 struct Plan {
     std::string problemName;      ///< the problem's `name`
     bool solved{false};           ///< the planner's claim that the last step is in the goal region
@@ -105,11 +102,7 @@ struct Plan {
     std::optional<PlanVerdict> verdict;
 };
 
-/**
- * \brief The quality of a plan's steps.
- * @param[in] plan a plan
- * @return its relocations, mode switches and length
- */
+/// Relocations, mode switches and length of a plan's steps.
 PlanQuality planQuality(const Plan& plan);
 
 }  // namespace cmgp

@@ -2,7 +2,7 @@
 
 /**
  * \file
- * \brief A manipulation problem (`cmgp-problem/1`, see the README's problem format), with the
+ * \brief A manipulation problem (`cmgp-problem/1`, docs/problem-format.md), with the
  * quantities derived from it once at load time (object outline, centre of mass, support limits).
  */
 
@@ -18,54 +18,45 @@
 
 namespace cmgp {
 
-/// \brief Standard gravity g [m/s^2] of the planar world's support friction (`support: {friction: mu}`) and weight.
+/// Standard gravity g [m/s^2] of the planar world's support friction (`support: {friction: mu}`) and weight.
 inline constexpr double kStandardGravity = 9.81;
 
-/// \brief Gravity in the plane (a wall-side view) or a table top seen from above.
+/// Gravity in the plane (a wall-side view) or a table top seen from above.
 enum class WorldType {
     kVertical,  ///< `world: {type: vertical}`: gravity in the plane of motion
     kPlanar     ///< `world: {type: planar}`: pushing on a table, support friction, no gravity
 };
 
-/// \brief An axis-aligned world-frame box [[xmin, ymin], [xmax, ymax]] [m].
+/// An axis-aligned world-frame box [[xmin, ymin], [xmax, ymax]] [m].
 struct Box2 {
     Vector2 min{Vector2::Zero()};  ///< lower corner (xmin, ymin) [m]
     Vector2 max{Vector2::Zero()};  ///< upper corner (xmax, ymax) [m]
-    /// \brief Whether a point is inside the box grown by a tolerance (boundary included).
-    /// @param[in] p the point, world frame [m]
-    /// @param[in] tolerance margin added on every side [m]
-    /// @return true when min - tolerance <= p <= max + tolerance componentwise
+    /// min - tolerance <= p_W <= max + tolerance componentwise [m] (boundary included).
     bool contains(const Vector2& p, double tolerance = 0.0) const {
         return p.x() >= min.x() - tolerance && p.y() >= min.y() - tolerance && p.x() <= max.x() + tolerance &&
                p.y() <= max.y() + tolerance;
     }
 };
 
-/// \brief One static obstacle: a convex CCW polygon in the world frame.
+/// One static obstacle, a convex CCW polygon in the world frame.
 struct Obstacle {
     std::string name;  ///< the obstacle's `name` (may be empty)
     Polygon polygon;   ///< convex counter-clockwise vertices [m], world frame (a `box` converted)
 };
 
-/// \brief The goal region: an axis-aligned ellipsoid in (x, y, theta), theta difference wrapped.
+/// The goal region: an axis-aligned ellipsoid in (x, y, theta), theta difference wrapped.
 struct GoalRegion {
     Pose2 pose;  ///< centre X_WO of the region
     std::array<std::optional<double>, 3> tolerance;  ///< radii r_x [m], r_y [m], r_theta [rad]; empty = ignored
 
-    /**
-     * \brief The ellipsoidal distance of a pose from the goal.
-     * @param[in] X_WO object pose in the world
-     * @return sum_i (d_i / r_i)^2 over the axes with a radius (d_theta wrapped to (-pi, pi]);
-     * <= 1 inside, 0 when no axis has a radius
-     */
+    /// sum_i (d_i / r_i)^2 over the axes with a radius (d_theta wrapped to (-pi, pi]); <= 1 inside,
+    /// 0 when no axis has a radius.
     double normalizedDistance(const Pose2& X_WO) const;
-    /// \brief Whether a pose is in the goal region.
-    /// @param[in] X_WO object pose in the world
-    /// @return normalizedDistance(X_WO) <= 1
+    /// normalizedDistance(X_WO) <= 1.
     bool contains(const Pose2& X_WO) const { return normalizedDistance(X_WO) <= 1.0; }
 };
 
-/// \brief A problem as loaded and validated by loadProblem().
+/// A problem as loaded and validated by loadProblem().
 struct Problem {
     std::string name;         ///< `name`: identifies the problem in plans and logs
     std::string description;  ///< optional free text
@@ -103,11 +94,9 @@ struct Problem {
     /// Planner parameter overrides from the `planner:` block, in file order, as strings.
     std::vector<std::pair<std::string, std::string>> plannerParameters;
 
-    /// \brief The force scale of the problem.
-    /// @return the object's weight m |g| [N] (vertical) or m * 9.81 [N] (planar)
+    /// The force scale: m |g| [N] (vertical) or m * 9.81 [N] (planar).
     double weight() const;
-    /// \brief A characteristic length of the object.
-    /// @return half the diagonal of the bounding box of objectPieces [m]; 0 without pieces
+    /// Half the diagonal of the bounding box of objectPieces [m]; 0 without pieces.
     double characteristicLength() const;
 };
 

@@ -18,19 +18,22 @@ namespace cmgp {
  * tracked across poses (and a contact mode carried along a motion) independently of their order.
  */
 struct ContactFeature {
+    /// Which body contributes the vertex.
     enum class Kind {
         kObjectVertex,      ///< an object outline vertex on an environment edge
         kEnvironmentVertex  ///< an environment vertex on an object outline edge
     };
-    Kind kind{Kind::kObjectVertex};
+    Kind kind{Kind::kObjectVertex};  ///< which body contributes the vertex
     int objectIndex{-1};       ///< object outline vertex (kObjectVertex) or edge (kEnvironmentVertex)
-    int environmentRing{-1};
+    int environmentRing{-1};   ///< environment outline ring
     int environmentIndex{-1};  ///< ring edge (kObjectVertex) or vertex (kEnvironmentVertex)
 
+    /// Same kind and same indices.
     friend bool operator==(const ContactFeature& a, const ContactFeature& b) {
         return a.kind == b.kind && a.objectIndex == b.objectIndex && a.environmentRing == b.environmentRing &&
                a.environmentIndex == b.environmentIndex;
     }
+    /// !(a == b).
     friend bool operator!=(const ContactFeature& a, const ContactFeature& b) { return !(a == b); }
 };
 
@@ -41,7 +44,7 @@ struct ContactFeature {
  * take object-frame contacts (p_OC, n_O), obtained with toObjectFrame().
  */
 struct Contact {
-    Vector2 point{Vector2::Zero()};   ///< [m]
+    Vector2 point{Vector2::Zero()};   ///< contact point [m]
     Vector2 normal{Vector2::UnitY()}; ///< unit normal from the environment into the object
     double distance{0.0};             ///< signed gap [m]; negative when penetrating
     ContactFeature feature;           ///< the touching features (set by ContactDetector)

@@ -47,10 +47,12 @@ public:
     ~ContactDetector();
     /// A moved-from detector must not be queried.
     ContactDetector(ContactDetector&& other) noexcept;
+    /// A moved-from detector must not be queried.
     ContactDetector& operator=(ContactDetector&& other) noexcept;
     ContactDetector(const ContactDetector&) = delete;
     ContactDetector& operator=(const ContactDetector&) = delete;
 
+    /// As given at construction.
     const ContactDetectorParameters& parameters() const;
 
     /**

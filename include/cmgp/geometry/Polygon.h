@@ -63,9 +63,10 @@ std::vector<Polygon> unionRings(const std::vector<Polygon>& pieces);
  */
 class Outline {
 public:
+    /// A point on the outline with its normal and edge.
     struct Point {
-        Vector2 point{Vector2::Zero()};         ///< [m]
-        Vector2 inwardNormal{Vector2::UnitY()}; ///< unit, into the enclosed region
+        Vector2 point{Vector2::Zero()};         ///< position [m], outline frame
+        Vector2 inwardNormal{Vector2::UnitY()}; ///< unit normal into the enclosed region
         std::size_t edge{0};                    ///< index of the edge [vertex edge, vertex edge + 1]
     };
 
@@ -97,6 +98,7 @@ public:
     std::optional<std::pair<double, double>> arcInterval(const Segment& segment, double tolerance) const;
     /// [m^2], > 0.
     double area() const;
+    /// The area centroid of the enclosed region [m].
     Vector2 centroid() const;
     /// (1 / area) * integral of |x - c| over the enclosed region [m], integrated exactly, for any
     /// point c (for the uniform-pressure limit surface).

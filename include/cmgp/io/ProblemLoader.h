@@ -39,6 +39,7 @@ inline constexpr double kMinProblemLength = 1e-6;
 /// scaled wrenches) stay within about 1e+-60, far inside a double's 1e+-308, so every derived
 /// quantity is finite and non-zero; no manipulation problem comes near either end.
 inline constexpr double kMinProblemScale = 1e-12;
+/// The upper end of the range of physical scales (see kMinProblemScale).
 inline constexpr double kMaxProblemScale = 1e12;
 
 /// The most fingers a problem may have (`fingers.count`). Every finger adds a contact to

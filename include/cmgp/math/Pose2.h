@@ -24,9 +24,12 @@ struct Pose2 {
     Pose2() = default;
     /// Origin (x, y) [m] of B in A; `angle` [rad] is stored as given.
     Pose2(double x, double y, double angle) : translation(x, y), theta(angle) {}
+    /// Origin p [m] of B in A.
     Pose2(const Vector2& p, double angle) : translation(p), theta(angle) {}
 
+    /// [m]
     double x() const { return translation.x(); }
+    /// [m]
     double y() const { return translation.y(); }
 
     /// R(theta) = [[cos, -sin], [sin, cos]].

@@ -15,7 +15,7 @@
 
 namespace cmgp {
 
-/// \brief The state of one contact under a motion (paper eq. 2).
+/// The state of one contact under a motion (paper eq. 2).
 enum class ContactState {
     kFixed,       ///< f: v_n = 0, v_t = 0; force inside the friction cone
     kSeparate,    ///< s: v_n > 0; no force
@@ -23,82 +23,49 @@ enum class ContactState {
     kLeftSlide    ///< l: v_n = 0, v_t < 0; force on the cone edge, friction along +t
 };
 
-/// \brief The one-letter name of a state.
-/// @param[in] state a contact state
-/// @return 'f', 's', 'r' or 'l'
+/// 'f', 's', 'r' or 'l'.
 char contactStateLetter(ContactState state);
-/// \brief The plan format's name of a state.
-/// @param[in] state a contact state
-/// @return "fixed", "separate", "right-slide" or "left-slide" (a static string)
+/// The plan format's name: "fixed", "separate", "right-slide" or "left-slide" (a static string).
 const char* contactStateName(ContactState state);
-/// \brief The inverse of contactStateLetter().
-/// @param[in] letter 'f', 's', 'r' or 'l'
-/// @return the state of that letter
-/// @throws cmgp::Exception for any other character
+/// @throws cmgp::Exception for a character other than 'f', 's', 'r' or 'l'
 ContactState contactStateFromLetter(char letter);
-/// \brief The inverse of contactStateName().
-/// @param[in] name "fixed", "separate", "right-slide" or "left-slide"
-/// @return the state of that name
-/// @throws cmgp::Exception for any other string
+/// @throws cmgp::Exception for a string other than the four names of contactStateName()
 ContactState contactStateFromName(const std::string& name);
-/// \brief Whether a state keeps the contact closed.
-/// @param[in] state a contact state
-/// @return true for fixed and the two sliding states (v_n = 0), false for separate
+/// True for the states that keep the contact closed (v_n = 0): fixed and the two slides.
 bool isContacting(ContactState state);
 
-/// \brief One ContactState per contact; letter k of its string form is contact k.
+/// One ContactState per contact, in contact-detector order; letter k of its string form is contact k.
 class ContactMode {
 public:
-    /// \brief The empty mode (no contacts: free motion).
+    /// No contacts: free motion.
     ContactMode() = default;
-    /// \brief A mode from its states.
-    /// @param[in] states one state per contact, in contact-detector order
+    /// One state per contact, in contact-detector order.
     explicit ContactMode(std::vector<ContactState> states) : states_(std::move(states)) {}
-    /// \brief A mode from its letters.
-    /// @param[in] letters one of f, s, r, l per contact, e.g. "fsr"; "" is the empty mode
-    /// @return the mode, letter k giving contact k
+    /// From letters such as "fsr"; "" is the empty mode.
     /// @throws cmgp::Exception on an unknown letter
     static ContactMode fromString(const std::string& letters);
 
-    /// \brief The number of contacts.
-    /// @return the number of states
+    /// The number of contacts.
     std::size_t size() const { return states_.size(); }
-    /// \brief Whether the mode has no contacts.
-    /// @return size() == 0
+    /// No contacts.
     bool empty() const { return states_.empty(); }
-    /// \brief The state of one contact.
-    /// @param[in] i contact index, < size() (not checked)
-    /// @return the state of contact i
+    /// `i` < size(), not checked.
     ContactState operator[](std::size_t i) const { return states_[i]; }
-    /// \brief The state of one contact, for assignment.
-    /// @param[in] i contact index, < size() (not checked)
-    /// @return a reference to the state of contact i
+    /// For assignment; `i` < size(), not checked.
     ContactState& operator[](std::size_t i) { return states_[i]; }
-    /// \brief All states.
-    /// @return one state per contact, in contact-detector order
+    /// In contact-detector order.
     const std::vector<ContactState>& states() const { return states_; }
 
-    /// \brief The compact form.
-    /// @return one letter per contact, e.g. "fsr"; "" for the empty mode
+    /// One letter per contact, e.g. "fsr"; "" for the empty mode.
     std::string toString() const;
-    /// \brief Whether no contact stays closed.
-    /// @return true when every contact is separate, including the empty mode
+    /// True when every contact is separate, including the empty mode.
     bool allSeparate() const;
 
-    /// \brief Equality of all states.
-    /// @param[in] a first mode
-    /// @param[in] b second mode
-    /// @return true when a and b have the same size and states
+    /// Same size and states.
     friend bool operator==(const ContactMode& a, const ContactMode& b) { return a.states_ == b.states_; }
-    /// \brief Inequality.
-    /// @param[in] a first mode
-    /// @param[in] b second mode
-    /// @return !(a == b)
+    /// !(a == b).
     friend bool operator!=(const ContactMode& a, const ContactMode& b) { return !(a == b); }
-    /// \brief Lexicographic order of the letter strings (the order of enumerateContactModes()).
-    /// @param[in] a first mode
-    /// @param[in] b second mode
-    /// @return a.toString() < b.toString()
+    /// Lexicographic order of the letter strings (the order of enumerateContactModes()).
     friend bool operator<(const ContactMode& a, const ContactMode& b) { return a.toString() < b.toString(); }
 
 private:

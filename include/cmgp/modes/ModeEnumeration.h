@@ -13,7 +13,7 @@
 
 namespace cmgp {
 
-/// \brief Tolerances of the enumeration.
+/// Tolerances of the enumeration.
 struct ModeEnumerationParameters {
     /// Moment entries of the contact rows are divided by this [m] (scale-free tolerances).
     double characteristicLength{1.0};
@@ -21,7 +21,7 @@ struct ModeEnumerationParameters {
     double tolerance{1e-9};
 };
 
-/// \brief A feasible mode with a twist that realises it.
+/// A feasible mode with a twist that realises it.
 struct EnumeratedMode {
     ContactMode mode;                ///< one state per input contact
     Twist2 witness{Twist2::Zero()};  ///< body twist whose mode (within tolerance) is `mode`
@@ -30,12 +30,9 @@ struct EnumeratedMode {
 /**
  * \brief Every mode in {f, s, r, l}^n realisable by a twist with A xi >= 0, one witness each,
  * sorted by letters. All-separate only when {A xi > 0} is non-empty; n = 0 gives one empty mode.
- * Duplicate contacts (same point and normal within 1e-4) get identical letters.
- * @param[in] contacts_O n contacts in the object frame: points p_OC [m], normals n_O into the object
- * (any non-zero length)
- * @param[in] parameters characteristic length [m] and sign tolerance
- * @return the feasible modes, each of n letters in the order of contacts_O, with a witness body
- * twist V_O (v_x [m/s], v_y [m/s], omega [rad/s]), sorted by letters
+ * Duplicate contacts (same point and normal within 1e-4) get identical letters. `contacts_O` are
+ * in the object frame: points p_OC [m], normals n_O into the object (any non-zero length); each
+ * mode has their order, its witness is a body twist V_O (v_x [m/s], v_y [m/s], omega [rad/s]).
  * @throws cmgp::Exception if characteristicLength is not positive and finite, tolerance is negative
  * or not finite, or a contact has a non-finite point or normal or a zero normal
  */
@@ -47,29 +44,19 @@ std::vector<EnumeratedMode> enumerateContactModes(const std::vector<Contact>& co
  * the sign of b.V), with the tolerance relative to the unit-normalised rows and |V|. Duplicate
  * contacts (same point and normal within 1e-4, as in enumerateContactModes()) are classified as
  * one and get its letter, so classifyTwist(witness) is the mode of every enumerated witness.
- * @param[in] contacts_O n contacts in the object frame: points p_OC [m], normals n_O into the object
- * @param[in] V_O body twist (v_x [m/s], v_y [m/s], omega [rad/s]); any positive multiple gives the
- * same mode
- * @param[in] parameters characteristic length [m] and sign tolerance
- * @return n states, in the order of contacts_O; a penetrating direction (a.V < -tol) is classified
- * by its tangential sign like a contacting one
+ * Contacts as for enumerateContactModes(); any positive multiple of V_O gives the same mode; a
+ * penetrating direction (a.V < -tol) is classified by its tangential sign like a contacting one.
  * @throws cmgp::Exception on invalid parameters or contacts (as enumerateContactModes()) or a
  * non-finite twist
  */
 ContactMode classifyTwist(const std::vector<Contact>& contacts_O, const Twist2& V_O,
                           const ModeEnumerationParameters& parameters = {});
 
-/**
- * \brief The normal contact row of docs/mechanics.md section 3: v_n = a . V_O.
- * @param[in] contact_O contact with point p_OC [m] and unit normal n_O, object frame
- * @return a = (n_x, n_y, p x n) (p x n in m)
- */
+/// The normal contact row of docs/mechanics.md section 3, v_n = a . V_O, of an object-frame contact
+/// (p_OC [m], unit n_O): a = (n_x, n_y, p x n) (p x n in m).
 Vector3 normalRow(const Contact& contact_O);
-/**
- * \brief The tangential contact row of docs/mechanics.md section 3: v_t = b . V_O.
- * @param[in] contact_O contact with point p_OC [m] and unit normal n_O, object frame
- * @return b = (t_x, t_y, p x t) with t = (n_y, -n_x) (p x t in m)
- */
+/// The tangential contact row of docs/mechanics.md section 3, v_t = b . V_O: b = (t_x, t_y, p x t)
+/// with t = (n_y, -n_x) (p x t in m).
 Vector3 tangentRow(const Contact& contact_O);
 
 }  // namespace cmgp

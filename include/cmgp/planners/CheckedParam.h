@@ -17,12 +17,10 @@
 
 namespace cmgp {
 
-/// \brief A parameter that can be set strictly: a rejected value throws, naming what is wrong.
+/// A parameter that can be set strictly: a rejected value throws, naming what is wrong.
 class StrictParam {
 public:
     virtual ~StrictParam() = default;
-    /// \brief Sets the value.
-    /// @param[in] value the value as text
     /// @throws std::exception (std::invalid_argument for malformed text, std::out_of_range for a
     /// number beyond the type, cmgp::Exception for a value the setter rejects)
     virtual void setValueOrThrow(const std::string& value) = 0;
@@ -38,9 +36,7 @@ class CheckedParam : public ompl::base::SpecificParam<T>, public StrictParam {
 public:
     using ompl::base::SpecificParam<T>::SpecificParam;
 
-    /// \brief Sets the value, or warns and returns false when it is malformed or rejected.
-    /// @param[in] value the value as text
-    /// @return whether the value was set
+    /// Warns and returns false when the value is malformed or rejected.
     bool setValue(const std::string& value) override {
         try {
             setValueOrThrow(value);
@@ -52,22 +48,14 @@ public:
         return true;
     }
 
-    /// \brief Converts the text to T and passes it to the setter.
-    /// @param[in] value the value as text
-    /// @throws std::exception what the conversion or the setter throws
+    /// @throws std::exception what the conversion to T or the setter throws
     void setValueOrThrow(const std::string& value) override {
         if (this->setter_) this->setter_(this->lexical_cast(value));
     }
 };
 
-/**
- * \brief Declares a CheckedParam in `params`.
- * @param[in,out] params the parameter set
- * @param[in] name the parameter's name
- * @param[in] setter stores a value; throws to reject it
- * @param[in] getter reads the value
- * @param[in] rangeSuggestion OMPL's range string ("low:step:high", "a,b,c"), may be empty
- */
+/// Declares a CheckedParam in `params`; `setter` throws to reject a value, `rangeSuggestion` is
+/// OMPL's range string ("low:step:high", "a,b,c") or empty.
 template <typename T>
 void declareCheckedParam(ompl::base::ParamSet& params, const std::string& name, std::function<void(T)> setter,
                          std::function<T()> getter, const std::string& rangeSuggestion = "") {

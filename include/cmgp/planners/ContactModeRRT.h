@@ -76,7 +76,7 @@ public:
     /// A parameter declared to OMPL and the values its setter accepts (anything else throws).
     struct ParameterRange {
         const char* name;             ///< e.g. "goal_bias"
-        NumericRange range;
+        NumericRange range;           ///< what the setter accepts; anything else throws
         const char* rangeSuggestion;  ///< OMPL's "low:step:high" suggestion for tuning tools
     };
     /// The table the setters check, one row per parameter named in the class comment.
@@ -114,27 +114,33 @@ public:
 
     /// `goal_bias`: the probability in [0, 1] of drawing the goal as the target.
     void setGoalBias(double goalBias);
+    /// See setGoalBias().
     double getGoalBias() const { return goalBias_; }
     /// `rotation_weight`: w_r [m/rad] > 0 of the nearest-neighbour metric |dp| + w_r |dtheta|. Read
     /// by the metric at every query, so change it only on an empty tree.
     void setRotationWeight(double rotationWeight);
+    /// w_r [m/rad].
     double getRotationWeight() const { return rotationWeight_; }
     /// `relocation_attempts`: finger relocations tried per mode when the fingers cannot move the object.
     void setRelocationAttempts(unsigned int attempts);
+    /// See setRelocationAttempts().
     unsigned int getRelocationAttempts() const { return relocationAttempts_; }
     /// `stability_margin_threshold`: the minimum geometric stability margin [N, scaled wrench
     /// units] of an edge's mode and fingers; negative = no filter.
     void setStabilityMarginThreshold(double threshold);
+    /// [N]; negative = no filter.
     double getStabilityMarginThreshold() const { return stabilityMarginThreshold_; }
     /// `duplicate_distance` [l] >= 0: a new node closer than this times the object's characteristic
     /// length l (eq. 8 metric) to a node with the same fingers is a duplicate and not added.
     /// Relative, so that a problem scaled down keeps distinct nodes distinct.
     void setDuplicateDistance(double distance);
+    /// [l].
     double getDuplicateDistance() const { return duplicateDistance_; }
     /// `grasp_candidates` in [1, 1000]: the grasp choice of a relocation, how many relocated grasps
     /// are integrated before the one whose motion ends nearest the target is kept
     /// (ModeGuidedExtension::Settings::graspCandidates); 1 keeps the first grasp that moves the object.
     void setGraspCandidates(unsigned int candidates);
+    /// See setGraspCandidates().
     unsigned int getGraspCandidates() const { return graspCandidates_; }
 
     // The counters are safe to read while solve() runs.
@@ -146,6 +152,7 @@ public:
     /// Relocations integrated: candidates whose kept fingers held the object, whose fingers were
     /// placed and whose first step moves the object.
     std::size_t relocations() const;
+    /// Integration steps taken in all FORWARD-INTEGRATE calls.
     std::size_t integrationSteps() const;
     /// Nodes on the last solution path (exact or approximate), including the start; 0 before one.
     std::size_t pathNodes() const { return pathNodes_.load(); }
@@ -157,18 +164,18 @@ public:
 protected:
     /// A tree node: the state reached and the edge (control, duration in steps) from its parent.
     struct Motion {
-        ompl::base::State* state{nullptr};          ///< owned by the planner
-        ompl::control::Control* control{nullptr};   ///< null for a start node
-        unsigned int steps{0};                      ///< in propagation steps
+        ompl::base::State* state{nullptr};          ///< the state reached, owned by the planner
+        ompl::control::Control* control{nullptr};   ///< the edge's control; null for a start node
+        unsigned int steps{0};                      ///< the edge's duration in propagation steps
         Motion* parent{nullptr};                    ///< null for a start node
-        Pose2 pose;                      ///< X_WO of `state`
-        bool goalExpanded{false};
+        Pose2 pose;                      ///< object pose of `state`
+        bool goalExpanded{false};        ///< already grown toward the goal
         /// A relocation's state (the parent's pose, new fingers): the first half of its child's
         /// edge, as the fingers of an edge in the authors' tree. Not a tree node: not counted, never
         /// grown, not a nearest neighbour.
         bool intermediate{false};
-        std::optional<std::vector<Contact>> contacts_W;  ///< environment contacts, computed lazily
-        std::optional<std::vector<EnumeratedMode>> modes;  ///< computed lazily
+        std::optional<std::vector<Contact>> contacts_W;  ///< environment contacts (lazily)
+        std::optional<std::vector<EnumeratedMode>> modes;  ///< their modes (lazily)
     };
 
     /// One iteration of Algorithm 2: pick a target and the nodes to grow, and grow them.
@@ -189,10 +196,10 @@ protected:
     /// unconstrained axes taken from the node's pose, or the pose of one sample of another goal.
     Pose2 goalTargetFor(const Motion& node) const;
 
-    std::vector<std::unique_ptr<Motion>> motions_;  ///< in insertion order
-    std::atomic<std::size_t> iterations_{0};
-    ompl::RNG rng_;                 ///< seeded through ompl::RNG
-    const ManipulationStateSpace* space_{nullptr};  ///< set by setup()
+    std::vector<std::unique_ptr<Motion>> motions_;  ///< every node, in insertion order
+    std::atomic<std::size_t> iterations_{0};  ///< iterations since the last clear()
+    ompl::RNG rng_;                 ///< the planner's random numbers (seeded through ompl::RNG)
+    const ManipulationStateSpace* space_{nullptr};  ///< the state space, set by setup()
 
 private:
     /// A node reached from `parent` (null: a start) by an edge of `kind` lasting `steps`; the
@@ -217,7 +224,7 @@ private:
     unsigned int graspCandidates_{1};
 
     const ompl::control::SpaceInformation* siC_{nullptr};  ///< si_ as control space information (setup())
-    std::unique_ptr<ModeGuidedExtension> extension_;  ///< set by setup()
+    std::unique_ptr<ModeGuidedExtension> extension_;  ///< the extension step (setup())
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     std::multimap<double, Motion*> goalQueue_;  ///< not yet goal-expanded nodes by goal distance

@@ -4,7 +4,7 @@
  * \file
  * \brief The paper's "regular sampling-based planner" baseline: OMPL's geometric planners on the
  * manipulation state space, with physics in the state validity checker and the motion validator
- * (docs ompl.md section 3).
+ * (docs/ompl.md section 3).
  */
 
 #include <ompl/base/MotionValidator.h>
@@ -21,7 +21,7 @@
 
 namespace cmgp {
 
-/// \brief Longest sub-step of a checked segment, |dx| + |dy| + |dtheta| [m + rad] (below the plan format's 0.25).
+/// Longest sub-step of a checked segment, |dx| + |dy| + |dtheta| [m + rad] (below the plan format's 0.25).
 inline constexpr double kGeometricSubStep = 0.2;
 
 /**
@@ -29,11 +29,8 @@ inline constexpr double kGeometricSubStep = 0.2;
  * (a, b), a `relocate` step at a's pose when the fingers differ (to b's fingers), then `move` steps
  * with b's fingers held through poses interpolated linearly in x, y and the wrapped theta
  * difference, each at most kGeometricSubStep long. No forces or modes are written (the plan
- * checker derives its own). `solved` is whether the last pose is in the goal region.
- * @param[in] space the state space of `states`
- * @param[in] states the path's states, start first; empty gives a plan without steps
- * @param[in] info what the plan records about its planner
- * @return the dense plan
+ * checker derives its own). `solved` is whether the last pose is in the goal region. No states
+ * give a plan without steps.
  */
 Plan geometricPlan(const ManipulationStateSpace& space, const std::vector<const ompl::base::State*>& states,
                    PlanPlannerInfo info = {});
@@ -45,13 +42,9 @@ Plan geometricPlan(const ManipulationStateSpace& space, const std::vector<const 
  */
 class PhysicsValidityChecker : public ompl::base::StateValidityChecker {
 public:
-    /// \brief The checker for the space of `si`.
-    /// @param[in] si space information whose state space is a ManipulationStateSpace
-    /// @throws cmgp::Exception if the state space is not a ManipulationStateSpace
+    /// @throws cmgp::Exception if the state space of `si` is not a ManipulationStateSpace
     explicit PhysicsValidityChecker(const ompl::base::SpaceInformationPtr& si);
-    /// \brief Geometric validity, then ModeQp::staticEquilibrium() with the state's fingers.
-    /// @param[in] state a ManipulationStateSpace state
-    /// @return true when valid and in equilibrium
+    /// Geometric validity, then ModeQp::staticEquilibrium() with the state's fingers.
     bool isValid(const ompl::base::State* state) const override;
 
 private:
@@ -67,23 +60,15 @@ private:
  */
 class PhysicsMotionValidator : public ompl::base::MotionValidator {
 public:
-    /// \brief The validator for the space of `si`.
-    /// @param[in] si space information whose state space is a ManipulationStateSpace
-    /// @throws cmgp::Exception if the state space is not a ManipulationStateSpace
+    /// @throws cmgp::Exception if the state space of `si` is not a ManipulationStateSpace
     explicit PhysicsMotionValidator(const ompl::base::SpaceInformationPtr& si);
-    /// \brief Whether the segment s1 -> s2 is valid (s2 valid and every sub-step passes).
-    /// @param[in] s1 segment start
-    /// @param[in] s2 segment end
-    /// @return true when valid
+    /// Valid when s2 is valid and every sub-step passes.
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
     /**
-     * \brief As checkMotion(s1, s2), reporting the last valid point of an invalid segment.
-     * @param[in] s1 segment start
-     * @param[in] s2 segment end
-     * @param[out] lastValid when invalid: .second the valid fraction of the moves in [0, 1); .first
-     * (if not null) the state there: s2's fingers (s1's when the fraction is 0) at the pose
-     * interpolated linearly in x, y and the wrapped theta difference
-     * @return true when valid
+     * \brief As checkMotion(s1, s2), reporting the last valid point of an invalid segment in
+     * `lastValid`: .second the valid fraction of the moves in [0, 1); .first (if not null) the
+     * state there, s2's fingers (s1's when the fraction is 0) at the pose interpolated linearly in
+     * x, y and the wrapped theta difference.
      */
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                      std::pair<ompl::base::State*, double>& lastValid) const override;
@@ -97,24 +82,19 @@ private:
 /**
  * \brief A geometric::SimpleSetup on a ManipulationStateSpace like the control setup's (same model,
  * weights and layout, so states copy across) with its start and goal, a PhysicsValidityChecker and
- * a PhysicsMotionValidator; no planner is set.
- * @param[in] controlSetup the control setup whose model, weights, start and goal are used
- * @return the geometric setup, independent of controlSetup except for the shared model
+ * a PhysicsMotionValidator; no planner is set. Independent of `controlSetup` except for the
+ * shared model.
  */
 std::unique_ptr<ompl::geometric::SimpleSetup> makeGeometricSetup(const ManipulationSetup& controlSetup);
 
-/// \brief The geometric planners allocateGeometricPlanner() accepts: GeometricRRT (OMPL's geometric
-/// RRT; its OMPL name, in logs and plans, stays "RRT"). ManipulationSetup::plannerNames() lists the
+/// The geometric planners allocateGeometricPlanner() accepts: GeometricRRT (OMPL's geometric RRT;
+/// its OMPL name, in logs and plans, stays "RRT"). ManipulationSetup::plannerNames() lists the
 /// control planners.
-/// @return the names
 const std::vector<std::string>& geometricPlannerNames();
 
 /**
  * \brief Allocates a geometric planner by name (for tools::Benchmark or tools::ParallelPlan on the
- * setup of makeGeometricSetup()), with its default parameters.
- * @param[in] si the space information of a geometric setup from makeGeometricSetup()
- * @param[in] name one of geometricPlannerNames()
- * @return the new planner
+ * setup of makeGeometricSetup(), whose space information `si` is), with its default parameters.
  * @throws cmgp::Exception `unknown geometric planner "NAME" (known: GeometricRRT)`
  */
 ompl::base::PlannerPtr allocateGeometricPlanner(const ompl::base::SpaceInformationPtr& si, const std::string& name);

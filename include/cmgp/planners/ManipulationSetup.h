@@ -28,7 +28,7 @@ namespace cmgp {
 /// One "key = value" parameter setting and where it came from (for error messages).
 struct ParameterSetting {
     std::string key;     ///< a physics parameter or a parameter the planner declares, e.g. "goal_bias"
-    std::string value;   ///< as text, e.g. "0.25"
+    std::string value;   ///< its value as text, e.g. "0.25"
     std::string origin;  ///< e.g. "p.yaml: planner.goal_bias" or "--set goal_bias"
 };
 
@@ -66,7 +66,9 @@ public:
 
     /// The problem prepared for planning, shared by the spaces, propagator and checker.
     const ManipulationModel& model() const { return *model_; }
+    /// The model, as shared by the state space.
     const std::shared_ptr<const ManipulationModel>& modelPointer() const { return model_; }
+    /// The state space of the SpaceInformation.
     const std::shared_ptr<ManipulationStateSpace>& manipulationSpace() const { return manipulationSpace_; }
     /// The planner built at construction.
     const std::string& plannerName() const { return plannerName_; }
@@ -132,17 +134,19 @@ public:
      */
     std::optional<PlanSimplification> simplifySolution(double maxSeconds, const PlanObjective& objective = {});
 
+    /// How solveAnytime() spends its time.
     struct AnytimeSettings {
         double simplifyTime{1.0};  ///< [s] the simplifier's budget after each solution; 0: none
-        PlanObjective objective;
-        std::size_t maxRuns{0};    ///< 0: until the termination condition
+        PlanObjective objective;   ///< the plan cost to lower
+        std::size_t maxRuns{0};    ///< planner runs at most; 0: until the termination condition
     };
+    /// What solveAnytime() found.
     struct AnytimeResult {
         ompl::base::PlannerStatus status;  ///< the best run's status (the last run's if none solved)
-        std::size_t runs{0};               ///< started
+        std::size_t runs{0};               ///< planner runs started
         std::size_t solutions{0};          ///< runs that found an exact solution
-        double bestCost{0.0};              ///< plan cost of the kept solution
-        std::optional<PlanSimplification> simplification;  ///< of the kept solution
+        double bestCost{0.0};              ///< the plan cost of the kept solution
+        std::optional<PlanSimplification> simplification;  ///< the kept solution's simplification
     };
     /**
      * \brief Anytime planning, as OMPL's asymptotically optimal planners improve a solution until the

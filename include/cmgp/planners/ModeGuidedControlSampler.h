@@ -33,15 +33,11 @@ namespace cmgp {
  */
 class ModeGuidedControlSampler : public ompl::control::DirectedControlSampler {
 public:
-    /// \brief Subsets tried per relocation.
+    /// Finger subsets tried per relocation.
     static constexpr unsigned int kDefaultRelocationAttempts = 8;
-    /// \brief Draws per finger for a collision-free point on the allowed outline.
 
     /**
-     * \brief A sampler on `si`.
-     * @param[in] si control space information over a ManipulationStateSpace and ContactModeControlSpace;
-     * must outlive the sampler
-     * @param[in] relocationAttempts finger subsets tried per relocation
+     * \brief `si`, over a ManipulationStateSpace and a ContactModeControlSpace, must outlive the sampler.
      * @throws cmgp::Exception if the state space is not a ManipulationStateSpace
      */
     explicit ModeGuidedControlSampler(const ompl::control::SpaceInformation* si,
@@ -51,23 +47,14 @@ public:
     ModeGuidedControlSampler& operator=(const ModeGuidedControlSampler&) = delete;
 
     /**
-     * \brief Writes the best control toward `dest` and the state it reaches into `dest`.
-     * @param[out] control the chosen control; the null control when nothing works
-     * @param[in] source the state to steer from
-     * @param[in,out] dest in: the target (its pose); out: the reached state, or a copy of `source`
-     * when nothing works or the reached state is invalid
+     * \brief Writes the best control toward the pose of `dest` (the null control when nothing
+     * works) and the state it reaches into `dest` (a copy of `source` when nothing works or the
+     * reached state is invalid).
      * @return the control's duration in steps (1 for a relocation); 0 when nothing works
      */
     unsigned int sampleTo(ompl::control::Control* control, const ompl::base::State* source,
                           ompl::base::State* dest) override;
-    /**
-     * \brief sampleTo(control, source, dest): the choice does not depend on the previous control.
-     * @param[out] control the chosen control
-     * @param[in] previous ignored
-     * @param[in] source the state to steer from
-     * @param[in,out] dest in: the target; out: the reached state
-     * @return the control's duration in steps; 0 when nothing works
-     */
+    /// sampleTo(control, source, dest): the choice does not depend on the previous control.
     unsigned int sampleTo(ompl::control::Control* control, const ompl::control::Control* previous,
                           const ompl::base::State* source, ompl::base::State* dest) override;
 
@@ -91,15 +78,10 @@ private:
  */
 class ModeGuidedRRT : public ompl::control::RRT {
 public:
-    /// \brief A planner named "ModeGuidedRRT" on `si`.
-    /// @param[in] si control space information over a ManipulationStateSpace and ContactModeControlSpace
+    /// `si` over a ManipulationStateSpace and a ContactModeControlSpace.
     explicit ModeGuidedRRT(const ompl::control::SpaceInformationPtr& si);
     using ompl::base::Planner::solve;
-    /**
-     * \brief Installs a ModeGuidedControlSampler (once), then runs control::RRT::solve().
-     * @param[in] ptc termination condition
-     * @return control::RRT's status
-     */
+    /// Installs a ModeGuidedControlSampler (once), then runs control::RRT::solve().
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
 };
 

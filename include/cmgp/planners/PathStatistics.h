@@ -12,7 +12,7 @@
 
 namespace cmgp {
 
-/// \brief Table I's path columns of one solution path.
+/// Table I's path columns of one solution path.
 struct PathStatistics {
     std::size_t nodes{0};         ///< states of the path, the start included
     std::size_t contactModes{0};  ///< distinct contact states along the path (see pathStatistics())
@@ -23,9 +23,8 @@ struct PathStatistics {
  * rule ContactModeRRT applies to its own solutions: every relocation counts (it changes the finger
  * contacts), a move counts when its environment mode (per contact feature) differs from the
  * previous move's or follows a relocation, and hold controls count nothing. Works for any planner's
- * path on a ManipulationSetup, so stock OMPL planners get the same columns.
- * @param[in] path a path whose controls are ContactModeControlSpace::ControlType
- * @return the path's state count and its number of contact modes
+ * path on a ManipulationSetup whose controls are ContactModeControlSpace::ControlType, so stock
+ * OMPL planners get the same columns.
  */
 PathStatistics pathStatistics(const ompl::control::PathControl& path);
 

@@ -25,11 +25,8 @@ namespace cmgp {
  * plan and the first pose is the problem's start exactly. `solved` is whether the last pose is in
  * the goal region. The modes and forces of a move step are the integrator's: those of the motion
  * actually taken, which fit the plan checker's rules by construction (ForwardIntegrator::step()).
- * @param[in] space the state space of `path`
- * @param[in] path a path over `space`, or null (or empty) for a plan of the problem's start and
- * initial fingers alone
- * @param[in] info what the plan records about its planner (name, seed, time, tree nodes, parameters)
- * @return the dense plan: poses X_WO, fingers p_OF [m] in the body frame, contacts and forces [N]
+ * A null (or empty) `path` gives a plan of the problem's start and initial fingers alone.
+ * @return poses X_WO, fingers p_OF [m] in the body frame, contacts and forces [N]
  * @throws cmgp::Exception as ManipulationModel::leaseIntegrator()
  */
 Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathControl* path, PlanPlannerInfo info);
@@ -38,29 +35,20 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
  * \brief What a plan records about `planner` after it ran on `setup`: its name, OMPL's seed of the
  * process, `timeSeconds`, its tree nodes (ContactModeRRT's and ContactModeTree's own count, else
  * the vertices of its planner data) and its parameters with the physics parameters, sorted by name.
- * @param[in] setup the setup `planner` ran on
- * @param[in] planner a planner on the setup's SpaceInformation (not necessarily setup.getPlanner(),
- * e.g. one a Benchmark ran)
- * @param[in] timeSeconds the planning time to record [s]
- * @return the planner info
+ * `planner` need not be setup.getPlanner() (e.g. one a Benchmark ran); `timeSeconds` [s].
  */
 PlanPlannerInfo plannerInfo(const ManipulationSetup& setup, const ompl::base::Planner& planner, double timeSeconds);
 
 /**
  * \brief The dense plan of a solved (or unsolved) setup after setup.solve(): buildPlan() of its
  * solution path (the start alone when it has none) with plannerInfo() of its planner and its last
- * plan computation time.
- * @param[in] setup a setup whose solve() returned
- * @return the plan (not checked: see checkedPlan() of cmgp/checker/PlanVerdict.h)
+ * plan computation time. The plan is not checked: see checkedPlan() of cmgp/checker/PlanVerdict.h.
  * @throws cmgp::Exception as buildPlan()
  */
 Plan buildPlan(const ManipulationSetup& setup);
 
-/**
- * \brief The planner's tree from its PlannerData.
- * @param[in] data planner data whose vertex states are ManipulationStateSpace states
- * @return one object pose X_WO per vertex (vertex order) and one (parent, child) pair per edge
- */
+/// One object pose X_WO per vertex (vertex order) and one (parent, child) pair per edge of planner
+/// data over ManipulationStateSpace states.
 PlanningTree planningTree(const ompl::base::PlannerData& data);
 
 }  // namespace cmgp

@@ -28,23 +28,15 @@ struct PlanObjective {
     double modeSwitchWeight{1.0};  ///< per switch of the environment contact mode
 
     /**
-     * \brief A named objective: "length", "relocations", "mode-switches" (one weight 1, the others
-     * 0) or "weighted" (all 1, the default).
-     * @param[in] name one of names()
-     * @return its weights
+     * \brief "length", "relocations", "mode-switches" (one weight 1, the others 0) or "weighted"
+     * (all 1, the default).
      * @throws cmgp::Exception naming the accepted names for any other name
      */
     static PlanObjective named(const std::string& name);
-    /// \brief The names named() accepts.
-    /// @return "weighted", "length", "relocations", "mode-switches"
+    /// "weighted", "length", "relocations", "mode-switches".
     static const std::vector<std::string>& names();
 
-    /**
-     * \brief The cost of a plan of quality `quality`.
-     * @param[in] quality relocations, mode switches and length [m, m, rad]
-     * @param[in] characteristicLength l [m], > 0
-     * @return c, dimensionless
-     */
+    /// c (dimensionless) of a plan of `quality`, with l = `characteristicLength` [m] > 0.
     double cost(const PlanQuality& quality, double characteristicLength) const;
 };
 
@@ -57,28 +49,15 @@ struct PlanObjective {
  */
 class ContactPlanObjective : public ompl::base::OptimizationObjective {
 public:
-    /**
-     * \brief The objective `objective` on `si`.
-     * @param[in] si space information over a ManipulationStateSpace
-     * @param[in] objective the weights
-     * @throws cmgp::Exception if the state space is not a ManipulationStateSpace
-     */
+    /// @throws cmgp::Exception if the state space of `si` is not a ManipulationStateSpace
     ContactPlanObjective(const ompl::base::SpaceInformationPtr& si, PlanObjective objective);
 
-    /// \brief States cost nothing by themselves.
-    /// @param[in] s a state
-    /// @return the identity cost
+    /// The identity cost: states cost nothing by themselves.
     ompl::base::Cost stateCost(const ompl::base::State* s) const override;
-    /**
-     * \brief The cost of moving from `s1` to `s2`.
-     * @param[in] s1 from
-     * @param[in] s2 to
-     * @return w_length (|dx| + |dy| + |dtheta|) / l + w_relocations [fingers differ]
-     */
+    /// w_length (|dx| + |dy| + |dtheta|) / l + w_relocations [fingers differ].
     ompl::base::Cost motionCost(const ompl::base::State* s1, const ompl::base::State* s2) const override;
 
-    /// \brief The weights.
-    /// @return the objective given at construction
+    /// As given at construction.
     const PlanObjective& objective() const { return objective_; }
 
 private:

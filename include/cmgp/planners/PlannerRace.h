@@ -27,10 +27,10 @@ namespace cmgp {
  */
 class PlannerRace {
 public:
-    /// \brief Builds a planner's own termination condition (e.g. time, nodes and iterations of that planner).
+    /// A planner's own termination condition (e.g. time, nodes and iterations of that planner).
     using TerminationFactory = std::function<ompl::base::PlannerTerminationCondition(const ContactModeRRT&)>;
 
-    /// \brief Which exact solution wins.
+    /// Which exact solution wins.
     enum class Rule {
         /// The one found in the fewest iterations, the lowest index among equals. A planner stops
         /// once it has run more iterations than the best exact solution so far needed (it can no
@@ -43,26 +43,21 @@ public:
         kFirstInTime,
     };
 
-    /// \brief What the race produced.
+    /// What the race produced.
     struct Outcome {
         std::size_t winner{0};                  ///< index of the chosen planner
         ompl::base::PlannerStatus status;       ///< its status (CRASH when any planner crashed)
     };
 
     /**
-     * \brief Takes the planners, each already set up on its own problem definition.
-     * @param[in] planners at least one; they may share one SpaceInformation
+     * \brief Each planner already set up on its own problem definition; they may share one
+     * SpaceInformation.
      * @throws cmgp::Exception if `planners` is empty or holds a null pointer
      */
     explicit PlannerRace(std::vector<std::shared_ptr<ContactModeRRT>> planners);
 
-    /**
-     * \brief Solves with every planner, one thread each (the calling thread runs planner 0), and
-     * picks the winner.
-     * @param[in] limits the termination condition of each planner, called once per planner
-     * @param[in] rule which exact solution wins
-     * @return the winner's index and status
-     */
+    /// Solves with every planner, one thread each (the calling thread runs planner 0), and picks the
+    /// winner; `limits` is called once per planner.
     Outcome run(const TerminationFactory& limits, Rule rule);
 
 private:

@@ -21,7 +21,7 @@
 
 namespace cmgp {
 
-/// \brief Outcome of a QP solve.
+/// Outcome of a QP solve.
 enum class QpStatus {
     kOptimal,                 ///< x is optimal to the tolerances
     kInfeasible,              ///< no x satisfies the constraints; see QpResult::certificate*
@@ -30,15 +30,11 @@ enum class QpStatus {
     kMaxIterations,           ///< iteration limit reached; x is the last iterate
 };
 
-/**
- * \brief The name of a status, for logs and statistics.
- * @param[in] status a QP status
- * @return "optimal", "infeasible", "not-convex", "inconsistent-equalities" or "max-iterations"
- * (a static string)
- */
+/// "optimal", "infeasible", "not-convex", "inconsistent-equalities" or "max-iterations" (a static
+/// string, for logs and statistics).
 const char* qpStatusName(QpStatus status);
 
-/// \brief A QP in the solver's form. Empty matrices (0 rows) mean no constraints of that kind.
+/// Empty matrices (0 rows) mean no constraints of that kind.
 struct QpProblem {
     MatrixX H;    ///< n x n, symmetric positive definite
     VectorX g;    ///< n
@@ -48,7 +44,7 @@ struct QpProblem {
     VectorX b_I;  ///< m_I
 };
 
-/// \brief Result of a solve. Multipliers satisfy H x + g = A_E' y + A_I' lambda, lambda >= 0.
+/// Multipliers satisfy H x + g = A_E' y + A_I' lambda, lambda >= 0.
 struct QpResult {
     QpStatus status{QpStatus::kInfeasible};  ///< outcome; the other fields are read according to it
     VectorX x;                  ///< primal solution (n)
@@ -63,15 +59,14 @@ struct QpResult {
     VectorX certificateE;
     VectorX certificateI;  ///< y_I (m_I) of the Farkas certificate; see certificateE
 
-    /// \brief Whether the solve succeeded.
-    /// @return status == QpStatus::kOptimal
+    /// status == QpStatus::kOptimal.
     bool optimal() const { return status == QpStatus::kOptimal; }
 };
 
-/// \brief Dense Goldfarb-Idnani solver with a reusable workspace. Not thread-safe: one per thread.
+/// Dense Goldfarb-Idnani solver with a reusable workspace. Not thread-safe: one per thread.
 class ActiveSetQpSolver {
 public:
-    /// \brief Tolerances (relative to unit-norm rows and O(1)-scaled variables).
+    /// Tolerances, relative to unit-norm rows and O(1)-scaled variables.
     struct Parameters {
         double feasibilityTolerance{1e-9};  ///< allowed violation of a unit-norm row
         double rankTolerance{1e-10};        ///< equality pre-pass QR threshold (relative)
@@ -79,22 +74,19 @@ public:
         int maxIterations{0};               ///< 0 = 10 (n + m) + 20
     };
 
-    /// \brief A solver with the default tolerances; the workspace grows on the first solve.
+    /// The workspace grows on the first solve.
     ActiveSetQpSolver() = default;
-    /// \brief A solver with the given tolerances (used as given, not validated).
-    /// @param[in] parameters feasibility, rank and degeneracy tolerances and the iteration limit
+    /// `parameters` are used as given, not validated.
     explicit ActiveSetQpSolver(Parameters parameters) : parameters_(parameters) {}
 
-    /// \brief The tolerances.
-    /// @return the parameters given at construction
+    /// As given at construction.
     const Parameters& parameters() const { return parameters_; }
 
     /**
-     * \brief Solves the QP. The problem is only read; the workspace is reused.
-     * @param[in] problem the QP, n >= 1 variables
-     * @param[in] warmStart optional indices of inequalities to try adding first (e.g. a previous
-     *            active set); indices out of range are ignored
-     * @return the result; valid until the next call. x is the optimum (kOptimal), the last iterate
+     * \brief Solves a QP of n >= 1 variables. The problem is only read; the workspace is reused.
+     * `warmStart` lists inequalities to try adding first (e.g. a previous active set); indices out
+     * of range are ignored.
+     * @return valid until the next call. x is the optimum (kOptimal), the last iterate
      *         (kMaxIterations, with its dual-feasible multipliers; kInfeasible found by the
      *         active-set loop) or zero (otherwise).
      * @throws cmgp::Exception if H is empty or not square, the dimensions of g, A_E, b_E, A_I, b_I

@@ -34,12 +34,8 @@
 namespace cmgp {
 
 /**
- * \brief Renders the animated viewer page.
- * @param[in] problem the problem (world frame, metres)
- * @param[in] plan the plan to animate, or nullptr for the scene only (the controls are then disabled)
- * @param[in] tree the planning tree, drawn as an optional faint layer toggled by `#show-tree`, or
- *            nullptr
- * @return the complete HTML document (UTF-8)
+ * \brief The complete HTML document (UTF-8). Without a plan the scene alone is drawn and the
+ * controls are disabled; a tree is an optional faint layer toggled by `#show-tree`.
  * @throws cmgp::Exception under the same conditions as renderSvg()
  */
 std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningTree* tree = nullptr);

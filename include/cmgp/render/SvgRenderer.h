@@ -33,9 +33,7 @@ namespace cmgp {
 /**
  * \brief The steps drawn as solid "node" outlines: the first step, every `relocate` step, every step
  * whose list of environment-contact modes differs from the previous step's (a new contact-mode
- * segment starts there), and the last step; sorted, without repeats. Empty for a plan without steps.
- * @param[in] plan the plan
- * @return indices into plan.steps, ascending
+ * segment starts there), and the last step: indices into plan.steps, ascending, without repeats.
  */
 std::vector<std::size_t> planKeySteps(const Plan& plan);
 
@@ -56,12 +54,9 @@ std::vector<std::size_t> planKeySteps(const Plan& plan);
  * that force are not drawn; the legend states the scale). With a plan that carries a verdict (Plan::verdict, e.g. from checkedPlan()):
  * a red outline at every step that breaks a rule, with the rules and messages as its `<title>`, a
  * legend entry "violates a rule" and a legend line "valid" or "invalid: N violations at M steps".
- * With a tree: its edges as faint segments between node centres.
+ * With a tree: its edges as faint segments between node centres. The document is UTF-8, with an
+ * XML declaration.
  *
- * @param[in] problem the problem (world frame, metres)
- * @param[in] plan the plan to draw, or nullptr for the scene only
- * @param[in] tree the planning tree to draw, or nullptr
- * @return the SVG document (UTF-8, with an XML declaration)
  * @throws cmgp::Exception "plan: steps[k].<field>: ..." if a plan number is not finite, or
  *         "tree: ..." if a tree number is not finite or an edge refers to a missing node
  */

@@ -1,34 +1,32 @@
 #pragma once
 
-/**
- * \file
- * \brief Independent re-verification of a plan (`cmgp-plan/1`) against the validity rules of the
- * plan format ("What makes a plan valid", rules 1-7).
- *
- * A controller executes what the plan says, so the checker trusts nothing in it and rebuilds the
- * physics from the poses alone: which pairs can push (a pair carries force only if its gap is at
- * most eps_gap at both poses of a motion, so nothing is held across a gap), and how (sticking or
- * sliding from the exact slip of the followed pair, not from a linearised twist). Tolerances scale
- * with the object (ObjectTolerances, L = sqrt(area)), so a small block is held to gaps of its own size.
- * Balances allow the spec's 0.5 % of the weight (vertical) or 3 % of the support's max_force
- * (planar), which is what lets a plan rounded to 1e-6 stay valid; what the plan declares (labels,
- * forces) must then agree with that reconstruction, within 1e-4 of the same force scale.
- *
- * Rules and their stable ids (PlanViolation::rule):
- * - 1 `start`, `event` ("start" on the first step and only there), `goal`.
- * - 2 `penetration` (object, eps_pen), `finger-penetration` (finger disk, eps_pen), `finger-count`,
- *   `finger-off-outline`, `finger-forbidden` (a corner shared with an allowed edge is allowed),
- *   `finger-workspace`.
- * - 3 `fingers-changed`, `quasistatic` (forces exist in the cones of the pairs that may carry force
- *   and of the held fingers that balance gravity or the limit-surface support wrench).
- * - 4 `relocate-pose` (unchanged within kPlanUnchangedPose), `relocate-equilibrium` (kept fingers
- *   and pairs within eps_gap, all sticking).
- * - 5 `rest` (the start with the problem's initial fingers, the last step with its own).
- * - 6 `dense`, `finite`.
- * - 7 `labels` (a declared mode agrees with the slip of the motion to the next step) and `forces`
- *   (declared forces in their cones, on the edge opposing a slip, zero across a gap or when
- *   separating, and balancing the object).
- */
+/// \file
+/// \brief Independent re-verification of a plan (`cmgp-plan/1`) against the validity rules of the
+/// plan format ("What makes a plan valid", rules 1-7).
+///
+/// A controller executes what the plan says, so the checker trusts nothing in it and rebuilds the
+/// physics from the poses alone: which pairs can push (a pair carries force only if its gap is at
+/// most eps_gap at both poses of a motion, so nothing is held across a gap), and how (sticking or
+/// sliding from the exact slip of the followed pair, not from a linearised twist). Tolerances scale
+/// with the object (ObjectTolerances, L = sqrt(area)), so a small block is held to gaps of its own size.
+/// Balances allow the spec's 0.5 % of the weight (vertical) or 3 % of the support's max_force
+/// (planar), which is what lets a plan rounded to 1e-6 stay valid; what the plan declares (labels,
+/// forces) must then agree with that reconstruction, within 1e-4 of the same force scale.
+///
+/// Rules and their stable ids (PlanViolation::rule):
+/// - 1 `start`, `event` ("start" on the first step and only there), `goal`.
+/// - 2 `penetration` (object, eps_pen), `finger-penetration` (finger disk, eps_pen), `finger-count`,
+///   `finger-off-outline`, `finger-forbidden` (a corner shared with an allowed edge is allowed),
+///   `finger-workspace`.
+/// - 3 `fingers-changed`, `quasistatic` (forces exist in the cones of the pairs that may carry force
+///   and of the held fingers that balance gravity or the limit-surface support wrench).
+/// - 4 `relocate-pose` (unchanged within kPlanUnchangedPose), `relocate-equilibrium` (kept fingers
+///   and pairs within eps_gap, all sticking).
+/// - 5 `rest` (the start with the problem's initial fingers, the last step with its own).
+/// - 6 `dense`, `finite`.
+/// - 7 `labels` (a declared mode agrees with the slip of the motion to the next step) and `forces`
+///   (declared forces in their cones, on the edge opposing a slip, zero across a gap or when
+///   separating, and balancing the object).
 
 #include <cstddef>
 #include <optional>
@@ -50,11 +48,9 @@ inline constexpr double kPlanPlanarBalance = 3e-2;
 /// \brief Rule 7: cone, edge and zero-force conditions hold within this fraction of the force scale.
 inline constexpr double kPlanDeclaredForceTolerance = 1e-4;
 
-/**
- * \brief The checker's tolerances: the plan format's numbers by default (the eps_* that scale with
- * the object come from ObjectTolerances::forArea of the problem's outline), and the checker's own
- * numerical choices. Torque limits are the force limits times L = sqrt(object area).
- */
+/// \brief The checker's tolerances: the plan format's numbers by default (the eps_* that scale with
+/// the object come from ObjectTolerances::forArea of the problem's outline), and the checker's own
+/// numerical choices. Torque limits are the force limits times L = sqrt(object area).
 struct PlanCheckerTolerances {
     double startTolerance{kPlanStartTolerance};          ///< [m, m, rad], per component
     /// Candidate pairs lie within this of their edge segment at the first pose of a step; pairs
@@ -99,38 +95,26 @@ struct PlanCheckReport {
     std::size_t count(const std::string& rule) const;
 };
 
-/**
- * \brief Checks a plan against every validity rule of the plan format. `problem`'s name is not
- * compared; any plan content is accepted (bad content is reported, never thrown).
- *
- * Move k -> k+1 (rule 3): the candidate pairs are ContactDetector::contacts() at X_k within the
- * pairing band, each measured to its edge segment (followPair) at X_k and X_k+1; a pair carries
- * force only if both gaps are <= eps_gap; it slides when |pairSlip| > eps_slip (force on the cone
- * edge opposing the slip of mu_environment), else sticks (anywhere in the cone). Fingers stick
- * (mu_manipulator, normal force <= max_normal_force). Forces must balance gravity at the centre of
- * mass (vertical) or the limit-surface support wrench w_s = -f_max D xi_G / sqrt(xi_G' D xi_G),
- * D = diag(1, 1, (m_max / f_max)^2), of the body twist xi = log(X_k^-1 X_k+1) (planar).
- *
- * Relocations (rule 4) and the two ends (rule 5): static equilibrium with the given fingers and the
- * pairs within eps_gap, all sticking; a resting object in the planar world is held by the support.
- *
- * Declared labels and forces at step k (rule 7) belong to the motion k -> k+1, or to rest before a
- * relocation and at the last step; declared environment contacts are matched to the pairs of step k
- * by point and normal, and their forces applied there.
- *
- * @throws cmgp::Exception only if the problem's geometry or tolerances.pairingBand are rejected by
- *         ContactDetector (never for a loaded problem and the default tolerances)
- */
+/// \brief Checks a plan against every validity rule of docs/plan-format.md. `problem`'s name is not
+/// compared; any plan content is accepted (bad content is reported, never thrown).
+///
+/// The pairs of a move k -> k+1 (rule 3) are ContactDetector::contacts() at X_k within the pairing
+/// band, followed to X_k+1 with followPair() and judged sticking or sliding by pairSlip(). The planar
+/// support wrench is w_s = -f_max D xi_G / sqrt(xi_G' D xi_G), D = diag(1, 1, (m_max / f_max)^2), for
+/// the body twist xi = log(X_k^-1 X_k+1); a resting object in the planar world is held by the
+/// support. Declared environment contacts (rule 7) are matched to the pairs of their step by point
+/// and normal, and their forces applied there.
+///
+/// @throws cmgp::Exception only if the problem's geometry or tolerances.pairingBand are rejected by
+///         ContactDetector (never for a loaded problem and the default tolerances)
 PlanCheckReport checkPlan(const Problem& problem, const Plan& plan, const PlanCheckerTolerances& tolerances = {});
 
-/**
- * \brief Rule 5, and the loader's at-rest rule: whether the object is in static equilibrium at X_WO
- * with the fingers `fingers_O` and the environment pairs whose gap is at most eps_gap, all sticking
- * (vertical world; in the planar world the support holds a resting object).
- * `problem` must be loaded (outline, centre of mass and environment derived). `fingers_O` are the
- * finger contact points p_OF [m] in the object frame; nullopt (or no entry) = not touching.
- * @return nothing when at rest; else one clause with the unbalanced force and torque and their limits
- */
+/// \brief Rule 5, and the loader's at-rest rule: whether the object is in static equilibrium at X_WO
+/// with the fingers `fingers_O` and the environment pairs whose gap is at most eps_gap, all sticking
+/// (vertical world; in the planar world the support holds a resting object).
+/// `problem` must be loaded (outline, centre of mass and environment derived). `fingers_O` are the
+/// finger contact points p_OF [m] in the object frame; nullopt (or no entry) = not touching.
+/// @return nothing when at rest; else one clause with the unbalanced force and torque and their limits
 std::optional<std::string> restViolation(const Problem& problem, const Pose2& X_WO,
                                          const std::vector<std::optional<Vector2>>& fingers_O);
 

@@ -1,10 +1,8 @@
 #pragma once
 
-/**
- * \file
- * \brief The interval a numeric parameter must lie in: one definition gives both the check and the
- * text that help and error messages print.
- */
+/// \file
+/// \brief The interval a numeric parameter must lie in: one definition gives both the check and the
+/// text that help and error messages print.
 
 #include <limits>
 #include <sstream>

@@ -1,10 +1,8 @@
 #pragma once
 
-/**
- * \file
- * \brief The numbers of the plan-validity rules (docs/plan-format.md, "What makes a plan valid"), in
- * one place: the checker enforces them and the planner's integrator stays inside them.
- */
+/// \file
+/// \brief The numbers of the plan-validity rules (docs/plan-format.md, "What makes a plan valid"), in
+/// one place: the checker enforces them and the planner's integrator stays inside them.
 
 #include <algorithm>
 #include <cmath>
@@ -24,10 +22,8 @@ inline constexpr double kPlanUnchangedPose = 1e-9;
 /// Rule 7: a plan whose numbers are rounded to this stays valid [m, rad].
 inline constexpr double kPlanRounding = 1e-6;
 
-/**
- * \brief The tolerances that scale with the object (rules 2, 3 and 5), from L = sqrt(object area):
- * eps_pen = min(2e-3, 0.02 L), eps_gap = min(1e-3, 0.01 L), eps_slip = eps_gap / 10 [m].
- */
+/// \brief The tolerances that scale with the object (rules 2, 3 and 5), from L = sqrt(object area):
+/// eps_pen = min(2e-3, 0.02 L), eps_gap = min(1e-3, 0.01 L), eps_slip = eps_gap / 10 [m].
 struct ObjectTolerances {
     double penetration{2e-3};  ///< eps_pen: deepest allowed penetration of object or finger disk [m]
     double gap{1e-3};          ///< eps_gap: a pair carries force only within this gap at both poses [m]

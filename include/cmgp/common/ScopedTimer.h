@@ -1,9 +1,7 @@
 #pragma once
 
-/**
- * \file
- * \brief Wall time of a scope added to a total that another thread may read while it runs.
- */
+/// \file
+/// \brief Wall time of a scope added to a total that another thread may read while it runs.
 
 #include <atomic>
 #include <chrono>

@@ -1,18 +1,16 @@
 #pragma once
 
-/**
- * \file
- * \brief Eigen aliases and the notation used throughout cmgp.
- *
- * Notation (Drake-style monograms; agrees with docs/mechanics.md):
- * - W world frame, O object (body) frame, C a contact frame.
- * - `X_WO` pose of O in W (cmgp::Pose2), `p_WC` / `p_OC` position of point C measured in W / O.
- * - `n_O` unit contact normal pointing *into the object*, expressed in O; tangent t = (n_y, -n_x).
- * - `V_O` body twist (v_x, v_y, omega) of the object: p_dot = R(theta) v, theta_dot = omega.
- * - `F_O` wrench (f_x, f_y, tau) about O's origin, expressed in O; power is F_O . V_O.
- * - `mu` Coulomb friction coefficient.
- * Units are SI: metres, kilograms, newtons, seconds, radians.
- */
+/// \file
+/// \brief Eigen aliases and the notation used throughout cmgp.
+///
+/// Notation (Drake-style monograms; agrees with docs/mechanics.md):
+/// - W world frame, O object (body) frame, C a contact frame.
+/// - `X_WO` pose of O in W (cmgp::Pose2), `p_WC` / `p_OC` position of point C measured in W / O.
+/// - `n_O` unit contact normal pointing *into the object*, expressed in O; tangent t = (n_y, -n_x).
+/// - `V_O` body twist (v_x, v_y, omega) of the object: p_dot = R(theta) v, theta_dot = omega.
+/// - `F_O` wrench (f_x, f_y, tau) about O's origin, expressed in O; power is F_O . V_O.
+/// - `mu` Coulomb friction coefficient.
+/// Units are SI: metres, kilograms, newtons, seconds, radians.
 
 #include <Eigen/Core>
 

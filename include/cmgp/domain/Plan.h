@@ -1,9 +1,7 @@
 #pragma once
 
-/**
- * \file
- * \brief A plan (`cmgp-plan/1`): the dense trajectory with the full contact state of every step.
- */
+/// \file
+/// \brief A plan (`cmgp-plan/1`): the dense trajectory with the full contact state of every step.
 
 #include <cstddef>
 #include <optional>
@@ -47,11 +45,9 @@ struct PlanStep {
     PlanEvent event{PlanEvent::kMove};     ///< how this step was reached from the previous one
 };
 
-/**
- * \brief What a plan costs a robot to execute: finger relocations (each a regrasp, with a risk of
- * dropping the object), switches of the environment contact mode (each a controller switch) and the
- * path length.
- */
+/// \brief What a plan costs a robot to execute: finger relocations (each a regrasp, with a risk of
+/// dropping the object), switches of the environment contact mode (each a controller switch) and the
+/// path length.
 struct PlanQuality {
     std::size_t relocations{0};   ///< steps whose event is "relocate"
     /// consecutive "move" steps whose environment contact modes differ: the labels of the

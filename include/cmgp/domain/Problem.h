@@ -1,10 +1,8 @@
 #pragma once
 
-/**
- * \file
- * \brief A manipulation problem (`cmgp-problem/1`, docs/problem-format.md), with the
- * quantities derived from it once at load time (object outline, centre of mass, support limits).
- */
+/// \file
+/// \brief A manipulation problem (`cmgp-problem/1`, docs/problem-format.md), with the
+/// quantities derived from it once at load time (object outline, centre of mass, support limits).
 
 #include <array>
 #include <optional>

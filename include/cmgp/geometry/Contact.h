@@ -1,9 +1,7 @@
 #pragma once
 
-/**
- * \file
- * \brief A point contact between the object and the environment (or a finger).
- */
+/// \file
+/// \brief A point contact between the object and the environment (or a finger).
 
 #include <vector>
 
@@ -12,11 +10,9 @@
 
 namespace cmgp {
 
-/**
- * \brief Which pair of features touches: an object vertex on an environment edge, or an environment
- * vertex on an object edge. Stable while the same features stay in contact, so contacts can be
- * tracked across poses (and a contact mode carried along a motion) independently of their order.
- */
+/// \brief Which pair of features touches: an object vertex on an environment edge, or an environment
+/// vertex on an object edge. Stable while the same features stay in contact, so contacts can be
+/// tracked across poses (and a contact mode carried along a motion) independently of their order.
 struct ContactFeature {
     /// Which body contributes the vertex.
     enum class Kind {
@@ -37,12 +33,10 @@ struct ContactFeature {
     friend bool operator!=(const ContactFeature& a, const ContactFeature& b) { return !(a == b); }
 };
 
-/**
- * \brief A contact: point, unit normal pointing *into the object*, signed distance.
- *
- * The frame is the caller's: ContactDetector returns world-frame contacts (p_WC, n_W); the mechanics
- * take object-frame contacts (p_OC, n_O), obtained with toObjectFrame().
- */
+/// \brief A contact: point, unit normal pointing *into the object*, signed distance.
+///
+/// The frame is the caller's: ContactDetector returns world-frame contacts (p_WC, n_W); the mechanics
+/// take object-frame contacts (p_OC, n_O), obtained with toObjectFrame().
 struct Contact {
     Vector2 point{Vector2::Zero()};   ///< contact point [m]
     Vector2 normal{Vector2::UnitY()}; ///< unit normal from the environment into the object

@@ -1,10 +1,8 @@
 #pragma once
 
-/**
- * \file
- * \brief Polygons, unions of convex pieces into outlines, and the perimeter parameterisation of an
- * object outline (where fingers live).
- */
+/// \file
+/// \brief Polygons, unions of convex pieces into outlines, and the perimeter parameterisation of an
+/// object outline (where fingers live).
 
 #include <cstddef>
 #include <optional>
@@ -25,10 +23,8 @@ using Segment = std::pair<Vector2, Vector2>;
 /// Shoelace area [m^2], positive for counter-clockwise order; 0 for fewer than 3 vertices.
 double signedArea(const Polygon& polygon);
 
-/**
- * \brief The area centroid [m] of a simple polygon of either orientation, in its frame.
- * @throws cmgp::Exception if the polygon has fewer than 3 vertices or zero area
- */
+/// \brief The area centroid [m] of a simple polygon of either orientation, in its frame.
+/// @throws cmgp::Exception if the polygon has fewer than 3 vertices or zero area
 Vector2 areaCentroid(const Polygon& polygon);
 
 /// At least 3 vertices, positive area, no right turn (beyond a relative tolerance of 1e-12) and
@@ -45,22 +41,18 @@ double distanceToSegment(const Vector2& p, const Vector2& a, const Vector2& b);
 /// outside (> 0), minus the distance to the boundary when inside (<= 0).
 double signedDistanceToConvex(const Vector2& p, const Polygon& convexCcw);
 
-/**
- * \brief The union of polygons of one frame and either orientation (Boost.Geometry), as rings
- * oriented with the material on their left: outer boundaries counter-clockwise, holes clockwise;
- * collinear and duplicate vertices removed. The outward normal of every edge a -> b is the
- * right-hand normal of (b - a).
- * @return for each connected region its outer ring, then its holes; each starts at its lowest
- * vertex (smallest y, then x), and degenerate sliver rings are dropped
- * @throws cmgp::Exception if a piece has fewer than 3 vertices
- */
+/// \brief The union of polygons of one frame and either orientation (Boost.Geometry), as rings
+/// oriented with the material on their left: outer boundaries counter-clockwise, holes clockwise;
+/// collinear and duplicate vertices removed. The outward normal of every edge a -> b is the
+/// right-hand normal of (b - a).
+/// @return for each connected region its outer ring, then its holes; each starts at its lowest
+/// vertex (smallest y, then x), and degenerate sliver rings are dropped
+/// @throws cmgp::Exception if a piece has fewer than 3 vertices
 std::vector<Polygon> unionRings(const std::vector<Polygon>& pieces);
 
-/**
- * \brief A simple counter-clockwise closed outline with an arc-length parameterisation s in
- * [0, L) [m], walked counter-clockwise from vertex 0. At a vertex the edge that starts there wins.
- * Points and normals are in the outline's frame.
- */
+/// \brief A simple counter-clockwise closed outline with an arc-length parameterisation s in
+/// [0, L) [m], walked counter-clockwise from vertex 0. At a vertex the edge that starts there wins.
+/// Points and normals are in the outline's frame.
 class Outline {
 public:
     /// A point on the outline with its normal and edge.
@@ -89,12 +81,10 @@ public:
     double project(const Vector2& p) const;
     /// Distance [m] to the nearest edge, inside or outside.
     double distance(const Vector2& p) const;
-    /**
-     * \brief The arc interval covered by a segment lying on the outline, whose ends and the outline
-     * vertices it passes may be off it by `tolerance` [m].
-     * @return [s0, s1] with s0 in [0, L) and s1 >= s0 (s1 may exceed L when the segment crosses
-     * vertex 0), or nothing when the segment is not on the outline within tolerance
-     */
+    /// \brief The arc interval covered by a segment lying on the outline, whose ends and the outline
+    /// vertices it passes may be off it by `tolerance` [m].
+    /// @return [s0, s1] with s0 in [0, L) and s1 >= s0 (s1 may exceed L when the segment crosses
+    /// vertex 0), or nothing when the segment is not on the outline within tolerance
     std::optional<std::pair<double, double>> arcInterval(const Segment& segment, double tolerance) const;
     /// [m^2], > 0.
     double area() const;

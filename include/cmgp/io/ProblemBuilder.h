@@ -1,9 +1,7 @@
 #pragma once
 
-/**
- * \file
- * \brief Building a `cmgp-problem/1` problem in code, field by field as in a problem file.
- */
+/// \file
+/// \brief Building a `cmgp-problem/1` problem in code, field by field as in a problem file.
 
 #include <array>
 #include <optional>
@@ -19,33 +17,31 @@
 
 namespace cmgp {
 
-/**
- * \brief Builds a Problem in code. Every setter mirrors one field of the problem format (its name
- * is given in each comment); build() writes the problem file these fields describe and reads it
- * with parseProblem(), so the problem is checked against every rule of the format and its derived
- * fields (object outline, default centre of mass, planar support limits from a friction
- * coefficient, box corners) are computed exactly as loadProblem() computes them.
- *
- * A field that is never set is left out of the file: optional fields then take the format's
- * default (the centre of mass is the area centroid, fingers have no force limit, no forbidden
- * segments, workspaces or initial fingers), and a missing required field is reported by build().
- * The one exception is `environment`: with no obstacle added it is written as an empty list.
- * Setters of single fields overwrite; `add...` setters append in call order.
- *
- * @code
- * const cmgp::Problem problem = cmgp::ProblemBuilder("push_block")
- *     .verticalWorld({0.0, -9.81})
- *     .addObjectPiece({{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}})
- *     .mass(1.0)
- *     .addBoxObstacle("floor", {0.0, -0.5}, {10.0, 1.0})
- *     .friction(0.3, 0.8)
- *     .fingers(1, 0.1)
- *     .start({-2.0, 0.5, 0.0})
- *     .goal({2.0, 0.5, 0.0}, {0.1, 0.1, std::nullopt})
- *     .bounds({{{-4.0, 4.0}, {0.0, 3.0}, {-3.2, 3.2}}})
- *     .build();
- * @endcode
- */
+/// \brief Builds a Problem in code. Every setter mirrors one field of the problem format (its name
+/// is given in each comment); build() writes the problem file these fields describe and reads it
+/// with parseProblem(), so the problem is checked against every rule of the format and its derived
+/// fields (object outline, default centre of mass, planar support limits from a friction
+/// coefficient, box corners) are computed exactly as loadProblem() computes them.
+///
+/// A field that is never set is left out of the file: optional fields then take the format's
+/// default (the centre of mass is the area centroid, fingers have no force limit, no forbidden
+/// segments, workspaces or initial fingers), and a missing required field is reported by build().
+/// The one exception is `environment`: with no obstacle added it is written as an empty list.
+/// Setters of single fields overwrite; `add...` setters append in call order.
+///
+/// @code
+/// const cmgp::Problem problem = cmgp::ProblemBuilder("push_block")
+///     .verticalWorld({0.0, -9.81})
+///     .addObjectPiece({{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}})
+///     .mass(1.0)
+///     .addBoxObstacle("floor", {0.0, -0.5}, {10.0, 1.0})
+///     .friction(0.3, 0.8)
+///     .fingers(1, 0.1)
+///     .start({-2.0, 0.5, 0.0})
+///     .goal({2.0, 0.5, 0.0}, {0.1, 0.1, std::nullopt})
+///     .bounds({{{-4.0, 4.0}, {0.0, 3.0}, {-3.2, 3.2}}})
+///     .build();
+/// @endcode
 class ProblemBuilder {
 public:
     /// A closed interval [min, max] of one pose axis: [m] for x and y, [rad] for theta.
@@ -128,12 +124,10 @@ public:
     /// written as YAML's .inf or .nan, which build() rejects.
     std::string toYaml() const;
 
-    /**
-     * \brief parseProblem(toYaml(), "<name> (ProblemBuilder)", options): the validated problem with
-     * every derived field filled as loadProblem() fills it; sourcePath is "<name> (ProblemBuilder)".
-     * @throws cmgp::Exception "<name> (ProblemBuilder): <field path>: <what is wrong>" for a field
-     *         that breaks a rule of the format or a required field never set
-     */
+    /// \brief parseProblem(toYaml(), "<name> (ProblemBuilder)", options): the validated problem with
+    /// every derived field filled as loadProblem() fills it; sourcePath is "<name> (ProblemBuilder)".
+    /// @throws cmgp::Exception "<name> (ProblemBuilder): <field path>: <what is wrong>" for a field
+    ///         that breaks a rule of the format or a required field never set
     Problem build(const ProblemLoadOptions& options = {}) const;
 
 private:

@@ -1,9 +1,7 @@
 #pragma once
 
-/**
- * \file
- * \brief Loading and validating `cmgp-problem/1` YAML files.
- */
+/// \file
+/// \brief Loading and validating `cmgp-problem/1` YAML files.
 
 #include <string>
 
@@ -11,12 +9,10 @@
 
 namespace cmgp {
 
-/**
- * \name The range of numbers a problem can represent
- * The loader rejects a file whose numbers, or the quantities derived from them, lie outside these
- * ranges (problem-format.md: every number and derived quantity finite, counts the program can hold).
- * @{
- */
+/// \name The range of numbers a problem can represent
+/// The loader rejects a file whose numbers, or the quantities derived from them, lie outside these
+/// ranges (problem-format.md: every number and derived quantity finite, counts the program can hold).
+/// @{
 
 /// The largest magnitude of a coordinate: every polygon vertex (box corners included), box
 /// centre, centre of mass, pose component, bound and workspace corner [m, or rad for angles]. A
@@ -47,7 +43,7 @@ inline constexpr double kMaxProblemScale = 1e12;
 /// without bound, and a hand with more than 100 point fingers is not a manipulation problem.
 inline constexpr int kMaxFingerCount = 100;
 
-/** @} */
+/// @}
 
 /// Options of the loader that come from the planner rather than the file.
 struct ProblemLoadOptions {
@@ -55,24 +51,20 @@ struct ProblemLoadOptions {
     double maxPenetration{1e-3};
 };
 
-/**
- * \brief Loads and validates a `cmgp-problem/1` YAML file, enforcing every rule of the problem
- * format, and derives its quantities; sourcePath = path.
- * @throws cmgp::Exception with the message "<file>: <field path>: <what is wrong>", e.g.
- *         "p.yaml: environment[2].polygon: polygon is clockwise; list its vertices counter-clockwise",
- *         or "<file>: cannot read: <reason>" (also for a file larger than the input limit, see
- *         readInputFile()); also if options.maxPenetration is negative or not finite
- */
+/// \brief Loads and validates a `cmgp-problem/1` YAML file, enforcing every rule of the problem
+/// format, and derives its quantities; sourcePath = path.
+/// @throws cmgp::Exception with the message "<file>: <field path>: <what is wrong>", e.g.
+///         "p.yaml: environment[2].polygon: polygon is clockwise; list its vertices counter-clockwise",
+///         or "<file>: cannot read: <reason>" (also for a file larger than the input limit, see
+///         readInputFile()); also if options.maxPenetration is negative or not finite
 Problem loadProblem(const std::string& path, const ProblemLoadOptions& options = {});
 
-/**
- * \brief Parses and validates one YAML document exactly as loadProblem(); `sourceName` stands for
- * the file in messages and becomes sourcePath.
- * @throws cmgp::Exception "<sourceName>: <field path>: <what is wrong>" for any broken rule or YAML
- *         syntax error, for a recursive YAML alias and for aliases that expand the document
- *         beyond 4 nodes per byte of text plus 10^6; also if options.maxPenetration is negative
- *         or not finite
- */
+/// \brief Parses and validates one YAML document exactly as loadProblem(); `sourceName` stands for
+/// the file in messages and becomes sourcePath.
+/// @throws cmgp::Exception "<sourceName>: <field path>: <what is wrong>" for any broken rule or YAML
+///         syntax error, for a recursive YAML alias and for aliases that expand the document
+///         beyond 4 nodes per byte of text plus 10^6; also if options.maxPenetration is negative
+///         or not finite
 Problem parseProblem(const std::string& yamlText, const std::string& sourceName,
                      const ProblemLoadOptions& options = {});
 

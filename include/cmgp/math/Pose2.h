@@ -1,9 +1,7 @@
 #pragma once
 
-/**
- * \file
- * \brief SE(2) poses with the exact exponential and logarithm (docs/mechanics.md section 2).
- */
+/// \file
+/// \brief SE(2) poses with the exact exponential and logarithm (docs/mechanics.md section 2).
 
 #include "cmgp/common/Types.h"
 
@@ -12,10 +10,8 @@ namespace cmgp {
 /// `angle` minus a multiple of 2 pi, in (-pi, pi] [rad]; `angle` must be finite.
 double wrapAngle(double angle);
 
-/**
- * \brief A rigid transform of the plane: X_AB maps coordinates in B to coordinates in A,
- * p_A = R(theta) p_B + translation.
- */
+/// \brief A rigid transform of the plane: X_AB maps coordinates in B to coordinates in A,
+/// p_A = R(theta) p_B + translation.
 struct Pose2 {
     Vector2 translation{Vector2::Zero()};  ///< origin of B in A [m]
     double theta{0.0};                     ///< rotation of B relative to A [rad], not wrapped
@@ -52,13 +48,11 @@ struct Pose2 {
     Vector3 vector() const { return Vector3(translation.x(), translation.y(), theta); }
 };
 
-/**
- * \brief Right-multiplies the exponential of a body displacement: X exp(xi^), i.e.
- * theta' = theta + omega, p' = p + R(theta) V(omega) v (exact, with a small-angle series).
- * @param[in] X starting pose X_WO
- * @param[in] xi body displacement (v_x [m], v_y [m], omega [rad]) in O, applied for unit time
- * @return the displaced pose; its angle is X.theta + omega, not wrapped
- */
+/// \brief Right-multiplies the exponential of a body displacement: X exp(xi^), i.e.
+/// theta' = theta + omega, p' = p + R(theta) V(omega) v (exact, with a small-angle series).
+/// @param[in] X starting pose X_WO
+/// @param[in] xi body displacement (v_x [m], v_y [m], omega [rad]) in O, applied for unit time
+/// @return the displaced pose; its angle is X.theta + omega, not wrapped
 Pose2 exponential(const Pose2& X, const Twist2& xi);
 
 /// The true SE(2) logarithm: xi = (v_x [m], v_y [m], omega [rad]) in the frame of X1 = X_WO1 with

@@ -1,14 +1,12 @@
 #pragma once
 
-/**
- * \file
- * \brief Contact states and contact modes, with their one-letter and JSON names.
- *
- * For a contact with inward normal n and tangent t = (n_y, -n_x), and v_n, v_t the normal and
- * tangential velocity of the object's material point (docs/mechanics.md 1.3):
- * fixed (f): v_n = 0, v_t = 0; separate (s): v_n > 0; right-slide (r): v_n = 0, v_t > 0;
- * left-slide (l): v_n = 0, v_t < 0. A mode holds one state per contact, in contact-detector order.
- */
+/// \file
+/// \brief Contact states and contact modes, with their one-letter and JSON names.
+///
+/// For a contact with inward normal n and tangent t = (n_y, -n_x), and v_n, v_t the normal and
+/// tangential velocity of the object's material point (docs/mechanics.md 1.3):
+/// fixed (f): v_n = 0, v_t = 0; separate (s): v_n > 0; right-slide (r): v_n = 0, v_t > 0;
+/// left-slide (l): v_n = 0, v_t < 0. A mode holds one state per contact, in contact-detector order.
 
 #include <string>
 #include <vector>

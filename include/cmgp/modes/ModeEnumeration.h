@@ -1,10 +1,8 @@
 #pragma once
 
-/**
- * \file
- * \brief Enumeration of every kinematically feasible contact mode (paper IV-A, docs/mechanics.md
- * section 4, algorithm ENUM2D): O(n^2) candidates on the planes of the twist arrangement.
- */
+/// \file
+/// \brief Enumeration of every kinematically feasible contact mode (paper IV-A, docs/mechanics.md
+/// section 4, algorithm ENUM2D): O(n^2) candidates on the planes of the twist arrangement.
 
 #include <vector>
 
@@ -27,28 +25,24 @@ struct EnumeratedMode {
     Twist2 witness{Twist2::Zero()};  ///< body twist whose mode (within tolerance) is `mode`
 };
 
-/**
- * \brief Every mode in {f, s, r, l}^n realisable by a twist with A xi >= 0, one witness each,
- * sorted by letters. All-separate only when {A xi > 0} is non-empty; n = 0 gives one empty mode.
- * Duplicate contacts (same point and normal within 1e-4) get identical letters. `contacts_O` are
- * in the object frame: points p_OC [m], normals n_O into the object (any non-zero length); each
- * mode has their order, its witness is a body twist V_O (v_x [m/s], v_y [m/s], omega [rad/s]).
- * @throws cmgp::Exception if characteristicLength is not positive and finite, tolerance is negative
- * or not finite, or a contact has a non-finite point or normal or a zero normal
- */
+/// \brief Every mode in {f, s, r, l}^n realisable by a twist with A xi >= 0, one witness each,
+/// sorted by letters. All-separate only when {A xi > 0} is non-empty; n = 0 gives one empty mode.
+/// Duplicate contacts (same point and normal within 1e-4) get identical letters. `contacts_O` are
+/// in the object frame: points p_OC [m], normals n_O into the object (any non-zero length); each
+/// mode has their order, its witness is a body twist V_O (v_x [m/s], v_y [m/s], omega [rad/s]).
+/// @throws cmgp::Exception if characteristicLength is not positive and finite, tolerance is negative
+/// or not finite, or a contact has a non-finite point or normal or a zero normal
 std::vector<EnumeratedMode> enumerateContactModes(const std::vector<Contact>& contacts_O,
                                                   const ModeEnumerationParameters& parameters = {});
 
-/**
- * \brief The mode of twist V_O at the contacts (separate if a.V > tol, else fixed / right / left by
- * the sign of b.V), with the tolerance relative to the unit-normalised rows and |V|. Duplicate
- * contacts (same point and normal within 1e-4, as in enumerateContactModes()) are classified as
- * one and get its letter, so classifyTwist(witness) is the mode of every enumerated witness.
- * Contacts as for enumerateContactModes(); any positive multiple of V_O gives the same mode; a
- * penetrating direction (a.V < -tol) is classified by its tangential sign like a contacting one.
- * @throws cmgp::Exception on invalid parameters or contacts (as enumerateContactModes()) or a
- * non-finite twist
- */
+/// \brief The mode of twist V_O at the contacts (separate if a.V > tol, else fixed / right / left by
+/// the sign of b.V), with the tolerance relative to the unit-normalised rows and |V|. Duplicate
+/// contacts (same point and normal within 1e-4, as in enumerateContactModes()) are classified as
+/// one and get its letter, so classifyTwist(witness) is the mode of every enumerated witness.
+/// Contacts as for enumerateContactModes(); any positive multiple of V_O gives the same mode; a
+/// penetrating direction (a.V < -tol) is classified by its tangential sign like a contacting one.
+/// @throws cmgp::Exception on invalid parameters or contacts (as enumerateContactModes()) or a
+/// non-finite twist
 ContactMode classifyTwist(const std::vector<Contact>& contacts_O, const Twist2& V_O,
                           const ModeEnumerationParameters& parameters = {});
 

@@ -1,10 +1,8 @@
 #pragma once
 
-/**
- * \file
- * \brief OMPL parameters whose setters validate: ParamSet::setParam() returns false with an OMPL
- * warning for a rejected value (OMPL's contract), while cmgp's own callers can ask for the reason.
- */
+/// \file
+/// \brief OMPL parameters whose setters validate: ParamSet::setParam() returns false with an OMPL
+/// warning for a rejected value (OMPL's contract), while cmgp's own callers can ask for the reason.
 
 #include <ompl/base/GenericParam.h>
 #include <ompl/util/Console.h>
@@ -26,11 +24,9 @@ public:
     virtual void setValueOrThrow(const std::string& value) = 0;
 };
 
-/**
- * \brief An ompl::base::SpecificParam<T> whose setter may throw to reject a value: setValue()
- * then returns false and logs an OMPL warning, as OMPL does for malformed text; nothing escapes
- * ParamSet::setParam().
- */
+/// \brief An ompl::base::SpecificParam<T> whose setter may throw to reject a value: setValue()
+/// then returns false and logs an OMPL warning, as OMPL does for malformed text; nothing escapes
+/// ParamSet::setParam().
 template <typename T>
 class CheckedParam : public ompl::base::SpecificParam<T>, public StrictParam {
 public:

@@ -1,9 +1,7 @@
 #pragma once
 
-/**
- * \file
- * \brief The contact-mode guided sampling-based planner of Cheng, Huang, Hou and Mason.
- */
+/// \file
+/// \brief The contact-mode guided sampling-based planner of Cheng, Huang, Hou and Mason.
 
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
@@ -37,40 +35,35 @@ struct ContactModePlannerStatistics {
     double relocationSeconds{0.0};
 };
 
-/**
- * @anchor gContactModeRRT
- * @par Short description
- * A tree over object poses and finger contacts. Each iteration draws a target pose (the goal
- * with probability goal_bias, else uniform in the bounds), picks the tree node to grow (the
- * nearest node under the weighted SE(2) metric |dp| + w_r |dtheta|, or for goal draws the best
- * node not yet grown toward the goal), enumerates every kinematically feasible contact mode of
- * its environment contacts and, for every mode whose velocity cone contains a motion toward the
- * target (a 3-variable projection, the authors' kinematic pre-check), computes the closest
- * feasible object motion with the fingers held (CLOSEST-FEASIBLE-VEL); when the fingers cannot
- * move the object it relocates a random subset of them to sampled collision-free outline points,
- * accepted only if the kept fingers and the environment hold the object in static equilibrium
- * and the first step's mode QP moves the object with the new fingers (CHANGE-MANIP-CONTACT); then
- * it integrates the motion on the mode's manifold (FORWARD-INTEGRATE), ending the edge early where
- * it enters the goal region, and adds the new node. A relocation is the first part of its node's
- * edge (a relocate control into a state that is not a tree node, then the move), as the fingers of
- * an edge in the authors' tree: tree nodes and the node count are object poses reached by moves,
- * plus the start. This is the paper's Algorithm 2.
- * Edges are OMPL controls (ContactModeControlSpace) with durations in integration steps, so the
- * solution is a control::PathControl that OMPL re-propagates exactly.
- *
- * Usable on its own with any control::SpaceInformation over a ManipulationStateSpace and a
- * ContactModeControlSpace (ManipulationSetup builds one): in tools::Benchmark, tools::ParallelPlan
- * and with a user's own goal. Any ompl::base::Goal works for the goal test; goal draws need a
- * GoalSampleableRegion (a ManipulationGoal is aimed at directly, ignoring its unconstrained axes;
- * another sampleable goal through one sampleGoal() per draw); with a goal that cannot sample, every
- * target is uniform. Parameters declared to OMPL: goal_bias, rotation_weight, relocation_attempts,
- * stability_margin_threshold, duplicate_distance, grasp_candidates. Progress properties: iterations, tree nodes,
- * relocations, integration steps.
- * @par External documentation
- * X. Cheng, E. Huang, Y. Hou, M. T. Mason, Contact Mode Guided Sampling-Based Planning for
- * Quasistatic Dexterous Manipulation in 2D, IEEE International Conference on Robotics and
- * Automation (ICRA), 2021.
- */
+/// @anchor gContactModeRRT
+/// @par Short description
+/// A tree over object poses and finger contacts. Each iteration draws a target pose (the goal
+/// with probability goal_bias, else uniform in the bounds), picks the tree node to grow (the
+/// nearest node under the weighted SE(2) metric |dp| + w_r |dtheta|, or for goal draws the best
+/// node not yet grown toward the goal), enumerates every kinematically feasible contact mode of
+/// its environment contacts and, for every mode whose velocity cone contains a motion toward the
+/// target (a 3-variable projection, the authors' kinematic pre-check), computes the closest
+/// feasible object motion with the fingers held (CLOSEST-FEASIBLE-VEL); when the fingers cannot
+/// move the object it relocates a random subset of them to sampled collision-free outline points,
+/// accepted only if the kept fingers and the environment hold the object in static equilibrium
+/// and the first step's mode QP moves the object with the new fingers (CHANGE-MANIP-CONTACT); then
+/// it integrates the motion on the mode's manifold (FORWARD-INTEGRATE), ending the edge early where
+/// it enters the goal region, and adds the new node. A relocation is the first part of its node's
+/// edge (a relocate control into a state that is not a tree node, then the move), as the fingers of
+/// an edge in the authors' tree: tree nodes and the node count are object poses reached by moves,
+/// plus the start. This is the paper's Algorithm 2.
+/// Edges are OMPL controls (ContactModeControlSpace) with durations in integration steps, so the
+/// solution is a control::PathControl that OMPL re-propagates exactly.
+///
+/// Usable on its own with any control::SpaceInformation over a ManipulationStateSpace and a
+/// ContactModeControlSpace (ManipulationSetup builds one), in tools::Benchmark, tools::ParallelPlan
+/// and with any ompl::base::Goal; goal draws need a GoalSampleableRegion. Parameters declared to
+/// OMPL: goal_bias, rotation_weight, relocation_attempts, stability_margin_threshold,
+/// duplicate_distance, grasp_candidates. The planner contract in full: docs/ompl.md section 1.
+/// @par External documentation
+/// X. Cheng, E. Huang, Y. Hou, M. T. Mason, Contact Mode Guided Sampling-Based Planning for
+/// Quasistatic Dexterous Manipulation in 2D, IEEE International Conference on Robotics and
+/// Automation (ICRA), 2021.
 class ContactModeRRT : public ompl::base::Planner {
 public:
     /// A parameter declared to OMPL and the values its setter accepts (anything else throws).
@@ -86,28 +79,22 @@ public:
     explicit ContactModeRRT(const ompl::control::SpaceInformationPtr& si, const std::string& name = "ContactModeRRT");
     ~ContactModeRRT() override;
 
-    /**
-     * \brief Grows the tree until a node satisfies the goal or `ptc` holds (polled between node
-     * expansions and inside integrations). Nothing escapes: an exception inside is logged with
-     * OMPL_ERROR and returned as CRASH.
-     * @return EXACT_SOLUTION (the path to the goal node is added to the problem definition),
-     * APPROXIMATE_SOLUTION (the path to the node nearest the goal), INVALID_START, TIMEOUT or CRASH
-     */
+    /// \brief Grows the tree until a node satisfies the goal or `ptc` holds (polled between node
+    /// expansions and inside integrations). Nothing escapes: an exception inside is logged with
+    /// OMPL_ERROR and returned as CRASH.
+    /// @return EXACT_SOLUTION (the path to the goal node is added to the problem definition),
+    /// APPROXIMATE_SOLUTION (the path to the node nearest the goal), INVALID_START, TIMEOUT or CRASH
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
     /// Frees the tree and resets every counter and statistic; the parameters stay.
     void clear() override;
-    /**
-     * \brief Checks the spaces and creates the nearest-neighbour structure.
-     * @throws cmgp::Exception if the state space is not a ManipulationStateSpace or the control
-     * space is not a ContactModeControlSpace (and as ompl::base::Planner::setup())
-     */
+    /// \brief Checks the spaces and creates the nearest-neighbour structure.
+    /// @throws cmgp::Exception if the state space is not a ManipulationStateSpace or the control
+    /// space is not a ContactModeControlSpace (and as ompl::base::Planner::setup())
     void setup() override;
-    /**
-     * \brief The tree: start vertices, one edge per vertex (with its control and step count when
-     * `data` is an ompl::control::PlannerData; the relocated state inside a relocation edge is a
-     * vertex too, though not a tree node), the goal vertex when solved, and the properties
-     * "tree nodes", "path nodes", "path contact modes" and "relocations".
-     */
+    /// \brief The tree: start vertices, one edge per vertex (with its control and step count when
+    /// `data` is an ompl::control::PlannerData; the relocated state inside a relocation edge is a
+    /// vertex too, though not a tree node), the goal vertex when solved, and the properties
+    /// "tree nodes", "path nodes", "path contact modes" and "relocations".
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
     // Each setter throws cmgp::Exception for a value outside its parameterRanges() row.
@@ -181,12 +168,10 @@ protected:
     /// One iteration of Algorithm 2: pick a target and the nodes to grow, and grow them.
     virtual void iterate(const ompl::base::PlannerTerminationCondition& ptc);
 
-    /**
-     * \brief Grows `node` toward the pose `target` under every mode of its contacts (computed once
-     * per node). With `alwaysRelocate`, relocates (keeping all fingers allowed) before every
-     * integration, as Algorithm 3 does; otherwise only when the held fingers cannot move the object.
-     * @return false once a node satisfies the goal
-     */
+    /// \brief Grows `node` toward the pose `target` under every mode of its contacts (computed once
+    /// per node). With `alwaysRelocate`, relocates (keeping all fingers allowed) before every
+    /// integration, as Algorithm 3 does; otherwise only when the held fingers cannot move the object.
+    /// @return false once a node satisfies the goal
     bool growNode(Motion* node, const Pose2& target, bool alwaysRelocate,
                   const ompl::base::PlannerTerminationCondition& ptc);
 
@@ -239,16 +224,14 @@ private:
     std::atomic<std::size_t> pathContactModes_{0};
 };
 
-/**
- * @anchor gContactModeTree
- * @par Short description
- * The probabilistically complete variant (the paper's Algorithm 3): each iteration draws one target
- * and grows EVERY node of the tree under every contact mode, with a finger relocation (including
- * "keep all fingers") before every integration. Slower than ContactModeRRT; offered for
- * completeness tests and small problems.
- * @par External documentation
- * X. Cheng, E. Huang, Y. Hou, M. T. Mason, ICRA 2021 (see ContactModeRRT).
- */
+/// @anchor gContactModeTree
+/// @par Short description
+/// The probabilistically complete variant (the paper's Algorithm 3): each iteration draws one target
+/// and grows EVERY node of the tree under every contact mode, with a finger relocation (including
+/// "keep all fingers") before every integration. Slower than ContactModeRRT; offered for
+/// completeness tests and small problems.
+/// @par External documentation
+/// X. Cheng, E. Huang, Y. Hou, M. T. Mason, ICRA 2021 (see ContactModeRRT).
 class ContactModeTree : public ContactModeRRT {
 public:
     /// Named "ContactModeTree"; `si` as for ContactModeRRT.

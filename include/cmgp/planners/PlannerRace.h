@@ -1,12 +1,10 @@
 #pragma once
 
-/**
- * \file
- * \brief Several ContactModeRRT planners solving one problem concurrently, each with its own
- * problem definition and random numbers; the first solution wins, "first" in iterations (so that
- * the winner does not depend on thread timing when the runs end by iteration or node limits) or in
- * wall-clock time.
- */
+/// \file
+/// \brief Several ContactModeRRT planners solving one problem concurrently, each with its own
+/// problem definition and random numbers; the first solution wins, "first" in iterations (so that
+/// the winner does not depend on thread timing when the runs end by iteration or node limits) or in
+/// wall-clock time.
 
 #include <ompl/base/PlannerStatus.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -20,11 +18,9 @@
 
 namespace cmgp {
 
-/**
- * \brief The race: planner k runs on thread k; which exact solution wins is the Rule's choice.
- * Without an exact solution the winner is the approximate solution closest to the goal (OMPL's
- * solution difference), the lowest index among equals.
- */
+/// \brief The race: planner k runs on thread k; which exact solution wins is the Rule's choice.
+/// Without an exact solution the winner is the approximate solution closest to the goal (OMPL's
+/// solution difference), the lowest index among equals.
 class PlannerRace {
 public:
     /// A planner's own termination condition (e.g. time, nodes and iterations of that planner).
@@ -49,11 +45,9 @@ public:
         ompl::base::PlannerStatus status;       ///< its status (CRASH when any planner crashed)
     };
 
-    /**
-     * \brief Each planner already set up on its own problem definition; they may share one
-     * SpaceInformation.
-     * @throws cmgp::Exception if `planners` is empty or holds a null pointer
-     */
+    /// \brief Each planner already set up on its own problem definition; they may share one
+    /// SpaceInformation.
+    /// @throws cmgp::Exception if `planners` is empty or holds a null pointer
     explicit PlannerRace(std::vector<std::shared_ptr<ContactModeRRT>> planners);
 
     /// Solves with every planner, one thread each (the calling thread runs planner 0), and picks the

@@ -1,19 +1,17 @@
 #pragma once
 
-/**
- * \file
- * \brief A dense Goldfarb-Idnani dual active-set QP solver on Eigen.
- *
- * Solves  min 1/2 x'Hx + g'x  s.t.  A_E x = b_E,  A_I x >= b_I  for small dense problems (up to
- * ~60 variables and ~100 constraints), H symmetric positive definite.
- *
- * Departures from textbook GI (Goldfarb & Idnani, Math. Programming 27 (1983) 1-33), following
- * docs/mechanics.md section 6: rows are scaled to unit norm; zero rows are handled explicitly; a
- * rank-revealing (column-pivoted QR) pre-pass drops linearly dependent equalities after checking
- * their consistency; all tolerances are relative; infeasibility comes with a Farkas certificate;
- * inputs are never modified; the workspace is preallocated and reused, so repeated solves of
- * problems no larger than the last do not allocate.
- */
+/// \file
+/// \brief A dense Goldfarb-Idnani dual active-set QP solver on Eigen.
+///
+/// Solves  min 1/2 x'Hx + g'x  s.t.  A_E x = b_E,  A_I x >= b_I  for small dense problems (up to
+/// ~60 variables and ~100 constraints), H symmetric positive definite.
+///
+/// Departures from textbook GI (Goldfarb & Idnani, Math. Programming 27 (1983) 1-33), following
+/// docs/mechanics.md section 6: rows are scaled to unit norm; zero rows are handled explicitly; a
+/// rank-revealing (column-pivoted QR) pre-pass drops linearly dependent equalities after checking
+/// their consistency; all tolerances are relative; infeasibility comes with a Farkas certificate;
+/// inputs are never modified; the workspace is preallocated and reused, so repeated solves of
+/// problems no larger than the last do not allocate.
 
 #include <vector>
 
@@ -82,16 +80,14 @@ public:
     /// As given at construction.
     const Parameters& parameters() const { return parameters_; }
 
-    /**
-     * \brief Solves a QP of n >= 1 variables. The problem is only read; the workspace is reused.
-     * `warmStart` lists inequalities to try adding first (e.g. a previous active set); indices out
-     * of range are ignored.
-     * @return valid until the next call. x is the optimum (kOptimal), the last iterate
-     *         (kMaxIterations, with its dual-feasible multipliers; kInfeasible found by the
-     *         active-set loop) or zero (otherwise).
-     * @throws cmgp::Exception if H is empty or not square, the dimensions of g, A_E, b_E, A_I, b_I
-     *         disagree with H, or an entry is not finite
-     */
+    /// \brief Solves a QP of n >= 1 variables. The problem is only read; the workspace is reused.
+    /// `warmStart` lists inequalities to try adding first (e.g. a previous active set); indices out
+    /// of range are ignored.
+    /// @return valid until the next call. x is the optimum (kOptimal), the last iterate
+    ///         (kMaxIterations, with its dual-feasible multipliers; kInfeasible found by the
+    ///         active-set loop) or zero (otherwise).
+    /// @throws cmgp::Exception if H is empty or not square, the dimensions of g, A_E, b_E, A_I, b_I
+    ///         disagree with H, or an entry is not finite
     const QpResult& solve(const QpProblem& problem, const std::vector<int>* warmStart = nullptr);
 
 private:

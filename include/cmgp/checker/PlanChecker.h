@@ -9,7 +9,7 @@
 /// most eps_gap at both poses of a motion, so nothing is held across a gap), and how (sticking or
 /// sliding from the exact slip of the followed pair, not from a linearised twist). Tolerances scale
 /// with the object (ObjectTolerances, L = sqrt(area)), so a small block is held to gaps of its own size.
-/// Balances allow the spec's 0.5 % of the weight (vertical) or 3 % of the support's max_force
+/// Balances allow the plan format's 0.5 % of the weight (vertical) or 3 % of the support's max_force
 /// (planar), which is what lets a plan rounded to 1e-6 stay valid; what the plan declares (labels,
 /// forces) must then agree with that reconstruction, within 1e-4 of the same force scale.
 ///

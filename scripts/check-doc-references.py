@@ -166,24 +166,17 @@ class Checker:
     def check_parts(self, where: str, cited: str, document: Document, anchor, tail: str):
         if anchor and anchor not in document.anchors:
             self.offence(where, f"{cited} has no heading #{anchor}")
-        match = SECTIONS.match(tail) or BARE_SECTIONS.match(tail)
-        if match:
-            for number in numbers_in(match.group(0)):
-                if number not in document.sections:
-                    self.offence(where, f"{cited} has no section {number}")
-            return
-        match = RULES.match(tail)
-        if match:
-            for number in numbers_in(match.group(1)):
-                if number not in document.rules:
-                    self.offence(where, f"{cited} has no rule {number}")
-            return
-        match = TABLE_IDS.match(tail)
-        if match:
-            for table_id in ids_in(match.group(1)):
-                if table_id not in document.table_ids:
-                    self.offence(where, f"{cited} has no table row {table_id}")
-            return
+        # (patterns, how the cited names are read, where the document keeps them, what they are)
+        kinds = [((SECTIONS, BARE_SECTIONS), numbers_in, document.sections, "section"),
+                 ((RULES,), numbers_in, document.rules, "rule"),
+                 ((TABLE_IDS,), ids_in, document.table_ids, "table row")]
+        for patterns, names_in, present, kind in kinds:
+            match = next((m for m in (pattern.match(tail) for pattern in patterns) if m), None)
+            if match:
+                for name in names_in(match.group(0)):
+                    if name not in present:
+                        self.offence(where, f"{cited} has no {kind} {name}")
+                return
         match = QUOTED.match(tail)
         if match and not document.has_heading(match.group(1)):
             self.offence(where, f"{cited} has no heading \"{match.group(1)}\"")
@@ -233,6 +226,7 @@ class Checker:
         for offence in self.offences:
             print(offence)
         if self.offences:
+            sys.stdout.flush()  # the offences first, then the count, when both streams go to one log
             print(f"check-doc-references: {len(self.offences)} citation(s) of missing documentation", file=sys.stderr)
             return 1
         return 0

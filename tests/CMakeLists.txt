@@ -55,12 +55,12 @@ set_tests_properties(Layering.TheCheckFindsIncludesThatGoUp PROPERTIES PASS_REGU
 
 # The repository documents itself: every file, section, rule or heading a file cites is in it, and no
 # file cites a path outside it (scripts/check-doc-references.py); the check itself finds each kind of
-# offence in its fixture tree (tests/doc-references/). The expected lines are escaped so that this
-# file does not cite them.
+# offence in its fixture tree (tests/doc-references/), and nothing in the two lines it cites correctly.
+# The expected lines are escaped so that this file does not cite them.
 add_test(NAME DocReferences.EveryCitedDocumentIsInTheRepository
          COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-doc-references.py" "${PROJECT_SOURCE_DIR}")
 add_test(NAME DocReferences.TheCheckFindsMissingDocuments
          COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-doc-references.py"
                  "${CMAKE_CURRENT_SOURCE_DIR}/doc-references")
 set_tests_properties(DocReferences.TheCheckFindsMissingDocuments PROPERTIES PASS_REGULAR_EXPRESSION
-  "src/Cites\\.cpp:2: docs[/]guide\\.md has no section 7\\.3\n(.|\n)*src/Cites\\.cpp:3: cites docs[/]cli\\.md, which is not in the repository\n(.|\n)*src/Cites\\.cpp:4: cites [.][.]/shared/docs[/]style\\.md, outside the repository\n(.|\n)*src/Cites\\.cpp:5: cites spec[/]plan-format\\.md, which is not in the repository")
+  "^src[/]Cites[.]cpp:3: docs[/]guide[.]md has no section 7[.]3\nsrc[/]Cites[.]cpp:4: cites docs[/]cli[.]md, which is not in the repository\nsrc[/]Cites[.]cpp:5: cites [.][.][/]shared[/]docs[/]style[.]md, outside the repository\nsrc[/]Cites[.]cpp:6: cites spec[/]plan-format[.]md, which is not in the repository\nsrc[/]Cites[.]cpp:7: docs[/]guide[.]md has no rule 2\nsrc[/]Cites[.]cpp:7: docs[/]guide[.]md has no table row E2\nsrc[/]Cites[.]cpp:8: docs[/]guide[.]md has no heading #parameters\nsrc[/]Cites[.]cpp:8: docs[/]guide[.]md has no heading \"Limits\"")

@@ -36,7 +36,7 @@ using Twist2 = Eigen::Vector3d;
 /// Planar wrench (f_x [N], f_y [N], tau [N m]) about the object origin, in the object frame.
 using Wrench2 = Eigen::Vector3d;
 
-/// pi [rad]; angles are wrapped to [-pi, pi) (wrapAngle() in cmgp/math/Pose2.h, OMPL's SO(2) range).
+/// pi [rad]. wrapAngle() (cmgp/math/Pose2.h) wraps to (-pi, pi]; states keep OMPL's SO(2) range [-pi, pi).
 constexpr double kPi = 3.14159265358979323846;
 
 /// a x b = a_x b_y - a_y b_x (a and b in one frame): positive when b is counter-clockwise from a.

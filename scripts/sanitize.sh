@@ -52,14 +52,16 @@ run_asan() {
   mkdir -p "$logs"
   # Two shards per executable keep both cores busy to the end: the longest executable
   # (PlanBuilderTest, 10 plans per reference problem) would otherwise run alone for minutes.
-  # The longest planning runs are left to the Release suite, which runs them in full: ContactModeTree
-  # (instance /1 of the planner tests) relocating on every expansion, and the reference problems
-  # scaled ten times up, the path simplifier run to completion on problem 07's long paths (its own
-  # test and the two iteration-limited processes of its determinism test), and the command-line
-  # tests that plan every problem or the big worlds to completion in several processes (two
-  # threads per plan, the big worlds, parallel bench jobs), take minutes each under ASan + UBSan at
-  # -Og, and exercise no code the other planning tests do not.
-  export GTEST_FILTER='-Planners/ContactModePlannerTest.*/1:ReferenceProblems/ScaledReferenceProblem.*_large:ReferenceProblems/SimplifiedReferenceProblem.*problem_07_*:ReferenceProblems/DeterminismTest.*/07_*:PlanThreads.TwoThreadsAreDeterministicWithAnIterationLimit:LargeProblems.EachIsSolvedWithAValidPlanWithinAnIterationCap:BenchCommand.JobsRunInParallelAndWriteTheSerialRuns'
+  # The longest runs are left to the Release suite, which runs them in full; under ASan + UBSan at
+  # -Og they take minutes each and exercise no code the shorter tests do not: ContactModeTree
+  # (instance /1 of the planner tests) relocating on every expansion; the reference problems scaled
+  # ten times up; the path simplifier run to completion on every reference problem and the
+  # determinism test's iteration-limited processes (ContactModePathSimplifierTest's worked examples
+  # and the CLI tests cover both under the sanitizers); the command-line tests that plan every
+  # problem or the big worlds to completion in several processes (two threads per plan, the big
+  # worlds, parallel and sharded bench runs); and FCL's agreement with the exact separating-axis
+  # test over 50,000 random poses (the detector's table fixtures run under the sanitizers).
+  export GTEST_FILTER='-Planners/ContactModePlannerTest.*/1:ReferenceProblems/ScaledReferenceProblem.*_large:ReferenceProblems/SimplifiedReferenceProblem.*:ReferenceProblems/DeterminismTest.*:PlanThreads.TwoThreadsAreDeterministicWithAnIterationLimit:LargeProblems.EachIsSolvedWithAValidPlanWithinAnIterationCap:BenchCommand.JobsRunInParallelAndWriteTheSerialRuns:BenchCommand.ShardsPartitionTheRunMatrixAndTogetherMakeTheUnshardedRuns:ContactDetector.FclOverlapAgreesWithExactSatNearContact'
   export build logs GTEST_TOTAL_SHARDS=2
   for t in "${tests[@]}"; do printf '%s %s\n' "$t" 0 "$t" 1; done | xargs -P "$jobs" -n 2 bash -c \
     'if GTEST_SHARD_INDEX=$2 "$build/tests/$1" >"$logs/$1.$2.log" 2>&1; then echo "PASS $1 shard $2"

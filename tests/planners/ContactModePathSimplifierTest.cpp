@@ -94,9 +94,18 @@ INSTANTIATE_TEST_SUITE_P(ReferenceProblems, SimplifiedReferenceProblem,
 
 // solveAnytime() with three iteration-limited runs: each run solves problem 01 afresh, the cheapest
 // simplified plan is kept as the solution path and its cost is the one reported.
+// Problem 01 with its goal moved to the block pushed 0.5 m right, unrotated: short plans, so a
+// simplification run to its end is quick.
+Problem pushProblem() {
+    Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
+    problem.goal.pose = Pose2(2.5, 1.0, 0.0);
+    problem.goal.tolerance = {0.02, 0.02, 0.02};
+    return problem;
+}
+
 TEST(Anytime, KeepsTheCheapestOfItsRunsAsTheSolution) {
     constexpr std::size_t kRuns = 3;
-    const Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
+    const Problem problem = pushProblem();
     ManipulationSetup setup(problem);
     setup.setup();
     const auto& planner = dynamic_cast<const ContactModeRRT&>(*setup.getPlanner());
@@ -119,16 +128,8 @@ TEST(Anytime, KeepsTheCheapestOfItsRunsAsTheSolution) {
     EXPECT_NEAR(settings.objective.cost(result.simplification->after, l), result.bestCost, kTolerance);
 }
 
-// Problem 01 with its goal moved to the block pushed 0.5 m right, unrotated.
 class DetourTest : public ::testing::Test {
 protected:
-    static Problem pushProblem() {
-        Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
-        problem.goal.pose = Pose2(2.5, 1.0, 0.0);
-        problem.goal.tolerance = {0.02, 0.02, 0.02};
-        return problem;
-    }
-
     DetourTest() : setup_(pushProblem()) { setup_.setup(); }
 
     // Appends to `path` a relocation (drawn with `rng`) and the push from its last state toward

@@ -519,6 +519,12 @@ int interruptWhilePlanning(const std::string& problem, const std::string& out, i
         planning = awaitProgress(2);
     }
     kill(pid, planning ? signal : SIGKILL);
+    // Read standard error to its end before closing it: a run that reports the interruption must not
+    // die of SIGPIPE instead of the signal.
+    for (ssize_t n = 1; n > 0;) {
+        n = read(errPipe[0], buffer.data(), buffer.size());
+        if (n > 0) err.append(buffer.data(), static_cast<std::size_t>(n));
+    }
     close(errPipe[0]);
     int status = 0;
     waitpid(pid, &status, 0);

@@ -147,6 +147,21 @@ TEST_F(SvgRendererTest, StrokesScaleWithTheScene) {
     EXPECT_NEAR(stroke(cliff) / stroke(problem_), 1.0, 0.5);
 }
 
+TEST_F(SvgRendererTest, TouchingObstaclesLeaveNoSeam) {
+    // Problem 05's step stands on the table: filled alone, the two would leave an anti-aliased seam
+    // along the table top under the step. Each obstacle is stroked in its fill colour, as wide as
+    // the merged outline drawn over the outer boundary.
+    const XmlElement svg = test::parseXml(renderSvg(loadProblem(test::problemPath("05_obstacle_course")), nullptr));
+    const std::vector<const XmlElement*> obstacles = elementsWithClass(svg, "polygon", "environment");
+    ASSERT_GE(obstacles.size(), 2u);
+    const std::string outlineWidth =
+        elementsWithClass(svg, "path", "environment-outline").at(0)->attribute("stroke-width").value();
+    for (const XmlElement* obstacle : obstacles) {
+        EXPECT_EQ(obstacle->attribute("stroke"), obstacle->attribute("fill"));
+        EXPECT_EQ(obstacle->attribute("stroke-width").value_or(""), outlineWidth);
+    }
+}
+
 TEST_F(SvgRendererTest, SceneOnlyHasNoPlanLayers) {
     const XmlElement svg = test::parseXml(renderSvg(problem_, nullptr));
     EXPECT_EQ(count(svg, "polygon", "start"), 1u);

@@ -391,10 +391,14 @@ Polygon SvgScene::arrow(const Vector2& tail, const Vector2& vector) const {
 }
 
 void SvgScene::writeEnvironment(std::ostream& out) const {
+    // Each obstacle is also stroked in its fill colour: where obstacles meet, anti-aliasing would
+    // otherwise leave a light seam between two half-covered pixel rows (the merged outline drawn
+    // over them covers the stroke's outer half on the boundary).
     out << "<g id=\"environment\">\n";
     for (const Obstacle& obstacle : problem_->environment) {
         out << "<polygon class=\"environment\" data-name=\"" << xmlEscape(obstacle.name) << "\" points=\""
-            << points(obstacle.polygon) << "\" fill=\"" << kEnvironmentFill << "\" stroke=\"none\"/>\n";
+            << points(obstacle.polygon) << "\" fill=\"" << kEnvironmentFill << "\" stroke=\"" << kEnvironmentFill
+            << "\" stroke-width=\"" << number(sizes_.thinStroke) << "\" stroke-linejoin=\"round\"/>\n";
     }
     if (!environmentOutlines_.empty()) {
         out << "<path class=\"environment-outline\" d=\"";

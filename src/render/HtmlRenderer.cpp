@@ -59,7 +59,13 @@ json viewerData(const Problem& problem, const Plan* plan, const internal::SvgSce
     data["plan"] = json::parse(planToJson(*plan));  // the cmgp-plan/1 document, as written by cmgp plan
     json fingerNormals = json::array();
     json newFingers = json::array();
+    json contactObstacles = json::array();
     for (std::size_t k = 0; k < plan->steps.size(); ++k) {
+        json obstacles = json::array();
+        for (std::size_t j = 0; j < plan->steps[k].envContacts.size(); ++j) {
+            obstacles.push_back(scene.contactObstacle(k, j));
+        }
+        contactObstacles.push_back(obstacles);
         json normals = json::array();
         for (const auto& p : plan->steps[k].fingers) {
             normals.push_back(p ? vectorJson(scene.outlineNormal(*p)) : json(nullptr));
@@ -69,7 +75,10 @@ json viewerData(const Problem& problem, const Plan* plan, const internal::SvgSce
         for (const bool c : scene.newFingers(k)) changed.push_back(c);
         newFingers.push_back(changed);
     }
-    data["derived"] = {{"key_steps", scene.keySteps()}, {"finger_normals", fingerNormals}, {"new_fingers", newFingers}};
+    data["derived"] = {{"key_steps", scene.keySteps()},
+                       {"finger_normals", fingerNormals},
+                       {"new_fingers", newFingers},
+                       {"contact_obstacles", contactObstacles}};
     return data;
 }
 
@@ -280,12 +289,13 @@ constexpr const char* kScript = R"JS(
         clear(contacts);
         if (step.env_contacts.length === 0) {
             var none = document.createElement('tr');
-            cell(none, 'none').colSpan = 5;
+            cell(none, 'none').colSpan = 6;
             contacts.appendChild(none);
         }
         step.env_contacts.forEach(function (c, j) {
             var row = document.createElement('tr');
             cell(row, String(j));
+            cell(row, data.derived.contact_obstacles[k][j]);
             cell(row, pair(c.point, 3));
             cell(row, pair(c.normal, 2));
             var mode = cell(row, c.mode);
@@ -519,7 +529,7 @@ std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningT
         << "<div id=\"step-violations\"></div>\n"
         << "<div class=\"row\"><span class=\"label\">Event</span><span id=\"event\">" << (hasPlan ? "" : "none")
         << "</span></div>\n<div class=\"row\"><span class=\"label\">Pose</span><span id=\"pose\"></span></div>\n"
-        << "<h2>Environment contacts</h2>\n<table id=\"env-contacts\"><thead><tr><th>#</th><th>point [m]</th>"
+        << "<h2>Environment contacts</h2>\n<table id=\"env-contacts\"><thead><tr><th>#</th><th>obstacle</th><th>point [m]</th>"
         << "<th>normal</th><th>mode</th><th>force [n, t] N</th></tr></thead><tbody></tbody></table>\n"
         << "<h2>Fingers</h2>\n<table id=\"fingers\"><thead><tr><th>#</th><th>point (body) [m]</th>"
         << "<th>force [n, t] N</th></tr></thead><tbody></tbody></table>\n</section>\n";

@@ -75,6 +75,36 @@ TEST_F(HtmlRendererTest, HasTheControlsAndPanelAndEmbedsThePlan) {
     }
 }
 
+TEST_F(HtmlRendererTest, EveryContactNamesItsObstacleAndNormalsTellACornerOnTwoApart) {
+    // Problem 05: the bump (x in [-0.5, 0.5], y in [1, 1.5]) stands on the floor (top y = 1). A
+    // block corner at the bump's foot (0.5, 1) touches both; the two contacts share the point and
+    // differ in their normals. An obstacle without a name is called by its place in the file.
+    Problem course = loadProblem(test::problemPath("05_obstacle_course"));
+    Plan plan;
+    plan.problemName = course.name;
+    PlanStep step;
+    step.pose = course.start;
+    step.event = PlanEvent::kStart;
+    step.fingers.resize(static_cast<std::size_t>(course.fingerCount));
+    PlanContact onFloor;
+    onFloor.point = Vector2(0.5, 1.0);
+    onFloor.normal = Vector2(0.0, 1.0);
+    PlanContact onBump = onFloor;
+    onBump.normal = Vector2(1.0, 0.0);
+    step.envContacts = {onFloor, onBump};
+    plan.steps.push_back(step);
+    EXPECT_EQ(embeddedData(renderHtml(course, &plan))["derived"]["contact_obstacles"],
+              nlohmann::json::parse(R"([["floor", "bump"]])"));
+    course.environment[1].name.clear();
+    EXPECT_EQ(embeddedData(renderHtml(course, &plan))["derived"]["contact_obstacles"][0][1], "environment[1]");
+    // The hand-made plan on problem 01: every contact is with the table.
+    const nlohmann::json onTable = embeddedData(renderHtml(problem_, &plan_))["derived"]["contact_obstacles"];
+    ASSERT_EQ(onTable.size(), plan_.steps.size());
+    for (std::size_t k = 0; k < plan_.steps.size(); ++k) {
+        EXPECT_EQ(onTable[k], nlohmann::json(std::vector<std::string>(plan_.steps[k].envContacts.size(), "table")));
+    }
+}
+
 TEST_F(HtmlRendererTest, TheLegendListsFingerWorkspacesWhenTheProblemHasThem) {
     // Problem 06 (in-hand T) bounds its fingers by workspaces; problem 01 does not.
     const Problem inHand = loadProblem(test::problemPath("06_inhand_t_shape"));

@@ -148,6 +148,8 @@ protected:
                 EXPECT_NE(text.find(std::string("</span>") + mode + "</td>"), std::string::npos) << mode;
             }
         }
+        // Each contact row names its obstacle (the hand-made plan's are all with the table).
+        EXPECT_EQ(occurrences(text, "<td>table</td>"), static_cast<long>(step.envContacts.size())) << text;
         // The drawing: one contact dot per environment contact and one disk per finger.
         EXPECT_EQ(occurrences(run.dom, "<circle class=\"env-contact "), static_cast<long>(step.envContacts.size()));
         EXPECT_EQ(occurrences(run.dom, "<circle class=\"finger"), static_cast<long>(step.fingers.size()));

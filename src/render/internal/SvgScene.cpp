@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "cmgp/common/Exception.h"
+#include "cmgp/common/PlanTolerances.h"
+#include "cmgp/geometry/Polygon.h"
 #include "cmgp/render/SvgRenderer.h"
 
 namespace cmgp::internal {
@@ -321,6 +323,31 @@ std::optional<Vector2> SvgScene::fingerPoint(std::size_t k, std::size_t i) const
 Vector2 SvgScene::outlineNormal(const Vector2& p_O) const {
     const Outline& outline = problem_->objectOutline;
     return outline.at(outline.project(p_O)).inwardNormal;
+}
+
+std::string SvgScene::contactObstacle(std::size_t k, std::size_t j) const {
+    const PlanContact& contact = plan_->steps[k].envContacts.at(j);
+    double bestScore = -std::numeric_limits<double>::infinity();
+    std::size_t best = 0;
+    const std::vector<Obstacle>& environment = problem_->environment;
+    for (std::size_t i = 0; i < environment.size(); ++i) {
+        const Polygon& polygon = environment[i].polygon;  // counter-clockwise
+        for (std::size_t e = 0; e < polygon.size(); ++e) {
+            const Vector2& a = polygon[e];
+            const Vector2& b = polygon[(e + 1) % polygon.size()];
+            const double distance = distanceToSegment(contact.point, a, b);
+            if (distance > kPlanPairingBand) continue;
+            const Vector2 outward = Vector2(b.y() - a.y(), a.x() - b.x()).normalized();
+            // Alignment in [-1, 1] first; the distance, a fraction of the band, breaks near-ties.
+            const double score = outward.dot(contact.normal) - distance / kPlanPairingBand;
+            if (score > bestScore) {
+                bestScore = score;
+                best = i;
+            }
+        }
+    }
+    if (bestScore == -std::numeric_limits<double>::infinity()) return "";
+    return environment[best].name.empty() ? "environment[" + std::to_string(best) + "]" : environment[best].name;
 }
 
 std::vector<bool> SvgScene::newFingers(std::size_t k) const {

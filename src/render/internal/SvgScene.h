@@ -100,6 +100,11 @@ public:
     std::optional<Vector2> fingerPoint(std::size_t k, std::size_t i) const;
     /// The object's inward unit normal at a body-frame point on its outline (body frame).
     Vector2 outlineNormal(const Vector2& p_O) const;
+    /// The obstacle environment contact j of step k touches: its name, or `environment[i]` (its
+    /// place in the problem file) when it has none. Two contacts at one point (a corner on two
+    /// touching obstacles) are told apart by their normals: the obstacle edge within
+    /// kPlanPairingBand of the point whose outward normal is nearest the contact normal.
+    std::string contactObstacle(std::size_t k, std::size_t j) const;
     /// True for the fingers of a relocate step that differ from the previous step's.
     std::vector<bool> newFingers(std::size_t k) const;
     /// The world-frame force of finger i at step k [N], if given.

@@ -1,4 +1,5 @@
-// libFuzzer target for the plan reader (cmgp-plan/1 JSON) and, behind it, the plan checker: any
+// libFuzzer target for the plan reader (cmgp-plan/1 JSON; the same input is also read as a
+// cmgp-tree/1 planning tree) and, behind it, the plan checker: any
 // input must either parse or be rejected with a cmgp::Exception whose message is one line starting
 // with the source name; a plan that parses is re-verified against reference problem 01, which must
 // report violations as values and never throw. Any other exception, a crash, a hang or a sanitizer
@@ -36,6 +37,14 @@ void checkMessage(const std::string& message) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
+    try {
+        const cmgp::TreeFile tree = cmgp::parseTree(text, kSourceName);
+        for (const auto& [parent, child] : tree.tree.edges) {
+            if (parent >= tree.tree.nodes.size() || child >= tree.tree.nodes.size() || parent == child) std::abort();
+        }
+    } catch (const cmgp::Exception& error) {
+        checkMessage(error.what());
+    }
     cmgp::Plan plan;
     try {
         plan = cmgp::parsePlan(text, kSourceName);

@@ -209,7 +209,7 @@ void printSummary(const Plan& plan, const Problem& problem) {
 
 std::vector<OutputFile> outputFiles(const ArgumentParser& parser) {
     std::vector<OutputFile> outputs;
-    for (const char* option : {"--out", "--svg", "--html"}) {
+    for (const char* option : {"--out", "--svg", "--html", "--tree"}) {
         if (const auto path = parser.value(option)) outputs.push_back({option, *path});
     }
     return outputs;
@@ -222,13 +222,14 @@ void writeOutputs(const ArgumentParser& parser, const Problem& problem, const Pl
     if (const auto out = parser.value("--out")) files.emplace_back(*out, planToJson(plan));
     if (const auto svg = parser.value("--svg")) files.emplace_back(*svg, renderSvg(problem, &plan, &tree));
     if (const auto html = parser.value("--html")) files.emplace_back(*html, renderHtml(problem, &plan, &tree));
+    if (const auto treeFile = parser.value("--tree")) files.emplace_back(*treeFile, treeToJson(tree, problem.name));
     for (const auto& [path, contents] : files) writeFileAtomically(path, contents);
     if (!parser.value("--out")) printToStandardOutput(planToJson(plan));
 }
 
 int runPlan(const std::vector<std::string>& arguments) {
     ArgumentParser parser({"--seed", "--time-limit", "--max-nodes", "--max-iterations", "--simplify-time",
-                           "--objective", "--planner", "--out", "--svg", "--html", "--threads"},
+                           "--objective", "--planner", "--out", "--svg", "--html", "--tree", "--threads"},
                           {"--quiet", "--optimize"}, {"--set"});
     parser.parse(arguments, 1, 1);
     const std::string problemPath = parser.positional()[0];
@@ -336,7 +337,8 @@ const CommandRegistration registration({
     "plans a problem and writes the plan, checked, with its verdict",
     "PROBLEM.yaml [--seed N] [--time-limit S] [--max-nodes N] [--max-iterations N] [--simplify-time S]\n"
     "          [--objective NAME] [--optimize] [--threads N] [--planner NAME]\n"
-    "          [--set KEY=VALUE]... [--out PLAN.json] [--svg FILE.svg] [--html FILE.html] [--quiet]",
+    "          [--set KEY=VALUE]... [--out PLAN.json] [--svg FILE.svg] [--html FILE.html] [--tree TREE.json]\n"
+    "          [--quiet]",
     "Plans the problem and writes the plan (cmgp-plan/1 JSON) to --out, or to standard output.\n"
     "  --seed N            seed of OMPL's random number generator, in [1, 2^64 - 1] (default: random,\n"
     "                      reported in the plan)\n"
@@ -362,6 +364,7 @@ const CommandRegistration registration({
     "                      control RRT steering by contact modes)\n"
     "  --set KEY=VALUE     overrides a planner or physics parameter (after the problem's planner: block)\n"
     "  --svg, --html       also write the SVG figure / the animated HTML viewer of the plan\n"
+    "  --tree TREE.json    also write the planning tree (cmgp-tree/1), for `cmgp render --tree`\n"
     "  --quiet             no progress or summary lines on standard error\n"
     "Every plan is checked with the rules of `cmgp check` and written with its verdict: \"valid\" and\n"
     "\"violations\" (one {\"step\", \"rule\", \"what\"} per broken rule); the summary line names the first.\n"

@@ -24,6 +24,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kFormat = "cmgp-plan/1";
+constexpr const char* kTreeFormat = "cmgp-tree/1";
 
 // A contact normal must have unit length within this tolerance.
 constexpr double kUnitTolerance = 1e-6;
@@ -470,5 +471,42 @@ Plan parsePlan(const std::string& json, const std::string& sourceName) {
 }
 
 Plan readPlan(const std::string& path) { return parsePlan(readInputFile(path), path); }
+
+TreeFile parseTree(const std::string& json, const std::string& sourceName) {
+    const JsonReader reader(sourceName);
+    Json root;
+    // A tree has no "steps": streamed elements of one are dropped, and the key is refused below.
+    PlanDocumentBuilder builder(sourceName, root, [](const Json&, std::size_t) {});
+    Json::sax_parse(json, &builder);
+
+    reader.object(root, "", {"format", "problem", "nodes", "edges"});
+    const std::string format = reader.string(reader.required(root, "", "format"), "format");
+    if (format != kTreeFormat) {
+        reader.fail("format", std::string("expected \"") + kTreeFormat + "\", got \"" + clipForMessage(format) + "\"");
+    }
+    TreeFile file;
+    file.problemName = reader.string(reader.required(root, "", "problem"), "problem");
+    const Json& nodes = reader.array(reader.required(root, "", "nodes"), "nodes");
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const std::vector<double> X = reader.numbers(nodes[i], indexed("nodes", i), 3, "[x, y, theta]");
+        file.tree.nodes.emplace_back(X[0], X[1], X[2]);
+    }
+    const Json& edges = reader.array(reader.required(root, "", "edges"), "edges");
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+        const std::string path = indexed("edges", i);
+        const Json& edge = edges[i];
+        if (!edge.is_array() || edge.size() != 2) reader.fail(path, "expected [parent, child], got " + describe(edge));
+        const unsigned long parent = reader.count(edge[0], indexed(path, 0));
+        const unsigned long child = reader.count(edge[1], indexed(path, 1));
+        if (parent >= nodes.size() || child >= nodes.size()) {
+            reader.fail(path, "index beyond the " + std::to_string(nodes.size()) + " nodes");
+        }
+        if (parent == child) reader.fail(path, "an edge joins two different nodes");
+        file.tree.edges.emplace_back(parent, child);
+    }
+    return file;
+}
+
+TreeFile readTree(const std::string& path) { return parseTree(readInputFile(path), path); }
 
 }  // namespace cmgp

@@ -15,18 +15,19 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kFormat = "cmgp-plan/1";
+constexpr const char* kTreeFormat = "cmgp-tree/1";
 
 // Compact JSON; invalid UTF-8 in a string (a planner parameter, say) becomes U+FFFD, never an error.
 std::string compact(const Json& json) { return json.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-    throw Exception("planToJson: " + path + ": " + what);
+[[noreturn]] void fail(const std::string& path, const std::string& what, const char* writer = "planToJson") {
+    throw Exception(std::string(writer) + ": " + path + ": " + what);
 }
 
-double finite(double value, const std::string& path) {
-    if (!std::isfinite(value)) fail(path, "non-finite number");
+double finite(double value, const std::string& path, const char* writer = "planToJson") {
+    if (!std::isfinite(value)) fail(path, "non-finite number", writer);
     return value;
 }
 
@@ -143,5 +144,31 @@ std::string planToJson(const Plan& plan) {
 }
 
 void writePlan(const std::string& path, const Plan& plan) { writeFileAtomically(path, planToJson(plan)); }
+
+std::string treeToJson(const PlanningTree& tree, const std::string& problemName) {
+    constexpr const char* kWriter = "treeToJson";
+    std::string out = "{\n";
+    out += " \"format\": " + compact(Json(kTreeFormat)) + ",\n";
+    out += " \"problem\": " + compact(Json(problemName)) + ",\n";
+    out += " \"nodes\": [\n";
+    for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
+        const Pose2& X = tree.nodes[i];
+        const std::string path = indexed("nodes", i);
+        out += "  " +
+               compact(Json::array({finite(X.x(), path, kWriter), finite(X.y(), path, kWriter),
+                                    finite(X.theta, path, kWriter)})) +
+               (i + 1 < tree.nodes.size() ? ",\n" : "\n");
+    }
+    out += " ],\n \"edges\": [\n";
+    for (std::size_t i = 0; i < tree.edges.size(); ++i) {
+        const auto& [parent, child] = tree.edges[i];
+        if (parent >= tree.nodes.size() || child >= tree.nodes.size()) {
+            fail(indexed("edges", i), "index beyond the " + std::to_string(tree.nodes.size()) + " nodes", kWriter);
+        }
+        out += "  " + compact(Json::array({parent, child})) + (i + 1 < tree.edges.size() ? ",\n" : "\n");
+    }
+    out += " ]\n}\n";
+    return out;
+}
 
 }  // namespace cmgp

@@ -1,5 +1,5 @@
-// `cmgp render PROBLEM.yaml [PLAN.json] --svg FILE.svg | --html FILE.html`: writes the figure and the
-// page; bad input (unreadable or mismatched files, missing or clashing outputs) exits 1 with one
+// `cmgp render PROBLEM.yaml [PLAN.json] [--tree TREE.json] --svg FILE.svg | --html FILE.html`: writes
+// the figure and the page; bad input (unreadable or mismatched files, missing or clashing outputs) exits 1 with one
 // line naming the file and field, and writes nothing.
 
 #include <gtest/gtest.h>
@@ -93,6 +93,46 @@ TEST_F(RenderCommand, BadPlanFieldIsNamedAndNothingIsWritten) {
     expectOneErrorLine(test::runCmgp("render '" + problem_ + "' '" + bad + "' --html '" + dir_ + "/x.html'"),
                        "steps[0].pose");
     EXPECT_FALSE(std::filesystem::exists(dir_ + "/x.html"));
+}
+
+TEST_F(RenderCommand, DrawsThePlanningTreeThatPlanWrote) {
+    // `cmgp plan --tree` writes the tree; `cmgp render --tree` draws it as `cmgp plan --html` does,
+    // with the page's show / hide toggle.
+    const std::string plan = dir_ + "/planned.json";
+    const std::string tree = dir_ + "/tree.json";
+    const test::CommandResult planned = test::runCmgp("plan '" + problem_ + "' --seed 3 --max-iterations 60 "
+                                                      "--simplify-time 0 --quiet --out '" + plan + "' --tree '" +
+                                                      tree + "' --html '" + dir_ + "/planned.html'");
+    ASSERT_NE(planned.exitCode, 1) << planned.err;
+    const test::CommandResult result = test::runCmgp("render '" + problem_ + "' '" + plan + "' --tree '" + tree +
+                                                     "' --html '" + dir_ + "/rendered.html' --svg '" + dir_ +
+                                                     "/rendered.svg'");
+    EXPECT_EQ(result.exitCode, 0) << result.err;
+    const std::string html = test::readFile(dir_ + "/rendered.html");
+    EXPECT_NE(html.find("id=\"show-tree\""), std::string::npos);
+    // The same tree, drawn the same way, as the page `cmgp plan --html` wrote.
+    const auto treeLayer = [](const std::string& page) {
+        const std::size_t begin = page.find("<g id=\"tree-layer\"");
+        return page.substr(begin, page.find("</g>", begin) - begin);
+    };
+    EXPECT_EQ(treeLayer(html), treeLayer(test::readFile(dir_ + "/planned.html")));
+    const test::XmlElement svg = test::parseXml(test::readFile(dir_ + "/rendered.svg"));
+    EXPECT_FALSE(test::elementsWithClass(svg, "", "tree").empty());
+}
+
+TEST_F(RenderCommand, TreeOfAnotherProblemOrMalformedIsOneLineAndNothingIsWritten) {
+    const std::string other = test::writeFile(
+        dir_, "other.json", "{\"format\": \"cmgp-tree/1\", \"problem\": \"unpacking\", \"nodes\": [], \"edges\": []}");
+    expectOneErrorLine(test::runCmgp("render '" + problem_ + "' --tree '" + other + "' --svg '" + dir_ + "/x.svg'"),
+                       other + ": problem: the tree is for problem \"unpacking\"");
+    const std::string bad = test::writeFile(dir_, "bad.json",
+                                            "{\"format\": \"cmgp-tree/1\", \"problem\": \"move_and_pivot_block\", "
+                                            "\"nodes\": [[0, 0, 0]], \"edges\": [[0, 4]]}");
+    expectOneErrorLine(test::runCmgp("render '" + problem_ + "' --tree '" + bad + "' --svg '" + dir_ + "/x.svg'"),
+                       bad + ": edges[0]: index beyond the 1 nodes");
+    expectOneErrorLine(test::runCmgp("render '" + problem_ + "' --tree '" + bad + "' --svg '" + bad + "'"),
+                       "--svg: " + bad + " is the tree file");
+    EXPECT_FALSE(std::filesystem::exists(dir_ + "/x.svg"));
 }
 
 TEST_F(RenderCommand, MissingFilesAndDirectoriesAreBadInput) {

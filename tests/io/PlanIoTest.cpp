@@ -366,5 +366,53 @@ TEST(PlanIo, ErrorsAreOneLine) {
     }
 }
 
+// ---------------------------------------------------------------- planning trees (cmgp-tree/1)
+
+PlanningTree smallTree() {
+    PlanningTree tree;
+    tree.nodes = {Pose2(2.0, 1.0, 0.0), Pose2(2.5, 1.0, 0.1), Pose2(0.1, 0.2, -3.0)};
+    tree.edges = {{0, 1}, {1, 2}};
+    return tree;
+}
+
+TEST(TreeIo, RoundTripIsExactAndOneEntryPerLine) {
+    const std::string json = treeToJson(smallTree(), "move_and_pivot_block");
+    EXPECT_EQ(json,
+              "{\n \"format\": \"cmgp-tree/1\",\n \"problem\": \"move_and_pivot_block\",\n \"nodes\": [\n"
+              "  [2.0,1.0,0.0],\n  [2.5,1.0,0.1],\n  [0.1,0.2,-3.0]\n ],\n \"edges\": [\n  [0,1],\n  [1,2]\n ]\n}\n");
+    const TreeFile read = parseTree(json, "t.json");
+    EXPECT_EQ(read.problemName, "move_and_pivot_block");
+    ASSERT_EQ(read.tree.nodes.size(), 3u);
+    EXPECT_EQ(read.tree.nodes[2].theta, -3.0);
+    EXPECT_EQ(read.tree.edges, smallTree().edges);
+    EXPECT_EQ(treeToJson(read.tree, read.problemName), json);
+}
+
+TEST(TreeIo, WriterRejectsWhatCannotBeReadBack) {
+    PlanningTree tree = smallTree();
+    tree.nodes[1].translation.x() = std::numeric_limits<double>::quiet_NaN();
+    CMGP_EXPECT_THROW_WITH(treeToJson(tree, "p"), "treeToJson: nodes[1]: non-finite number");
+    tree = smallTree();
+    tree.edges.emplace_back(2, 3);
+    CMGP_EXPECT_THROW_WITH(treeToJson(tree, "p"), "treeToJson: edges[2]: index beyond the 3 nodes");
+}
+
+TEST(TreeIo, ReaderNamesTheFileAndTheField) {
+    const auto rejected = [](const std::string& body, const std::string& message) {
+        CMGP_EXPECT_THROW_WITH(parseTree("{\"format\": \"cmgp-tree/1\", \"problem\": \"p\", " + body + "}", "t.json"),
+                               "t.json: " + message);
+    };
+    rejected("\"nodes\": [[0, 0]], \"edges\": []", "nodes[0]: expected [x, y, theta] (3 finite numbers), got [0,0]");
+    rejected("\"nodes\": [[0, 0, 0]], \"edges\": [[0, 1]]", "edges[0]: index beyond the 1 nodes");
+    rejected("\"nodes\": [[0, 0, 0], [1, 0, 0]], \"edges\": [[1, 1]]", "edges[0]: an edge joins two different nodes");
+    rejected("\"nodes\": [[0, 0, 0]], \"edges\": [[0]]", "edges[0]: expected [parent, child], got [0]");
+    rejected("\"nodes\": [[0, 0, 0]], \"edges\": [[-1, 0]]", "edges[0][0]: expected a non-negative integer, got -1");
+    rejected("\"nodes\": [], \"edges\": [], \"steps\": []", "steps: unknown key (expected one of: format, problem, nodes, edges)");
+    rejected("\"nodes\": []", "edges: missing required field");
+    CMGP_EXPECT_THROW_WITH(parseTree("{\"format\": \"cmgp-plan/1\"}", "t.json"),
+                           "t.json: format: expected \"cmgp-tree/1\", got \"cmgp-plan/1\"");
+    CMGP_EXPECT_THROW_WITH(parseTree("{\"format\": ", "t.json"), "t.json: parse error");
+}
+
 }  // namespace
 }  // namespace cmgp

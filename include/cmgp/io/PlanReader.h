@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cmgp/domain/Plan.h"
+#include "cmgp/domain/PlanningTree.h"
 
 namespace cmgp {
 
@@ -30,5 +31,21 @@ Plan parsePlan(const std::string& json, const std::string& sourceName);
 /// @throws cmgp::Exception "<path>: cannot read: <reason>" (also for a file larger than the input
 ///         limit, see readInputFile()) or as parsePlan()
 Plan readPlan(const std::string& path);
+
+/// A `cmgp-tree/1` file: the planning tree of a run and the problem it was planned on.
+struct TreeFile {
+    std::string problemName;  ///< `problem`
+    PlanningTree tree;        ///< `nodes` and `edges`
+};
+
+/// \brief Parses a `cmgp-tree/1` document (docs/plan-format.md, "Planning trees"): `format`,
+/// `problem` (a string), `nodes` (a list of [x, y, theta], finite) and `edges` (a list of
+/// [parent, child] pairs of distinct indices into `nodes`), and nothing else.
+/// @throws cmgp::Exception "<file>: <field path>: <what is wrong>", as parsePlan()
+TreeFile parseTree(const std::string& json, const std::string& sourceName);
+
+/// \brief Reads and parses a `cmgp-tree/1` JSON file.
+/// @throws cmgp::Exception as readPlan() and parseTree()
+TreeFile readTree(const std::string& path);
 
 }  // namespace cmgp

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cmgp/domain/Plan.h"
+#include "cmgp/domain/PlanningTree.h"
 
 namespace cmgp {
 
@@ -22,5 +23,12 @@ std::string planToJson(const Plan& plan);
 /// \brief Writes planToJson(plan) to `path` (whose directory must exist) with writeFileAtomically().
 /// @throws cmgp::Exception as planToJson(), or "<path>: cannot write: <reason>"
 void writePlan(const std::string& path, const Plan& plan);
+
+/// \brief The planning tree of a run on problem `problemName` as a `cmgp-tree/1` JSON document
+/// (docs/plan-format.md, "Planning trees"): `nodes`, one `[x, y, theta]` per vertex, and `edges`,
+/// one `[parent, child]` index pair per edge, one per line.
+/// @throws cmgp::Exception "treeToJson: <field path>: <what>" for a non-finite pose or an edge
+///         index that is not a node
+std::string treeToJson(const PlanningTree& tree, const std::string& problemName);
 
 }  // namespace cmgp

@@ -82,9 +82,10 @@ void closestFeasibleVelocity(benchmark::State& state, Situation (*make)()) {
 void integrate(benchmark::State& state, Situation (*make)()) {
     Situation s = make();
     ForwardIntegrator integrator(s.problem, s.detector);
+    ManipulationData data(MechanicsModel::fromProblem(s.problem));
     std::size_t steps = 0;
     for (auto _ : state) {
-        IntegrationResult result = integrator.integrate(s.problem.start, s.mode, s.fingers_O, s.target);
+        IntegrationResult result = integrator.integrate(data, s.problem.start, s.mode, s.fingers_O, s.target);
         steps = result.steps();
         benchmark::DoNotOptimize(result);
     }

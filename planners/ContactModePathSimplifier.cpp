@@ -3,7 +3,6 @@
 #include <cmath>
 #include <utility>
 
-#include "cmgp/common/Exception.h"
 #include "cmgp/checker/PlanChecker.h"
 #include "cmgp/planners/PlanBuilder.h"
 #include "cmgp/spaces/ContactModeControlSpace.h"
@@ -32,11 +31,11 @@ constexpr int kMaxPasses = 8;
 ContactModePathSimplifier::ContactModePathSimplifier(ompl::control::SpaceInformationPtr si, ompl::base::GoalPtr goal,
                                                      PlanObjective objective)
     : si_(std::move(si)),
-      space_(dynamic_cast<const ManipulationStateSpace*>(si_->getStateSpace().get())),
+      space_(ManipulationStateSpace::of(*si_, "ContactModePathSimplifier")),
       goal_(std::move(goal)),
       objective_(objective),
-      extension_(si_.get()) {
-    CMGP_THROW_UNLESS(space_ != nullptr, "ContactModePathSimplifier: the state space must be a ManipulationStateSpace");
+      extension_(si_.get()),
+      data_(space_->model().createData()) {
     scratch_ = si_->allocState();
     source_ = si_->allocState();
     tail_ = si_->allocState();
@@ -130,7 +129,7 @@ std::unique_ptr<ompl::control::PathControl> ContactModePathSimplifier::pathOf(co
 }
 
 bool ContactModePathSimplifier::relocationHolds(const Pose2& pose, const std::vector<double>& from,
-                                                const std::vector<double>& to) const {
+                                                const std::vector<double>& to) {
     const ManipulationModel& model = space_->model();
     std::vector<Contact> kept;
     for (unsigned int i = 0; i < to.size(); ++i) {
@@ -140,7 +139,7 @@ bool ContactModePathSimplifier::relocationHolds(const Pose2& pose, const std::ve
             return false;
         }
     }
-    return model.leaseIntegrator()->restState(pose, kept).has_value();
+    return model.integrator().restState(data_, pose, kept).has_value();
 }
 
 bool ContactModePathSimplifier::finishFrom(std::vector<Hop>& hops, const std::vector<Hop>& rest,

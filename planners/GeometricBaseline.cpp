@@ -85,8 +85,9 @@ bool PhysicsValidityChecker::isValid(const ompl::base::State* state) const {
     if (!geometric_->isValid(state)) return false;
     const ManipulationModel& model = space_->model();
     const Pose2 pose = ManipulationStateSpace::pose(state);
-    return model.leaseIntegrator()
-        ->modeQp()
+    // isValid() is const and shared by every planner of the SpaceInformation: a workspace per call.
+    ManipulationData data = model.createData();
+    return data.modeQp()
         .staticEquilibrium(pose, toObjectFrame(model.contacts(pose), pose), space_->fingerContacts(state))
         .feasible();
 }

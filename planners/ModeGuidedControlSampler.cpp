@@ -63,7 +63,7 @@ unsigned int ModeGuidedControlSampler::bestMove(ompl::control::Control* control,
     unsigned int bestSteps = 0;
     double bestDistance = std::numeric_limits<double>::infinity();
     for (const EnumeratedMode& mode : modes) {
-        const MoveCommand command = model.leaseIntegrator()->moveCommand(start, mode.mode, target);
+        const MoveCommand command = model.integrator().moveCommand(start, mode.mode, target);
         IntegrationResult result = extension_->integrate(start, command, source, siC_->getMaxControlDuration(), {});
         if (result.steps() == 0) continue;
         siC_->copyState(reached, source);

@@ -33,8 +33,7 @@ void ExtensionStatistics::reset() {
 }
 
 ModeGuidedExtension::ModeGuidedExtension(const ompl::base::SpaceInformation* si)
-    : si_(si), space_(dynamic_cast<const ManipulationStateSpace*>(si->getStateSpace().get())) {
-    CMGP_THROW_UNLESS(space_ != nullptr, "ModeGuidedExtension: the state space must be a ManipulationStateSpace");
+    : si_(si), space_(ManipulationStateSpace::of(*si, "ModeGuidedExtension")), data_(space_->model().createData()) {
     candidate_ = si_->allocState();
 }
 
@@ -208,7 +207,7 @@ bool ModeGuidedExtension::relocateFingers(const Pose2& pose, const std::vector<C
             const double s = ManipulationStateSpace::finger(fingers, i);
             if ((subset & (1 << i)) == 0 && PerimeterStateSpace::isOnObject(s)) kept.push_back(model.fingerContact(s));
         }
-        if (!model.leaseIntegrator()->modeQp().staticEquilibrium(pose, environment_O, kept).feasible()) return false;
+        if (!data_.modeQp().staticEquilibrium(pose, environment_O, kept).feasible()) return false;
     }
     const PerimeterStateSpace& perimeter = space_->perimeterSpace();
     for (unsigned int i = 0; i < n; ++i) {
@@ -232,8 +231,8 @@ IntegrationResult ModeGuidedExtension::integrate(const Pose2& pose, const MoveCo
     ScopedTimer timer(statistics_.integrationSeconds);
     ++statistics_.integrations;
     EdgeStops stops{goal_, space_->fingersInWorkspaces(fingers)};
-    IntegrationResult result = space_->model().leaseIntegrator()->integrate(
-        pose, space_->fingerContacts(fingers), command, maxSteps, terminate, stops);
+    IntegrationResult result = space_->model().integrator().integrate(
+        data_, pose, space_->fingerContacts(fingers), command, maxSteps, terminate, stops);
     statistics_.integrationSteps += result.steps();
     return result;
 }
@@ -247,8 +246,8 @@ IntegrationResult ModeGuidedExtension::integrateToward(const ExtensionSource& so
     // An edge that passes through the goal region ends there (the authors' waypoint nodes get the
     // goal test along every edge too); one that would take a finger out of its workspace ends before.
     EdgeStops stops{goal_, space_->fingersInWorkspaces(fingers)};
-    IntegrationResult result = space_->model().leaseIntegrator()->integrate(source.pose, mode, fingers_O, target, 0,
-                                                                            terminate, stops);
+    IntegrationResult result =
+        space_->model().integrator().integrate(data_, source.pose, mode, fingers_O, target, 0, terminate, stops);
     statistics_.integrationSteps += result.steps();
     return result;
 }
@@ -260,12 +259,11 @@ bool ModeGuidedExtension::fingersCanMove(const ExtensionSource& source, const Co
     const double l = model.mechanics().characteristicLength;
     const ForwardIntegratorParameters& integrator = model.parameters().integrator;
     const double h = integrator.stepLength * l;
-    ManipulationModel::IntegratorLease lease = model.leaseIntegrator();
     for (const Twist2& direction : directions) {
         const double norm = weightedNorm(direction, l);
         const Twist2 V_d = norm > h ? Twist2(direction * (h / norm)) : direction;
         const ModeQpResult result =
-            lease->modeQp().closestFeasibleVelocity(source.pose, source.environment_O, mode, fingers_O, V_d);
+            data_.modeQp().closestFeasibleVelocity(source.pose, source.environment_O, mode, fingers_O, V_d);
         if (!result.feasible()) continue;
         const double moved = weightedNorm(result.V_O, l);
         const double wanted = weightedNorm(V_d, l);

@@ -43,11 +43,12 @@ std::vector<Contact> fingerContactsOf(const ManipulationModel& model, const std:
 
 // The object at rest at a pose held by `fingers` (plan rules 4 and 5), or its contacts with zero
 // forces when nothing holds it there.
-Outgoing staticOutgoing(const ManipulationModel& model, const Pose2& pose, const std::vector<double>& fingers) {
+Outgoing staticOutgoing(const ManipulationModel& model, ManipulationData& data, const Pose2& pose,
+                        const std::vector<double>& fingers) {
     const std::vector<Contact> fingers_O = fingerContactsOf(model, fingers);
-    ManipulationModel::IntegratorLease integrator = model.leaseIntegrator();
+    const ForwardIntegrator& integrator = model.integrator();
     const IntegrationState rest =
-        integrator->restState(pose, fingers_O).value_or(integrator->unsupportedState(pose, fingers_O.size()));
+        integrator.restState(data, pose, fingers_O).value_or(integrator.unsupportedState(pose, fingers_O.size()));
     return Outgoing{rest.contacts_W, rest.mode, rest.fingerForces, rest.environmentForces};
 }
 
@@ -89,6 +90,7 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
     const ManipulationModel& model = space.model();
     const Problem& problem = model.problem();
     std::vector<Draft> drafts;
+    ManipulationData data = model.createData();
 
     if (path == nullptr || path->getStateCount() == 0) {
         Draft start;
@@ -120,8 +122,8 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
             if (control->kind != Kind::kMove) continue;
             const auto steps = static_cast<std::size_t>(path->getControlDuration(i) + 0.5);
             const std::vector<double> fingers = space.fingers(from);
-            const IntegrationResult result = model.leaseIntegrator()->replay(
-                ManipulationStateSpace::pose(from), fingerContactsOf(model, fingers), control->move, steps);
+            const IntegrationResult result = model.integrator().replay(
+                data, ManipulationStateSpace::pose(from), fingerContactsOf(model, fingers), control->move, steps);
             for (std::size_t k = 0; k < result.path.size(); ++k) {
                 const IntegrationState& state = result.path[k];
                 Outgoing outgoing{state.contacts_W, state.mode, state.fingerForces, state.environmentForces};
@@ -148,7 +150,7 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
                 if (drafts[k + 1].fingers[i] != kept[i]) kept[i] = PerimeterStateSpace::kOffObject;
             }
         }
-        Outgoing outgoing = staticOutgoing(model, drafts[k].pose, kept);
+        Outgoing outgoing = staticOutgoing(model, data, drafts[k].pose, kept);
         if (!outgoing.fingerForces.empty()) {
             // Report the forces on the step's own fingers: the ones being moved carry none.
             std::vector<Vector2> forces;

@@ -195,7 +195,7 @@ void RandomModeControlSampler::sample(ompl::control::Control* control, const omp
                        rng_.uniformReal(bounds[2].first, bounds[2].second));
     auto* c = control->as<ControlType>();
     c->kind = Kind::kMove;
-    c->move = model.leaseIntegrator()->moveCommand(X_WO, mode.mode, target);
+    c->move = model.integrator().moveCommand(X_WO, mode.mode, target);
 }
 
 void RandomModeControlSampler::sampleNext(ompl::control::Control* control, const ompl::control::Control* /*previous*/) {

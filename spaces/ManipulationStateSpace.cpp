@@ -28,6 +28,12 @@ constexpr double kCellsPerRange = 20.0;
 
 }  // namespace
 
+const ManipulationStateSpace* ManipulationStateSpace::of(const ompl::base::SpaceInformation& si, const char* user) {
+    const auto* space = dynamic_cast<const ManipulationStateSpace*>(si.getStateSpace().get());
+    CMGP_THROW_UNLESS(space != nullptr, user << ": the state space must be a ManipulationStateSpace");
+    return space;
+}
+
 ManipulationStateSpace::ManipulationStateSpace(std::shared_ptr<const ManipulationModel> model, double rotationWeight,
                                                double fingerWeight)
     : model_(std::move(model)), rotationWeight_(rotationWeight) {

@@ -1,14 +1,10 @@
 #include "cmgp/spaces/QuasistaticPropagator.h"
 
-#include "cmgp/common/Exception.h"
-
 namespace cmgp {
 
 QuasistaticPropagator::QuasistaticPropagator(const ompl::control::SpaceInformationPtr& si)
     : ompl::control::StatePropagator(si),
-      space_(dynamic_cast<const ManipulationStateSpace*>(si->getStateSpace().get())) {
-    CMGP_THROW_UNLESS(space_ != nullptr, "QuasistaticPropagator: the state space must be a ManipulationStateSpace");
-}
+      space_(ManipulationStateSpace::of(*si, "QuasistaticPropagator")) {}
 
 void QuasistaticPropagator::propagate(const ompl::base::State* state, const ompl::control::Control* control,
                                       double /*duration*/, ompl::base::State* result) const {
@@ -23,8 +19,12 @@ void QuasistaticPropagator::propagate(const ompl::base::State* state, const ompl
             return;
         case Kind::kMove: {
             const std::vector<Contact> fingers = space_->fingerContacts(result);
+            // OMPL shares one propagator between all planners of a SpaceInformation (ParallelPlan)
+            // and calls it const: a workspace per call keeps it reentrant without a lock, at the
+            // cost of a few allocations beside a step's contact queries and QPs.
+            ManipulationData data = space_->model().createData();
             const StepResult step =
-                space_->model().leaseIntegrator()->step(ManipulationStateSpace::pose(result), fingers, c->move);
+                space_->model().integrator().step(data, ManipulationStateSpace::pose(result), fingers, c->move);
             if (step.moved) ManipulationStateSpace::setPose(result, step.next);
             return;
         }

@@ -207,11 +207,11 @@ const char* integrationStopName(IntegrationStop stop) {
 }
 
 ForwardIntegrator::ForwardIntegrator(const Problem& problem, const ContactDetector& detector,
-                                     ForwardIntegratorParameters parameters, ModeQpParameters modeQpParameters)
-    : problem_(problem),
-      detector_(detector),
+                                     ForwardIntegratorParameters parameters)
+    : detector_(detector),
       parameters_(parameters),
-      modeQp_(MechanicsModel::fromProblem(problem), modeQpParameters) {
+      fingerRadius_(problem.fingerRadius),
+      fingerWorkspaces_(problem.fingerWorkspaces) {
     const ForwardIntegratorParameters& p = parameters_;
     CMGP_THROW_UNLESS(p.stepLength > 0.0 && std::isfinite(p.stepLength), "ForwardIntegrator: stepLength must be positive");
     CMGP_THROW_UNLESS(p.maxStepL1 > 0.0 && p.maxStepL1 <= kPlanMaxStepLength,
@@ -228,9 +228,10 @@ ForwardIntegrator::ForwardIntegrator(const Problem& problem, const ContactDetect
     CMGP_THROW_UNLESS(p.backoffWindow > 0.0 && p.backoffWindow < detector_.parameters().maxPenetration,
                       "ForwardIntegrator: backoffWindow must be positive and below the detector's maxPenetration ("
                           << detector_.parameters().maxPenetration << ")");
-    l_ = modeQp_.model().characteristicLength;
+    const MechanicsModel mechanics = MechanicsModel::fromProblem(problem);
+    l_ = mechanics.characteristicLength;
     h_ = p.stepLength * l_;
-    forceGap_ = modeQp_.model().forceGap;
+    forceGap_ = mechanics.forceGap;
     slipLimit_ = kSlipShare * ObjectTolerances::forArea(problem.objectOutline.area()).slip;
 }
 
@@ -369,11 +370,11 @@ bool ForwardIntegrator::fingersValid(const Pose2& X_WO, const std::vector<Contac
     // only be finger i >= k, so workspaces are assigned by the earliest order-preserving match: a
     // necessary condition. Callers that know which finger is which pass the exact rule as
     // EdgeStops::admissible (the planners: ManipulationStateSpace::fingersInWorkspaces).
-    const std::vector<Box2>& workspaces = problem_.fingerWorkspaces;
+    const std::vector<Box2>& workspaces = fingerWorkspaces_;
     std::size_t nextWorkspace = 0;
     for (const Contact& finger : fingers_O) {
         const Vector2 p_W = X_WO.transformPoint(finger.point);
-        if (detector_.fingerClearance(p_W, problem_.fingerRadius) < -parameters_.fingerTolerance) return false;
+        if (detector_.fingerClearance(p_W, fingerRadius_) < -parameters_.fingerTolerance) return false;
         if (workspaces.empty()) continue;
         if (fingers_O.size() == workspaces.size()) {
             if (!workspaces[nextWorkspace++].contains(p_W)) return false;
@@ -405,11 +406,12 @@ IntegrationState ForwardIntegrator::moveState(const PoseContacts& here, const Mo
     return state;
 }
 
-std::optional<IntegrationState> ForwardIntegrator::restState(const Pose2& X_WO, const std::vector<Contact>& fingers_O) {
+std::optional<IntegrationState> ForwardIntegrator::restState(ManipulationData& data, const Pose2& X_WO,
+                                                             const std::vector<Contact>& fingers_O) const {
     IntegrationState state;
     state.pose = X_WO;
     state.contacts_W = detector_.contacts(X_WO);
-    ModeQpResult forces = modeQp_.staticEquilibrium(X_WO, toObjectFrame(state.contacts_W, X_WO), fingers_O);
+    ModeQpResult forces = data.modeQp().staticEquilibrium(X_WO, toObjectFrame(state.contacts_W, X_WO), fingers_O);
     if (!forces.feasible()) return std::nullopt;
     state.mode = std::move(forces.achievedMode);
     state.fingerForces = std::move(forces.fingerForces);
@@ -434,11 +436,12 @@ IntegrationState ForwardIntegrator::unsupportedState(const Pose2& X_WO, std::siz
     return state;
 }
 
-void ForwardIntegrator::endAtRest(IntegrationResult& result, Pose2 X_WO, const std::vector<Contact>& fingers_O) {
+void ForwardIntegrator::endAtRest(ManipulationData& data, IntegrationResult& result, Pose2 X_WO,
+                                  const std::vector<Contact>& fingers_O) const {
     // An edge ends where the object rests: a node of the tree is where fingers may be relocated and
     // where a plan may end (plan rules 4 and 5). Walk back along the path to the last such pose.
     for (;;) {
-        std::optional<IntegrationState> rest = restState(X_WO, fingers_O);
+        std::optional<IntegrationState> rest = restState(data, X_WO, fingers_O);
         if (rest || result.path.empty()) {
             result.path.push_back(rest ? std::move(*rest) : unsupportedState(X_WO, fingers_O.size()));
             return;
@@ -448,8 +451,9 @@ void ForwardIntegrator::endAtRest(IntegrationResult& result, Pose2 X_WO, const s
     }
 }
 
-StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>& fingers_O,
-                                   const MoveCommand& command) {
+StepResult ForwardIntegrator::step(ManipulationData& data, const Pose2& pose, const std::vector<Contact>& fingers_O,
+                                   const MoveCommand& command) const {
+    ModeQp& modeQp = data.modeQp();
     StepResult out;
     out.next = pose;
     const PoseContacts here = analyse(pose, command);
@@ -469,7 +473,7 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
     if (distance <= parameters_.reachedTolerance * l_) return hold(IntegrationStop::kReachedTarget);
     const Twist2 V_desired = limitL1(pose, V_full * std::min(1.0, h_ / distance));
 
-    ModeQpResult qp = modeQp_.closestFeasibleVelocity(pose, here.tracked_O, here.trackedMode, fingers_O, V_desired);
+    ModeQpResult qp = modeQp.closestFeasibleVelocity(pose, here.tracked_O, here.trackedMode, fingers_O, V_desired);
     if (!qp.feasible()) return hold(IntegrationStop::kNoFeasibleMotion);
     // The projection's fixed point: no motion, or none toward the target (depth terms only).
     const double speed = weightedNorm(qp.V_O);
@@ -487,7 +491,7 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
         const double factor = std::min(distance / desiredSpeed, h_ / speed);
         if (factor > 1.0 / kShortStepFraction) {
             ModeQpResult longer =
-                modeQp_.closestFeasibleVelocity(pose, here.tracked_O, here.trackedMode, fingers_O, factor * V_desired);
+                modeQp.closestFeasibleVelocity(pose, here.tracked_O, here.trackedMode, fingers_O, factor * V_desired);
             if (longer.feasible() && weightedDot(longer.V_O, V_desired) > 0.0) {
                 qp = std::move(longer);
                 V_query = factor * V_desired;
@@ -562,9 +566,10 @@ StepResult ForwardIntegrator::step(const Pose2& pose, const std::vector<Contact>
     return out;
 }
 
-IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const std::vector<Contact>& fingers_O,
-                                               const MoveCommand& command, std::size_t maxSteps,
-                                               const std::function<bool()>& terminate, const EdgeStops& stops) {
+IntegrationResult ForwardIntegrator::integrate(ManipulationData& data, const Pose2& start,
+                                               const std::vector<Contact>& fingers_O, const MoveCommand& command,
+                                               std::size_t maxSteps, const std::function<bool()>& terminate,
+                                               const EdgeStops& stops) const {
     IntegrationResult result;
     result.command = command;
     const double distance = weightedNorm(desired(start, command));
@@ -582,7 +587,7 @@ IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const std::ve
             result.stop = IntegrationStop::kStepLimit;
             break;
         }
-        StepResult next = step(X, fingers_O, command);
+        StepResult next = step(data, X, fingers_O, command);
         if (!next.moved) {
             result.stop = next.stop;
             if (next.stop == IntegrationStop::kNoFeasibleMotion && !result.path.empty()) {
@@ -610,18 +615,19 @@ IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const std::ve
             break;
         }
     }
-    endAtRest(result, X, fingers_O);
+    endAtRest(data, result, X, fingers_O);
     return result;
 }
 
-IntegrationResult ForwardIntegrator::replay(const Pose2& start, const std::vector<Contact>& fingers_O,
-                                            const MoveCommand& command, std::size_t steps) {
+IntegrationResult ForwardIntegrator::replay(ManipulationData& data, const Pose2& start,
+                                            const std::vector<Contact>& fingers_O, const MoveCommand& command,
+                                            std::size_t steps) const {
     IntegrationResult result;
     result.command = command;
     result.stop = IntegrationStop::kStepLimit;
     Pose2 X = start;
     while (result.path.size() < steps) {
-        StepResult next = step(X, fingers_O, command);
+        StepResult next = step(data, X, fingers_O, command);
         if (!next.moved) {
             result.stop = next.stop;
             break;
@@ -629,23 +635,23 @@ IntegrationResult ForwardIntegrator::replay(const Pose2& start, const std::vecto
         result.path.push_back(std::move(next.from));
         X = next.next;
     }
-    std::optional<IntegrationState> rest = restState(X, fingers_O);
+    std::optional<IntegrationState> rest = restState(data, X, fingers_O);
     result.path.push_back(rest ? std::move(*rest) : unsupportedState(X, fingers_O.size()));
     return result;
 }
 
-IntegrationResult ForwardIntegrator::integrate(const Pose2& start, const ContactMode& mode,
+IntegrationResult ForwardIntegrator::integrate(ManipulationData& data, const Pose2& start, const ContactMode& mode,
                                                const std::vector<Contact>& fingers_O, const Pose2& target,
                                                std::size_t maxSteps, const std::function<bool()>& terminate,
-                                               const EdgeStops& stops) {
+                                               const EdgeStops& stops) const {
     IntegrationResult result =
-        integrate(start, fingers_O, moveCommand(start, mode, target), maxSteps, terminate, stops);
+        integrate(data, start, fingers_O, moveCommand(start, mode, target), maxSteps, terminate, stops);
     const bool stuck = result.steps() == 0 &&
                        (result.stop == IntegrationStop::kFixedPoint || result.stop == IntegrationStop::kNoFeasibleMotion);
     // Blocked the short way round: try turning the other way (skipped for a negligible turn).
     if (stuck && std::abs(wrapAngle(target.theta - start.theta)) > parameters_.reachedTolerance) {
         IntegrationResult other =
-            integrate(start, fingers_O, moveCommand(start, mode, target, true), maxSteps, terminate, stops);
+            integrate(data, start, fingers_O, moveCommand(start, mode, target, true), maxSteps, terminate, stops);
         if (other.steps() > 0) return other;
     }
     return result;

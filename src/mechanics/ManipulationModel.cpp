@@ -78,6 +78,9 @@ ManipulationModel::ManipulationModel(Problem problem, PhysicsParameters paramete
     detector_ = std::make_unique<ContactDetector>(problem_.objectPieces, obstaclePolygons(problem_),
                                                   parameters_.contacts);
     allowedArcs_ = allowedArcsOf(problem_);
+    integrator_ = std::make_unique<const ForwardIntegrator>(problem_, *detector_, parameters_.integrator);
+    // A bad mode-QP parameter is reported here, with the others, not by the first createData().
+    createData();
 }
 
 ManipulationModel::~ManipulationModel() = default;
@@ -121,29 +124,6 @@ bool ManipulationModel::fingerPlacementValid(unsigned int finger, double s, cons
 
 bool ManipulationModel::poseValid(const Pose2& X_WO) const {
     return detector_->penetrationDepth(X_WO) <= parameters_.contacts.maxPenetration;
-}
-
-ManipulationModel::IntegratorLease::IntegratorLease(const ManipulationModel& model,
-                                                    std::unique_ptr<ForwardIntegrator> integrator)
-    : model_(&model), integrator_(std::move(integrator)) {}
-
-ManipulationModel::IntegratorLease::~IntegratorLease() {
-    if (!integrator_) return;
-    std::lock_guard<std::mutex> lock(model_->poolMutex_);
-    model_->pool_.push_back(std::move(integrator_));
-}
-
-ManipulationModel::IntegratorLease ManipulationModel::leaseIntegrator() const {
-    {
-        std::lock_guard<std::mutex> lock(poolMutex_);
-        if (!pool_.empty()) {
-            std::unique_ptr<ForwardIntegrator> integrator = std::move(pool_.back());
-            pool_.pop_back();
-            return IntegratorLease(*this, std::move(integrator));
-        }
-    }
-    return IntegratorLease(*this, std::make_unique<ForwardIntegrator>(problem_, *detector_, parameters_.integrator,
-                                                                     parameters_.modeQp));
 }
 
 }  // namespace cmgp

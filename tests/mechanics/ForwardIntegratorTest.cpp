@@ -218,10 +218,10 @@ void expectCheckerAccepts(Problem problem, const IntegrationResult& result, cons
 }
 
 // integrate() with the recorded step count, and step() applied that many times, reproduce the path.
-void expectExactReplay(ForwardIntegrator& integrator, const IntegrationResult& original,
+void expectExactReplay(const ForwardIntegrator& integrator, ManipulationData& data, const IntegrationResult& original,
                        const std::vector<Contact>& fingers_O) {
     const Pose2 start = original.path.front().pose;
-    const IntegrationResult replay = integrator.integrate(start, fingers_O, original.command, original.steps());
+    const IntegrationResult replay = integrator.integrate(data, start, fingers_O, original.command, original.steps());
     ASSERT_EQ(replay.path.size(), original.path.size());
     for (std::size_t k = 0; k < replay.path.size(); ++k) {
         EXPECT_EQ(replay.path[k].pose.translation, original.path[k].pose.translation) << k;
@@ -232,7 +232,7 @@ void expectExactReplay(ForwardIntegrator& integrator, const IntegrationResult& o
     }
     Pose2 X = start;
     for (std::size_t k = 0; k < original.steps(); ++k) {
-        const StepResult step = integrator.step(X, fingers_O, original.command);
+        const StepResult step = integrator.step(data, X, fingers_O, original.command);
         ASSERT_TRUE(step.moved) << k;
         X = step.next;
         EXPECT_EQ(X.translation, original.path[k + 1].pose.translation) << k;
@@ -249,10 +249,11 @@ TEST(ForwardIntegrator, SlidingBlockStopsOnTheWall) {
         const Problem problem = blockOnFloor({box(wall, 0.0, wall + 1.0, 3.0)});
         const ContactDetector detector(problem.objectPieces, environmentOf(problem));
         ForwardIntegrator integrator(problem, detector);
+        ManipulationData data(MechanicsModel::fromProblem(problem));
         const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
         const ContactMode mode = ContactMode::fromString("rr");
         ASSERT_EQ(detector.contacts(problem.start).size(), 2u);
-        const IntegrationResult result = integrator.integrate(problem.start, mode, fingers, Pose2(6.0, 0.5, 0.0));
+        const IntegrationResult result = integrator.integrate(data, problem.start, mode, fingers, Pose2(6.0, 0.5, 0.0));
         EXPECT_EQ(result.stop, IntegrationStop::kNewContact) << integrationStopName(result.stop);
         const IntegrationState& last = result.path.back();
         EXPECT_NEAR(last.pose.x(), wall - 1.0, kWindow) << "wall " << wall;
@@ -269,7 +270,7 @@ TEST(ForwardIntegrator, SlidingBlockStopsOnTheWall) {
         // While sliding the floor contacts right-slide and carry friction against the motion.
         EXPECT_EQ(result.path.front().mode.toString(), "rr");
         expectValidPath(problem, detector, result, fingers);
-        expectExactReplay(integrator, result, fingers);
+        expectExactReplay(integrator, data, result, fingers);
     }
 }
 
@@ -285,11 +286,12 @@ TEST(ForwardIntegrator, PivotStopsWhenTheNextFaceLands) {
     problem.muEnvironment = 0.8;
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
+    ManipulationData data(MechanicsModel::fromProblem(problem));
     const std::vector<Contact> fingers{finger(-1.0, 0.9, 1.0, 0.0), finger(0.5, 1.0, 0.0, -1.0)};
     const ContactMode mode = modeAt(detector, problem.start, [](const Contact& c) {
         return c.point.x() > 2.5 ? ContactState::kFixed : ContactState::kSeparate;
     });
-    const IntegrationResult result = integrator.integrate(problem.start, mode, fingers, Pose2(4.5, 1.0, -2.2));
+    const IntegrationResult result = integrator.integrate(data, problem.start, mode, fingers, Pose2(4.5, 1.0, -2.2));
     EXPECT_EQ(result.stop, IntegrationStop::kNewContact) << integrationStopName(result.stop);
     const Pose2& last = result.path.back().pose;
     EXPECT_NEAR(last.theta, -kPi / 2.0, 1e-3);
@@ -300,7 +302,7 @@ TEST(ForwardIntegrator, PivotStopsWhenTheNextFaceLands) {
     }
     EXPECT_GT(result.steps(), 5u);
     expectValidPath(problem, detector, result, fingers);
-    expectExactReplay(integrator, result, fingers);
+    expectExactReplay(integrator, data, result, fingers);
 }
 
 // A finger limited to 2 N cannot push the 10 N block (the floor friction alone needs 3 N): the
@@ -310,9 +312,10 @@ TEST(ForwardIntegrator, WeakFingerCannotPush) {
     problem.fingerMaxNormalForce = 2.0;
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
+    ManipulationData data(MechanicsModel::fromProblem(problem));
     const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
     const ContactMode mode(std::vector<ContactState>(detector.contacts(problem.start).size(), ContactState::kRightSlide));
-    const IntegrationResult result = integrator.integrate(problem.start, mode, fingers, Pose2(3.0, 1.0, 0.0));
+    const IntegrationResult result = integrator.integrate(data, problem.start, mode, fingers, Pose2(3.0, 1.0, 0.0));
     EXPECT_EQ(result.stop, IntegrationStop::kNoFeasibleMotion);
     EXPECT_EQ(result.steps(), 0u);
     EXPECT_EQ(result.path.front().pose.translation, problem.start.translation);
@@ -324,19 +327,20 @@ TEST(ForwardIntegrator, ProjectionFixesPointsOfTheManifold) {
     const Problem problem = blockOnFloor({});
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
+    ManipulationData data(MechanicsModel::fromProblem(problem));
     const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
     const ContactMode rr = ContactMode::fromString("rr");
-    const IntegrationResult atTarget = integrator.integrate(problem.start, rr, fingers, problem.start);
+    const IntegrationResult atTarget = integrator.integrate(data, problem.start, rr, fingers, problem.start);
     EXPECT_EQ(atTarget.stop, IntegrationStop::kReachedTarget);
     EXPECT_EQ(atTarget.steps(), 0u);
     // Sliding right cannot approach a target on the left: the start is its projection.
-    const IntegrationResult behind = integrator.integrate(problem.start, rr, fingers, Pose2(-2.0, 0.5, 0.0));
+    const IntegrationResult behind = integrator.integrate(data, problem.start, rr, fingers, Pose2(-2.0, 0.5, 0.0));
     EXPECT_EQ(behind.stop, IntegrationStop::kFixedPoint);
     EXPECT_EQ(behind.steps(), 0u);
     EXPECT_EQ(behind.path.front().pose.translation, problem.start.translation);
     expectValidPath(problem, detector, behind, fingers);
     // A reachable target on the floor is reached.
-    const IntegrationResult ahead = integrator.integrate(problem.start, rr, fingers, Pose2(1.5, 0.5, 0.0));
+    const IntegrationResult ahead = integrator.integrate(data, problem.start, rr, fingers, Pose2(1.5, 0.5, 0.0));
     EXPECT_EQ(ahead.stop, IntegrationStop::kReachedTarget);
     EXPECT_NEAR(ahead.path.back().pose.x(), 1.5, 1e-3 * problem.characteristicLength());
     expectValidPath(problem, detector, ahead, fingers);
@@ -348,10 +352,11 @@ TEST(ForwardIntegrator, PlanarPushMovesTowardTheTarget) {
     const Problem problem = loadProblem(test::problemPath("07_narrow_passage_pushing"));
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
+    ManipulationData data(MechanicsModel::fromProblem(problem));
     ASSERT_TRUE(detector.contacts(problem.start).empty());
     const std::vector<Contact> fingers{finger(0.0, -1.0, 0.0, 1.0)};
     const Pose2 target(-2.0, -0.25, 0.0);
-    const IntegrationResult result = integrator.integrate(problem.start, ContactMode(), fingers, target);
+    const IntegrationResult result = integrator.integrate(data, problem.start, ContactMode(), fingers, target);
     EXPECT_EQ(result.stop, IntegrationStop::kReachedTarget) << integrationStopName(result.stop);
     double previous = std::numeric_limits<double>::infinity();
     for (const IntegrationState& state : result.path) {
@@ -363,7 +368,7 @@ TEST(ForwardIntegrator, PlanarPushMovesTowardTheTarget) {
     // Pushing through the centre: the finger force is the support's f_max, straight up.
     EXPECT_TRUE(matricesNear(result.path.front().fingerForces[0], Vector2(problem.supportMaxForce, 0.0), 1e-6));
     expectValidPath(problem, detector, result, fingers);
-    expectExactReplay(integrator, result, fingers);
+    expectExactReplay(integrator, data, result, fingers);
 }
 
 // Sliding past the end of a short table (x <= 3): the right corner's contact hands over from
@@ -376,16 +381,17 @@ TEST(ForwardIntegrator, SlidingPastATableCornerKeepsTheContact) {
     problem.environment = {{"table", box(-10.0, -1.0, 3.0, 0.0)}};
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
+    ManipulationData data(MechanicsModel::fromProblem(problem));
     const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
     const IntegrationResult result =
-        integrator.integrate(problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
+        integrator.integrate(data, problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
     EXPECT_NE(result.stop, IntegrationStop::kNewContact) << integrationStopName(result.stop);
     EXPECT_NE(result.stop, IntegrationStop::kContactLost) << integrationStopName(result.stop);
     EXPECT_GT(result.path.back().pose.x(), 2.5) << integrationStopName(result.stop) << " after " << result.steps();
     EXPECT_LT(result.path.back().pose.x(), 3.0 + 0.1);
     for (const IntegrationState& state : result.path) EXPECT_NEAR(state.pose.theta, 0.0, 1e-9);
     expectValidPath(problem, detector, result, fingers);
-    expectExactReplay(integrator, result, fingers);
+    expectExactReplay(integrator, data, result, fingers);
 }
 
 // Two fingers push the block right; a ceiling starting at x = 3, 5 cm above the block, leaves the
@@ -395,9 +401,10 @@ TEST(ForwardIntegrator, FingerCollisionStopsBeforeTheStep) {
     const Problem problem = blockOnFloor({box(3.0, 1.05, 6.0, 2.0)});
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
+    ManipulationData data(MechanicsModel::fromProblem(problem));
     const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0), finger(0.0, 0.5, 0.0, -1.0)};
     const IntegrationResult result =
-        integrator.integrate(problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
+        integrator.integrate(data, problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
     EXPECT_EQ(result.stop, IntegrationStop::kFingerCollision) << integrationStopName(result.stop);
     const Pose2& last = result.path.back().pose;
     const double tolerance = integrator.parameters().fingerTolerance;
@@ -418,10 +425,11 @@ TEST(ForwardIntegrator, FingerWorkspaceBoundsTheMotion) {
     problem.fingerWorkspaces = {Box2{Vector2(-5.0, -5.0), Vector2(1.0, 5.0)}, Box2{Vector2(-5.0, -5.0), Vector2(5.0, 5.0)}};
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
+    ManipulationData data(MechanicsModel::fromProblem(problem));
     // Both fingers are on the object (fingers_O[i] is finger i): finger 0 is confined to x <= 1.
     const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0), finger(0.0, 0.5, 0.0, -1.0)};
     const IntegrationResult result =
-        integrator.integrate(problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
+        integrator.integrate(data, problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
     EXPECT_EQ(result.stop, IntegrationStop::kFingerCollision);
     // Finger 0 sits at x - 1 and must stay at or below 1.
     EXPECT_LE(result.path.back().pose.x() - 1.0, 1.0);
@@ -433,13 +441,14 @@ TEST(ForwardIntegrator, BudgetAndTermination) {
     const Problem problem = blockOnFloor({});
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
+    ManipulationData data(MechanicsModel::fromProblem(problem));
     const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
     const ContactMode rr = ContactMode::fromString("rr");
-    const IntegrationResult limited = integrator.integrate(problem.start, rr, fingers, Pose2(6.0, 0.5, 0.0), 3);
+    const IntegrationResult limited = integrator.integrate(data, problem.start, rr, fingers, Pose2(6.0, 0.5, 0.0), 3);
     EXPECT_EQ(limited.stop, IntegrationStop::kStepLimit);
     EXPECT_EQ(limited.steps(), 3u);
     const IntegrationResult stopped =
-        integrator.integrate(problem.start, rr, fingers, Pose2(6.0, 0.5, 0.0), 0, [] { return true; });
+        integrator.integrate(data, problem.start, rr, fingers, Pose2(6.0, 0.5, 0.0), 0, [] { return true; });
     EXPECT_EQ(stopped.stop, IntegrationStop::kTerminated);
     EXPECT_EQ(stopped.steps(), 0u);
     EXPECT_STREQ(integrationStopName(IntegrationStop::kChattering), "chattering");
@@ -450,11 +459,35 @@ TEST(ForwardIntegrator, RejectsAModeOfTheWrongSize) {
     const Problem problem = blockOnFloor({});
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
-    CMGP_EXPECT_THROW_WITH(integrator.integrate(problem.start, ContactMode::fromString("rrr"), {}, Pose2()),
+    ManipulationData data(MechanicsModel::fromProblem(problem));
+    CMGP_EXPECT_THROW_WITH(integrator.integrate(data, problem.start, ContactMode::fromString("rrr"), {}, Pose2()),
                            "3 states");
     ForwardIntegratorParameters bad;
     bad.maxStepL1 = 0.3;
     CMGP_EXPECT_THROW_WITH(ForwardIntegrator(problem, detector, bad), "maxStepL1");
+}
+
+// The model's integrator is shared and the data is scratch only: one data that has already
+// solved other QPs gives the same path, bit for bit, as a fresh one; a bad mode-QP tunable is
+// rejected when the model is built, not when a data is first made.
+TEST(ManipulationModel, DataIsScratchOnly) {
+    const ManipulationModel model(blockOnFloor({box(3.0, 0.0, 4.0, 3.0)}));
+    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
+    const Pose2& start = model.problem().start;
+    ManipulationData used = model.createData();
+    model.integrator().integrate(used, start, ContactMode::fromString("rr"), fingers, Pose2(-2.0, 0.5, 0.3));
+    ManipulationData fresh = model.createData();
+    const IntegrationResult a =
+        model.integrator().integrate(used, start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
+    const IntegrationResult b =
+        model.integrator().integrate(fresh, start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
+    ASSERT_GT(a.steps(), 0u);
+    ASSERT_EQ(a.path.size(), b.path.size());
+    for (std::size_t k = 0; k < a.path.size(); ++k) EXPECT_EQ(a.path[k].pose.vector(), b.path[k].pose.vector());
+
+    PhysicsParameters bad = model.parameters();
+    bad.modeQp.forceRegularization = 0.0;
+    CMGP_EXPECT_THROW_WITH(ManipulationModel(model.problem(), bad), "forceRegularization");
 }
 
 // Problem 05, the state the planner reached with seed 9 right after relocating a finger (before
@@ -467,6 +500,7 @@ TEST(ForwardIntegrator, ContactAcrossAGapCarriesNoForce) {
     const Problem problem = loadProblem(test::problemPath("05_obstacle_course"));
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
+    ManipulationData data(MechanicsModel::fromProblem(problem));
     const Pose2 start(-1.0059253106235342, 1.4999660734669547, -6.7850764279672043e-05);
     const std::vector<Contact> contacts = detector.contacts(start);
     ASSERT_EQ(contacts.size(), 4u);
@@ -474,7 +508,7 @@ TEST(ForwardIntegrator, ContactAcrossAGapCarriesNoForce) {
     const std::vector<Contact> fingers{finger(0.5, 0.36239080286435255, -1.0, 0.0),
                                        finger(-0.5, 0.20135359281359566, 1.0, 0.0)};
     const Pose2 target(2.5, 1.5, start.theta);
-    const IntegrationResult across = integrator.integrate(start, ContactMode::fromString("ssll"), fingers, target);
+    const IntegrationResult across = integrator.integrate(data, start, ContactMode::fromString("ssll"), fingers, target);
     EXPECT_EQ(across.steps(), 0u);
     EXPECT_EQ(across.stop, IntegrationStop::kNoFeasibleMotion);
     const ManipulationModel model(problem);
@@ -494,9 +528,10 @@ TEST(ForwardIntegrator, TurningThroughPiWrapsAndGoesOn) {
     problem.fingerCount = 2;
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
+    ManipulationData data(MechanicsModel::fromProblem(problem));
     const std::vector<Contact> fingers{finger(-0.5, 0.0, 1.0, 0.0), finger(0.5, 0.0, -1.0, 0.0)};
     const Pose2 start(0.0, 0.0, 3.0);
-    const IntegrationResult result = integrator.integrate(start, ContactMode(), fingers, Pose2(0.0, 0.0, 3.6));
+    const IntegrationResult result = integrator.integrate(data, start, ContactMode(), fingers, Pose2(0.0, 0.0, 3.6));
     EXPECT_EQ(result.stop, IntegrationStop::kReachedTarget) << integrationStopName(result.stop);
     EXPECT_NEAR(result.command.thetaCentre, 3.3, 1e-12);
     bool wrapped = false;
@@ -509,11 +544,11 @@ TEST(ForwardIntegrator, TurningThroughPiWrapsAndGoesOn) {
     EXPECT_TRUE(wrapped);
     EXPECT_NEAR(wrapAngle(result.path.back().pose.theta - 3.6), 0.0, integrator.parameters().reachedTolerance);
     expectValidPath(problem, detector, result, fingers);
-    expectExactReplay(integrator, result, fingers);
+    expectExactReplay(integrator, data, result, fingers);
     for (std::size_t k = 0; k < result.steps(); ++k) {
         const Pose2& X = result.path[k].pose;
-        const StepResult step = integrator.step(X, fingers, result.command);
-        const StepResult shifted = integrator.step(Pose2(X.translation, X.theta - 2.0 * kPi), fingers, result.command);
+        const StepResult step = integrator.step(data, X, fingers, result.command);
+        const StepResult shifted = integrator.step(data, Pose2(X.translation, X.theta - 2.0 * kPi), fingers, result.command);
         ASSERT_TRUE(step.moved && shifted.moved) << k;
         EXPECT_TRUE(matricesNear(shifted.next.translation, step.next.translation, 1e-12)) << k;
         EXPECT_NEAR(wrapAngle(shifted.next.theta - step.next.theta), 0.0, 1e-12) << k;
@@ -531,6 +566,7 @@ TEST(ForwardIntegrator, CurvedSlidingKeepsTheContactOnTheSurface) {
     problem.environment = {{"wall", box(-10.0, -1.0, 10.0, 0.0)}};
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
+    ManipulationData data(MechanicsModel::fromProblem(problem));
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     int longRuns = 0;
@@ -549,7 +585,7 @@ TEST(ForwardIntegrator, CurvedSlidingKeepsTheContactOnTheSurface) {
         }
         for (const char* slide : {"r", "l"}) {
             const Pose2 target(X.x() + 2.0 * unit(rng), X.y() + unit(rng), X.theta + unit(rng));
-            const IntegrationResult result = integrator.integrate(X, ContactMode::fromString(slide), fingers, target);
+            const IntegrationResult result = integrator.integrate(data, X, ContactMode::fromString(slide), fingers, target);
             if (result.steps() >= 3) ++longRuns;
             for (const IntegrationState& state : result.path) {
                 ASSERT_FALSE(state.contacts_W.empty());
@@ -559,7 +595,7 @@ TEST(ForwardIntegrator, CurvedSlidingKeepsTheContactOnTheSurface) {
                 EXPECT_LE(closest, 0.5 * detector.parameters().contactBand);
             }
             expectValidPath(problem, detector, result, fingers);
-            expectExactReplay(integrator, result, fingers);
+            expectExactReplay(integrator, data, result, fingers);
         }
     }
     EXPECT_GE(longRuns, 10);
@@ -577,6 +613,7 @@ TEST(ForwardIntegrator, RandomIntegrationsKeepTheInvariants) {
         const Problem problem = loadProblem(test::problemPath(stem));
         const ContactDetector detector(problem.objectPieces, environmentOf(problem));
         ForwardIntegrator integrator(problem, detector);
+        ManipulationData data(MechanicsModel::fromProblem(problem));
         const double l = problem.characteristicLength();
         for (int trial = 0; trial < 12; ++trial) {
             // Move the tilted block until it touches (the left wall of the corridor, or the table):
@@ -607,10 +644,10 @@ TEST(ForwardIntegrator, RandomIntegrationsKeepTheInvariants) {
                 if (detector.fingerClearance(X.transformPoint(c.point), problem.fingerRadius) > 0.0) fingers.push_back(c);
             }
             const Pose2 target(X.x() + unit(rng), X.y() + unit(rng), X.theta + unit(rng));
-            const IntegrationResult result = integrator.integrate(X, pick.mode, fingers, target);
+            const IntegrationResult result = integrator.integrate(data, X, pick.mode, fingers, target);
             if (result.steps() > 0) ++moved;
             expectValidPath(problem, detector, result, fingers);
-            expectExactReplay(integrator, result, fingers);
+            expectExactReplay(integrator, data, result, fingers);
         }
     }
     EXPECT_GT(moved, 5);

@@ -314,7 +314,8 @@ TEST_P(ReferenceProblemRobustness, EnumerationQpAndIntegrationKeepTheirInvariant
     const ContactDetector& detector = model.detector();
     const ModeEnumerationParameters& enumeration = model.parameters().enumeration;
     ModeQp qp(model.mechanics(), model.parameters().modeQp);
-    const auto integrator = model.leaseIntegrator();
+    const ForwardIntegrator& integrator = model.integrator();
+    ManipulationData data = model.createData();
     const double l = problem.characteristicLength();
     std::mt19937 rng(kSeed);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -353,7 +354,7 @@ TEST_P(ReferenceProblemRobustness, EnumerationQpAndIntegrationKeepTheirInvariant
         if (trial % kIntegrationEvery != 0) continue;
         const EnumeratedMode& m = modes[pickMode(rng)];
         const Pose2 target(X.x() + l * unit(rng), X.y() + l * unit(rng), X.theta + unit(rng));
-        const IntegrationResult result = integrator->integrate(X, m.mode, fingers, target, kIntegrationSteps);
+        const IntegrationResult result = integrator.integrate(data, X, m.mode, fingers, target, kIntegrationSteps);
         ++tally.integrations;
         tally.steps += result.steps();
         ASSERT_FALSE(result.path.empty());
@@ -371,7 +372,7 @@ TEST_P(ReferenceProblemRobustness, EnumerationQpAndIntegrationKeepTheirInvariant
         }
     }
     // The integrator's own bounds: back-off window 1e-4 m, finger tolerance 1e-3 m, steps of 0.2.
-    const ForwardIntegratorParameters& p = integrator->parameters();
+    const ForwardIntegratorParameters& p = integrator.parameters();
     EXPECT_LE(tally.maxPenetration, p.backoffWindow + 1e-9);
     EXPECT_LE(tally.maxFingerPenetration, p.fingerTolerance + 1e-9);
     EXPECT_LE(tally.maxStep, std::min(p.maxStepL1, kPlanMaxStepLength) + 1e-9);

@@ -1,8 +1,8 @@
 // Thread safety of the planning layer, for ThreadSanitizer (scripts/sanitize.sh runs this test in a
 // -fsanitize=thread build; it also runs in every normal build):
 // - two ContactModeRRT planners solve concurrently on ONE SpaceInformation (shared state space,
-//   propagator, validity checker and ManipulationModel with its integrator pool), as OMPL's
-//   ParallelPlan runs them, while a third thread keeps reading every progress property and the
+//   propagator, validity checker and ManipulationModel; each planner solves its QPs in a
+//   ManipulationData of its own), as OMPL's ParallelPlan runs them, while a third thread keeps reading every progress property and the
 //   statistics; both solutions are valid plans;
 // - the same through ompl::tools::ParallelPlan on one shared ProblemDefinition, and through
 //   ManipulationSetup::solveInParallel (PlannerRace, `cmgp plan --threads`);

@@ -94,7 +94,8 @@ TEST_F(ModeGuidedExtensionTest, RelocationPushesTheBlockTowardTheTargetAndEndsAt
     // At rest where it ends: the fingers of the edge and the table hold it (plan rule 4).
     const std::vector<Contact> fingers_O = setup_.manipulationSpace()->fingerContacts(edge->fingers);
     EXPECT_FALSE(fingers_O.empty());
-    EXPECT_TRUE(setup_.model().leaseIntegrator()->restState(end, fingers_O).has_value());
+    ManipulationData data = setup_.model().createData();
+    EXPECT_TRUE(setup_.model().integrator().restState(data, end, fingers_O).has_value());
     EXPECT_GE(extension.statistics().relocations.load(), 1u);
     EXPECT_GE(extension.statistics().integrationSteps.load(), edge->motion.steps());
 }

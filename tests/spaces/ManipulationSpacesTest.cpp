@@ -125,8 +125,9 @@ TEST(ManipulationStateSpace, EdgesEndWhereAFingerLeavesItsOwnWorkspace) {
     // right along the table from x = 2 toward x = 4 under sliding "rr".
     EdgeStops stops;
     stops.admissible = lifted;
-    const IntegrationResult edge = setup.model().leaseIntegrator()->integrate(
-        problem.start, ContactMode::fromString("rr"), {setup.model().fingerContact(leftFace)},
+    ManipulationData data = setup.model().createData();
+    const IntegrationResult edge = setup.model().integrator().integrate(
+        data, problem.start, ContactMode::fromString("rr"), {setup.model().fingerContact(leftFace)},
         Pose2(4.0, 1.0, 0.0), 0, {}, stops);
     ASSERT_GE(edge.steps(), 1u);
     EXPECT_EQ(edge.stop, IntegrationStop::kLeftWorkspace);
@@ -218,9 +219,9 @@ TEST(QuasistaticPropagator, StepwisePropagationReproducesTheIntegrator) {
     const std::vector<Contact> contacts = model.contacts(problem.start);
     ASSERT_EQ(contacts.size(), 2u);
     const Pose2 target(3.0, 1.0, 0.0);
-    auto integrator = model.leaseIntegrator();
-    const IntegrationResult result = integrator->integrate(problem.start, ContactMode::fromString("rr"),
-                                                           space->fingerContacts(start.get()), target);
+    ManipulationData data = model.createData();
+    const IntegrationResult result = model.integrator().integrate(data, problem.start, ContactMode::fromString("rr"),
+                                                                  space->fingerContacts(start.get()), target);
     ASSERT_GT(result.steps(), 0u);
     EXPECT_GT(result.path.back().pose.x(), problem.start.x());
     expectStepwisePropagationReproduces(setup, start, result);
@@ -243,8 +244,9 @@ TEST(QuasistaticPropagator, StepwisePropagationThroughThetaPiReproducesTheIntegr
     ManipulationStateSpace::setPose(start.get(), problem.start);
     ManipulationStateSpace::setFinger(start.get(), 0, problem.objectOutline.project(Vector2(-0.5, 0.0)));
     ManipulationStateSpace::setFinger(start.get(), 1, problem.objectOutline.project(Vector2(0.5, 0.0)));
-    const IntegrationResult result = setup.model().leaseIntegrator()->integrate(
-        problem.start, ContactMode(), space->fingerContacts(start.get()), Pose2(0.0, 0.0, 3.6));
+    ManipulationData data = setup.model().createData();
+    const IntegrationResult result = setup.model().integrator().integrate(
+        data, problem.start, ContactMode(), space->fingerContacts(start.get()), Pose2(0.0, 0.0, 3.6));
     ASSERT_EQ(result.stop, IntegrationStop::kReachedTarget) << integrationStopName(result.stop);
     EXPECT_LT(result.path.back().pose.theta, 0.0);
     expectStepwisePropagationReproduces(setup, start, result);

@@ -17,6 +17,7 @@
 #include "cmgp/geometry/ContactDetector.h"
 #include "cmgp/domain/Problem.h"
 #include "cmgp/math/Pose2.h"
+#include "cmgp/mechanics/ManipulationData.h"
 #include "cmgp/mechanics/ModeQp.h"
 #include "cmgp/modes/ContactMode.h"
 
@@ -138,30 +139,30 @@ struct IntegrationResult {
     std::size_t steps() const { return path.empty() ? 0 : path.size() - 1; }
 };
 
-/// \brief Forward integration for one problem. Holds a mode-QP workspace: one instance per thread.
+/**
+ * \brief Forward integration for one problem. Immutable once built (a ManipulationModel holds one
+ * and shares it between threads): every call that solves a mode QP writes only the
+ * ManipulationData it is given, so concurrent calls need one data each.
+ */
 class ForwardIntegrator {
 public:
     /**
-     * \brief Validates the tunables and builds the mode QP of the problem.
-     * @param[in] problem the problem (model, finger radius and workspaces); must outlive this
+     * \brief Validates the tunables and copies what the steps need from the problem: the finger
+     * radius and workspaces, the mechanics' length and force-gap scales and the slip the plan
+     * rules allow (nothing refers back to the problem afterwards).
+     * @param[in] problem the problem (model, finger radius and workspaces)
      * @param[in] detector contacts of the problem's object and environment; must outlive this
      * @param[in] parameters step bounds, stopping tolerances and contact tracking
-     * @param[in] modeQpParameters tunables of the mode QP
      * @throws cmgp::Exception if stepLength is not positive and finite, maxStepL1 is outside
      * (0, 0.25], reachedTolerance or fingerTolerance is negative or not finite, fixedPointRatio is
      * outside [0, 1), contactMatchDistance is not positive, contactMatchNormalDot is outside
-     * (-1, 1], backoffWindow is outside (0, detector maxPenetration), or ModeQp rejects the model
-     * or modeQpParameters
+     * (-1, 1], or backoffWindow is outside (0, detector maxPenetration)
      */
     ForwardIntegrator(const Problem& problem, const ContactDetector& detector,
-                      ForwardIntegratorParameters parameters = {}, ModeQpParameters modeQpParameters = {});
+                      ForwardIntegratorParameters parameters = {});
 
-    /// \brief The tunables.
     /// @return the parameters given at construction
     const ForwardIntegratorParameters& parameters() const { return parameters_; }
-    /// \brief The mode QP (and its workspace) the integrator uses.
-    /// @return the integrator's own ModeQp
-    ModeQp& modeQp() { return modeQp_; }
 
     /**
      * \brief The command for moving from `start` toward `target` under `mode` (one state per
@@ -205,13 +206,15 @@ public:
      * The recorded mode is the command's, which those tests make true of the motion taken, with
      * every contact that is not touching (or not tracked) separate and force-free. Every pose the step evaluates and returns has theta in [-pi, pi), so the step is the same
      * function of a pose whether it comes from integrate() or from an OMPL state.
+     * @param[in,out] data the calling thread's workspace (ManipulationModel::createData())
      * @param[in] pose current object pose X_WO
      * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
      * @param[in] command the mode and target, from moveCommand()
      * @return whether the object moved, the step's start state, next pose and displacements
      * @throws cmgp::Exception if the pose, the target or a finger contact is not finite (ModeQp)
      */
-    StepResult step(const Pose2& pose, const std::vector<Contact>& fingers_O, const MoveCommand& command);
+    StepResult step(ManipulationData& data, const Pose2& pose, const std::vector<Contact>& fingers_O,
+                    const MoveCommand& command) const;
 
     /**
      * \brief Integrates by repeated step() calls until a stopping criterion of docs/mechanics.md 7.3
@@ -224,6 +227,7 @@ public:
      * path ends at the last pose where the object can rest (walking back from where the stop
      * occurred), so every edge ends where fingers may be relocated or a plan may end; only a start
      * that nothing holds ends an empty path unbalanced (zero forces).
+     * @param[in,out] data the calling thread's workspace (ManipulationModel::createData())
      * @param[in] start object pose X_WO
      * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
      * @param[in] command the mode and target, from moveCommand()
@@ -235,14 +239,15 @@ public:
      * @return the stop reason, the command and the dense path
      * @throws cmgp::Exception as step()
      */
-    IntegrationResult integrate(const Pose2& start, const std::vector<Contact>& fingers_O, const MoveCommand& command,
-                                std::size_t maxSteps = 0, const std::function<bool()>& terminate = {},
-                                const EdgeStops& stops = {});
+    IntegrationResult integrate(ManipulationData& data, const Pose2& start, const std::vector<Contact>& fingers_O,
+                                const MoveCommand& command, std::size_t maxSteps = 0,
+                                const std::function<bool()>& terminate = {}, const EdgeStops& stops = {}) const;
 
     /**
      * \brief Integrates from `start` toward `target` under `mode` with the fingers held fixed
      * (moveCommand() then integrate(); when the first step cannot move, retries once the long way
      * round in theta).
+     * @param[in,out] data the calling thread's workspace (ManipulationModel::createData())
      * @param[in] start object pose; its contacts are recomputed with the detector and `mode` must
      *            have one state per contact, in detector order
      * @param[in] mode the environment contact mode at `start`
@@ -255,15 +260,16 @@ public:
      * @throws cmgp::Exception if mode.size() differs from the number of contacts at `start`, or as
      * step()
      */
-    IntegrationResult integrate(const Pose2& start, const ContactMode& mode, const std::vector<Contact>& fingers_O,
-                                const Pose2& target, std::size_t maxSteps = 0,
-                                const std::function<bool()>& terminate = {}, const EdgeStops& stops = {});
+    IntegrationResult integrate(ManipulationData& data, const Pose2& start, const ContactMode& mode,
+                                const std::vector<Contact>& fingers_O, const Pose2& target, std::size_t maxSteps = 0,
+                                const std::function<bool()>& terminate = {}, const EdgeStops& stops = {}) const;
 
     /**
      * \brief A recorded edge, exactly: `steps` steps of `command` from `start` (an edge of any
      * planner's tree, which OMPL's step-wise propagation produced or integrate() returned), with no
      * stop of its own, ending with the rest state at the last pose, or unsupportedState() there
      * when nothing holds the object (a stock planner's edge may end anywhere).
+     * @param[in,out] data the calling thread's workspace (ManipulationModel::createData())
      * @param[in] start object pose X_WO
      * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
      * @param[in] command the mode and target of the edge
@@ -271,18 +277,20 @@ public:
      * @return the command and the path: one state per step taken (fewer only if a step holds)
      * @throws cmgp::Exception as step()
      */
-    IntegrationResult replay(const Pose2& start, const std::vector<Contact>& fingers_O, const MoveCommand& command,
-                             std::size_t steps);
+    IntegrationResult replay(ManipulationData& data, const Pose2& start, const std::vector<Contact>& fingers_O,
+                             const MoveCommand& command, std::size_t steps) const;
 
     /**
      * \brief The object at rest at a pose: static equilibrium with the fingers and the touching
      * environment contacts sticking (ModeQp::staticEquilibrium()), as plan rules 4 and 5 require.
+     * @param[in,out] data the calling thread's workspace (ManipulationModel::createData())
      * @param[in] X_WO object pose in the world
      * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
      * @return the state with its contacts, the rest mode (touching contacts fixed, the others
      * separate) and the forces; empty when nothing holds the object there
      */
-    std::optional<IntegrationState> restState(const Pose2& X_WO, const std::vector<Contact>& fingers_O);
+    std::optional<IntegrationState> restState(ManipulationData& data, const Pose2& X_WO,
+                                              const std::vector<Contact>& fingers_O) const;
 
     /**
      * \brief A state where nothing holds the object: the rest labels (touching contacts fixed, the
@@ -300,7 +308,8 @@ private:
     PoseContacts analyse(const Pose2& X_WO, const MoveCommand& command) const;
     Candidate evaluate(const Pose2& X_WO, const PoseContacts& from, const MoveCommand& command) const;
     IntegrationState moveState(const PoseContacts& here, const ModeQpResult& qp) const;
-    void endAtRest(IntegrationResult& result, Pose2 X_WO, const std::vector<Contact>& fingers_O);
+    void endAtRest(ManipulationData& data, IntegrationResult& result, Pose2 X_WO,
+                   const std::vector<Contact>& fingers_O) const;
     Pose2 advance(const Pose2& X_WO, const Twist2& V) const;
     bool fingersValid(const Pose2& X_WO, const std::vector<Contact>& fingers_O) const;
     Twist2 limitL1(const Pose2& X_WO, Twist2 V) const;
@@ -308,10 +317,10 @@ private:
     double weightedDot(const Twist2& a, const Twist2& b) const;
     double weightedNorm(const Twist2& V) const { return std::sqrt(weightedDot(V, V)); }
 
-    const Problem& problem_;
     const ContactDetector& detector_;
     ForwardIntegratorParameters parameters_;
-    ModeQp modeQp_;
+    double fingerRadius_{0.0};          ///< [m]
+    std::vector<Box2> fingerWorkspaces_;  ///< world frame; empty = unbounded, else one per finger
     double l_{1.0};  ///< characteristic length [m]
     double h_{0.1};  ///< step bound [m] on |(v_xy, l omega)|
     double forceGap_{0.0};   ///< [m] a contact carries force only within this gap (MechanicsModel::forceGap)

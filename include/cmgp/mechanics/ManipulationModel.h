@@ -3,11 +3,12 @@
 /**
  * \file
  * \brief One problem with everything the planners, propagators and validity checkers share: the
- * contact detector, the physics parameters, the finger perimeter and a pool of integrators.
+ * contact detector, the physics parameters, the finger perimeter and the integrator. It does not
+ * change while planning; the scratch that solving QPs writes is a ManipulationData (createData()),
+ * one per thread.
  */
 
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "cmgp/geometry/ContactDetector.h"
 #include "cmgp/domain/Problem.h"
 #include "cmgp/mechanics/ForwardIntegrator.h"
+#include "cmgp/mechanics/ManipulationData.h"
 #include "cmgp/mechanics/ModeQp.h"
 #include "cmgp/modes/ModeEnumeration.h"
 
@@ -40,27 +42,27 @@ struct PhysicsParameters {
 };
 
 /**
- * \brief A problem prepared for planning. Const methods are thread-safe; the integrator pool hands
- * each thread its own ForwardIntegrator (they hold QP workspaces).
+ * \brief A problem prepared for planning (Pinocchio's model): immutable after construction, so
+ * every method is safe to call from any number of threads. What a QP writes lives in the
+ * ManipulationData each caller owns.
  */
 class ManipulationModel {
 public:
     /**
      * \brief Builds the contact detector and the finger perimeter of a problem.
      * @param[in] problem a validated problem (taken over)
-     * @param[in] parameters physics tunables; the integrator and mode-QP ones are validated when the
-     * first integrator is leased
+     * @param[in] parameters physics tunables
      * @throws cmgp::Exception if contactBand is outside (0, 1e-2] m or maxPenetration outside
      * (0, eps_pen) (the plan checker's limits), the ContactDetector rejects the geometry, a
-     * forbidden segment is not on the object outline, or the forbidden segments cover the whole
-     * outline
+     * forbidden segment is not on the object outline, the forbidden segments cover the whole
+     * outline, or the ForwardIntegrator or the ModeQp rejects its parameters
      */
     ManipulationModel(Problem problem, PhysicsParameters parameters);
     /// \brief A problem prepared with PhysicsParameters::forProblem().
     /// @param[in] problem a validated problem (taken over)
     /// @throws cmgp::Exception as the constructor with parameters
     explicit ManipulationModel(Problem problem);
-    /// \brief Destroys the detector and the pooled integrators; no lease may outlive the model.
+    /// The integrator refers to the detector and every data to nothing: data may outlive the model.
     ~ManipulationModel();
 
     /// \brief The problem.
@@ -116,40 +118,15 @@ public:
     /// @return true when the penetration depth is at most the detector's maxPenetration
     bool poseValid(const Pose2& X_WO) const;
 
-    /// \brief A ForwardIntegrator lent to the calling thread; returned to the pool on destruction.
-    class IntegratorLease {
-    public:
-        /// \brief A lease of `integrator`, returned to `model`'s pool on destruction.
-        /// @param[in] model the model whose pool takes the integrator back; must outlive the lease
-        /// @param[in] integrator the integrator lent
-        IntegratorLease(const ManipulationModel& model, std::unique_ptr<ForwardIntegrator> integrator);
-        /// \brief Returns the integrator to the pool (thread-safe).
-        ~IntegratorLease();
-        /// \brief Takes over another lease; `other` returns nothing to the pool.
-        /// @param[in,out] other the lease moved from
-        IntegratorLease(IntegratorLease&& other) noexcept = default;
-        IntegratorLease(const IntegratorLease&) = delete;
-        IntegratorLease& operator=(const IntegratorLease&) = delete;
-        IntegratorLease& operator=(IntegratorLease&&) = delete;
-        /// \brief The lent integrator.
-        /// @return a reference valid while the lease lives
-        ForwardIntegrator& operator*() const { return *integrator_; }
-        /// \brief The lent integrator.
-        /// @return a pointer valid while the lease lives
-        ForwardIntegrator* operator->() const { return integrator_.get(); }
-
-    private:
-        const ManipulationModel* model_;
-        std::unique_ptr<ForwardIntegrator> integrator_;
-    };
+    /// @return FORWARD-INTEGRATE for the problem, with parameters().integrator
+    const ForwardIntegrator& integrator() const { return *integrator_; }
 
     /**
-     * \brief Lends an integrator, creating one if the pool is empty (thread-safe).
-     * @return the lease; keep it on one thread
-     * @throws cmgp::Exception if a new ForwardIntegrator rejects parameters().integrator or
-     * parameters().modeQp
+     * \brief A fresh workspace for one thread: every call that solves a mode QP (the integrator,
+     * the planners' checks) takes one and writes only it.
+     * @return a data with a ModeQp of mechanics() and parameters().modeQp
      */
-    IntegratorLease leaseIntegrator() const;
+    ManipulationData createData() const { return ManipulationData(mechanics_, parameters_.modeQp); }
 
 private:
     Problem problem_;
@@ -157,8 +134,7 @@ private:
     MechanicsModel mechanics_;
     std::unique_ptr<ContactDetector> detector_;
     std::vector<std::pair<double, double>> allowedArcs_;
-    mutable std::mutex poolMutex_;
-    mutable std::vector<std::unique_ptr<ForwardIntegrator>> pool_;
+    std::unique_ptr<const ForwardIntegrator> integrator_;  ///< refers to *detector_
 };
 
 }  // namespace cmgp

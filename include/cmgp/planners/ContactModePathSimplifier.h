@@ -123,7 +123,7 @@ private:
                  bool relocateAnywhere, double& cost, PlanQuality& quality,
                  const ompl::base::PlannerTerminationCondition& ptc);
     bool finishFrom(std::vector<Hop>& hops, const std::vector<Hop>& rest, const std::function<bool()>& terminate);
-    bool relocationHolds(const Pose2& pose, const std::vector<double>& from, const std::vector<double>& to) const;
+    bool relocationHolds(const Pose2& pose, const std::vector<double>& from, const std::vector<double>& to);
     bool inGoal(const Pose2& X_WO) const;
     Pose2 goalTarget(const Pose2& from, const Pose2& pathEnd) const;
     double costOf(const PlanQuality& quality) const;
@@ -133,6 +133,7 @@ private:
     ompl::base::GoalPtr goal_;
     PlanObjective objective_;
     ModeGuidedExtension extension_;
+    ManipulationData data_;  ///< relocationHolds()' QP workspace
     mutable ompl::base::State* scratch_;  ///< a state for goal tests and for building paths
     ompl::base::State* source_;  ///< the node a shortcut starts from
     ompl::base::State* tail_;    ///< the fingers of a move of the rest of the path, integrated again

@@ -197,6 +197,7 @@ private:
 
     const ompl::base::SpaceInformation* si_;
     const ManipulationStateSpace* space_;
+    ManipulationData data_;  ///< this engine's QP workspace: one engine per planner and thread
     Settings settings_;
     std::function<bool(const Pose2&)> goal_;
     ompl::base::State* candidate_;  ///< the relocated fingers of the attempt under way

@@ -24,7 +24,7 @@ namespace cmgp {
 /// actually taken, which fit the plan checker's rules by construction (ForwardIntegrator::step()).
 /// A null (or empty) `path` gives a plan of the problem's start and initial fingers alone.
 /// @return poses X_WO, fingers p_OF [m] in the body frame, contacts and forces [N]
-/// @throws cmgp::Exception as ManipulationModel::leaseIntegrator()
+/// @throws cmgp::Exception as ForwardIntegrator::replay()
 Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathControl* path, PlanPlannerInfo info);
 
 /// \brief What a plan records about `planner` after it ran on `setup`: its name, OMPL's seed of the

@@ -135,7 +135,7 @@ public:
      * the problem's bounds (x, y, theta).
      * @param[out] control a control of the space
      * @param[in] state the state the control is applied at
-     * @throws cmgp::Exception as ManipulationModel::leaseIntegrator()
+     * @throws cmgp::Exception as ForwardIntegrator::moveCommand()
      */
     void sample(ompl::control::Control* control, const ompl::base::State* state) override;
     /// \brief sample(control): the previous control is not used.

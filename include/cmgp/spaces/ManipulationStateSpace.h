@@ -5,6 +5,7 @@
  * \brief The planning state: the object pose in SE(2) and one perimeter coordinate per finger.
  */
 
+#include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
@@ -59,6 +60,15 @@ public:
      */
     ManipulationStateSpace(std::shared_ptr<const ManipulationModel> model, double rotationWeight,
                            double fingerWeight);
+
+    /**
+     * The manipulation space of a SpaceInformation, for the OMPL components that need its model.
+     * @param[in] si a space information
+     * @param[in] user the component, for the error message
+     * @return its state space, never null
+     * @throws cmgp::Exception "<user>: the state space must be a ManipulationStateSpace"
+     */
+    static const ManipulationStateSpace* of(const ompl::base::SpaceInformation& si, const char* user);
 
     /// \brief The problem.
     /// @return the model given at construction

@@ -83,9 +83,10 @@ void integrate(benchmark::State& state, Situation (*make)()) {
     Situation s = make();
     ForwardIntegrator integrator(s.problem, s.detector);
     ManipulationData data(MechanicsModel::fromProblem(s.problem));
+    const FingerContacts fingers(s.fingers_O.begin(), s.fingers_O.end());
     std::size_t steps = 0;
     for (auto _ : state) {
-        IntegrationResult result = integrator.integrate(data, s.problem.start, s.mode, s.fingers_O, s.target);
+        IntegrationResult result = integrator.integrate(data, s.problem.start, s.mode, fingers, s.target);
         steps = result.steps();
         benchmark::DoNotOptimize(result);
     }

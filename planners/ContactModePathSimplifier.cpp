@@ -78,7 +78,7 @@ PlanQuality ContactModePathSimplifier::quality(const ompl::control::PathControl&
 std::vector<ContactModePathSimplifier::Hop> ContactModePathSimplifier::hopsOf(
     const ompl::control::PathControl& path) const {
     std::vector<Hop> hops;
-    std::vector<double> fingers = space_->fingers(path.getState(0));
+    FingerCoordinates fingers = space_->fingers(path.getState(0));
     bool relocationPending = false;
     for (std::size_t i = 0; i < path.getControlCount(); ++i) {
         const auto* control = path.getControl(i)->as<ControlType>();
@@ -107,7 +107,7 @@ std::unique_ptr<ompl::control::PathControl> ContactModePathSimplifier::pathOf(co
     ompl::control::Control* control = si_->allocControl();
     auto* c = control->as<ControlType>();
     si_->copyState(scratch_, start);
-    std::vector<double> fingers = space_->fingers(start);
+    FingerCoordinates fingers = space_->fingers(start);
     for (const Hop& hop : hops) {
         if (hop.fingers != fingers) {
             c->kind = Kind::kRelocate;
@@ -128,25 +128,25 @@ std::unique_ptr<ompl::control::PathControl> ContactModePathSimplifier::pathOf(co
     return path;
 }
 
-bool ContactModePathSimplifier::relocationHolds(const Pose2& pose, const std::vector<double>& from,
-                                                const std::vector<double>& to) {
+bool ContactModePathSimplifier::relocationHolds(const Pose2& pose, const FingerCoordinates& from,
+                                                const FingerCoordinates& to) {
     const ManipulationModel& model = space_->model();
-    std::vector<Contact> kept;
+    FingerCoordinates kept(to.size());
     for (unsigned int i = 0; i < to.size(); ++i) {
         if (to[i] == from[i]) {
-            if (PerimeterStateSpace::isOnObject(to[i])) kept.push_back(model.fingerContact(to[i]));
-        } else if (PerimeterStateSpace::isOnObject(to[i]) && !model.fingerPlacementValid(i, to[i], pose)) {
+            kept[i] = to[i];
+        } else if (to[i] && !model.fingerPlacementValid(i, *to[i], pose)) {
             return false;
         }
     }
-    return model.integrator().restState(data_, pose, kept).has_value();
+    return model.integrator().restState(data_, pose, model.fingerContacts(kept)).has_value();
 }
 
 bool ContactModePathSimplifier::finishFrom(std::vector<Hop>& hops, const std::vector<Hop>& rest,
                                            const std::function<bool()>& terminate) {
     const double l = space_->model().mechanics().characteristicLength;
     Pose2 pose = hops.back().end;
-    std::vector<double> fingers = hops.back().fingers;
+    FingerCoordinates fingers = hops.back().fingers;
     for (const Hop& hop : rest) {
         if (inGoal(pose)) return true;
         if (hop.steps > 0 && hop.fingers != fingers) {
@@ -186,7 +186,7 @@ bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vec
     const Pose2 from = i == 0 ? ManipulationStateSpace::pose(start) : hops[i - 1].end;
     const bool toGoal = j == hops.size();
     const Pose2 target = toGoal ? goalTarget(from, hops.back().end) : hops[j - 1].end;
-    const std::vector<double> arriving = i == 0 ? space_->fingers(start) : hops[i - 1].fingers;
+    const FingerCoordinates arriving = i == 0 ? space_->fingers(start) : hops[i - 1].fingers;
     si_->copyState(source_, start);
     ManipulationStateSpace::setPose(source_, from);
     ManipulationStateSpace::setFingers(source_, arriving);
@@ -223,7 +223,7 @@ bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vec
         // Relocate now to a grasp the path uses at node j (arriving or leaving), so that what
         // follows needs no relocation of its own.
         for (std::size_t k = j - 1; relocateAnywhere && k <= j && k < hops.size(); ++k) {
-            const std::vector<double>& grasp = hops[k].fingers;
+            const FingerCoordinates& grasp = hops[k].fingers;
             if (grasp == arriving || !relocationHolds(from, arriving, grasp)) continue;
             si_->copyState(grasp_, source_);
             ManipulationStateSpace::setFingers(grasp_, grasp);
@@ -259,7 +259,7 @@ ContactModePathSimplifier::Report ContactModePathSimplifier::simplify(
     std::vector<Hop> hops = hopsOf(path);
     if (hops.empty() || !inGoal(hops.back().end)) return report;
     ompl::base::State* start = si_->cloneState(path.getState(0));
-    const std::vector<double> startFingers = space_->fingers(start);
+    const FingerCoordinates startFingers = space_->fingers(start);
     PlanQuality current = report.before;
     double cost = costOf(current);
     // Two phases: first the cheap shortcuts (relocations only toward the goal, the fingers held
@@ -269,7 +269,7 @@ ContactModePathSimplifier::Report ContactModePathSimplifier::simplify(
         for (int pass = 0; pass < kMaxPasses && changed && !ptc; ++pass) {
             changed = false;
             for (std::size_t i = 0; i < hops.size() && !ptc; ++i) {
-                const std::vector<double>& arriving = i == 0 ? startFingers : hops[i - 1].fingers;
+                const FingerCoordinates& arriving = i == 0 ? startFingers : hops[i - 1].fingers;
                 for (std::size_t j = hops.size(); j > i && !ptc; --j) {
                     // A single hop without a relocation is already the shortest way to its end.
                     if (j == i + 1 && hops[i].fingers == arriving) continue;

@@ -26,8 +26,8 @@ const ManipulationStateSpace* manipulationSpaceOf(const ompl::base::SpaceInforma
 std::vector<std::optional<Vector2>> planFingers(const ManipulationStateSpace& space, const ompl::base::State* state) {
     std::vector<std::optional<Vector2>> fingers(space.fingerCount());
     for (unsigned int i = 0; i < space.fingerCount(); ++i) {
-        const double s = ManipulationStateSpace::finger(state, i);
-        if (PerimeterStateSpace::isOnObject(s)) fingers[i] = space.model().fingerContact(s).point;
+        const std::optional<double> s = ManipulationStateSpace::fingerCoordinate(state, i);
+        if (s) fingers[i] = space.model().fingerContact(*s).point;
     }
     return fingers;
 }
@@ -87,9 +87,8 @@ bool PhysicsValidityChecker::isValid(const ompl::base::State* state) const {
     const Pose2 pose = ManipulationStateSpace::pose(state);
     // isValid() is const and shared by every planner of the SpaceInformation: a workspace per call.
     ManipulationData data = model.createData();
-    return data.modeQp()
-        .staticEquilibrium(pose, toObjectFrame(model.contacts(pose), pose), space_->fingerContacts(state))
-        .feasible();
+    const std::vector<Contact> fingers_O = placedContacts(space_->fingerContacts(state));
+    return data.modeQp().staticEquilibrium(pose, toObjectFrame(model.contacts(pose), pose), fingers_O).feasible();
 }
 
 PhysicsMotionValidator::PhysicsMotionValidator(const ompl::base::SpaceInformationPtr& si)

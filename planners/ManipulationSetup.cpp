@@ -192,11 +192,7 @@ ManipulationSetup::ManipulationSetup(Problem problem, const std::vector<Paramete
 
     ompl::base::ScopedState<> start(manipulationSpace_);
     ManipulationStateSpace::setPose(start.get(), p.start);
-    for (unsigned int i = 0; i < manipulationSpace_->fingerCount(); ++i) {
-        const double s = p.initialFingers.empty() ? PerimeterStateSpace::kOffObject
-                                                  : p.objectOutline.project(p.initialFingers[i]);
-        ManipulationStateSpace::setFinger(start.get(), i, s);
-    }
+    ManipulationStateSpace::setFingers(start.get(), model_->initialFingers());
     setStartState(start);
     setGoal(std::make_shared<ManipulationGoal>(si, p.goal));
 

@@ -52,8 +52,8 @@ unsigned int ModeGuidedControlSampler::sampleTo(ompl::control::Control* control,
 
 unsigned int ModeGuidedControlSampler::bestMove(ompl::control::Control* control, const ompl::base::State* source,
                                                 const ompl::base::State* dest) {
-    const std::vector<Contact> fingers_O = space_->fingerContacts(source);
-    if (fingers_O.empty()) return 0;
+    // Nothing moves the object without a finger on it.
+    if (placedContacts(space_->fingerContacts(source)).empty()) return 0;
     const ManipulationModel& model = space_->model();
     const Pose2 start = ManipulationStateSpace::pose(source);
     const Pose2 target = ManipulationStateSpace::pose(dest);

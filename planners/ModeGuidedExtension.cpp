@@ -133,9 +133,10 @@ std::vector<Twist2> ModeGuidedExtension::progressDirections(const ExtensionSourc
 
 IntegrationResult ModeGuidedExtension::extendHeld(const ExtensionSource& source, const ContactMode& mode,
                                                   const Pose2& target, const std::function<bool()>& terminate) {
-    const std::vector<Contact> fingers_O = space_->fingerContacts(source.state);
+    const FingerContacts fingers = space_->fingerContacts(source.state);
+    const std::vector<Contact> fingers_O = placedContacts(fingers);
     if (fingers_O.empty() || !passesStabilityFilter(source, mode, fingers_O)) return {};
-    return integrateToward(source, mode, target, source.state, fingers_O, terminate);
+    return integrateToward(source, mode, target, fingers, terminate);
 }
 
 bool ModeGuidedExtension::extendRelocated(const ExtensionSource& source, const ContactMode& mode,
@@ -147,7 +148,7 @@ bool ModeGuidedExtension::extendRelocated(const ExtensionSource& source, const C
     // the motion still ahead of the object decides, not the first placement that works.
     struct Grasp {
         double distance;
-        std::vector<double> fingers;
+        FingerCoordinates fingers;
         bool relocated;
         IntegrationResult motion;
     };
@@ -167,7 +168,8 @@ bool ModeGuidedExtension::extendRelocated(const ExtensionSource& source, const C
         const int subset = rng.uniformInt(allowKeepAll ? 0 : 1, allSubsets);
         si_->copyState(candidate_, source.state);
         if (!relocateFingers(source.pose, source.environment_O, subset, candidate_, rng)) continue;
-        const std::vector<Contact> fingers_O = space_->fingerContacts(candidate_);
+        const FingerContacts fingers = space_->fingerContacts(candidate_);
+        const std::vector<Contact> fingers_O = placedContacts(fingers);
         if (fingers_O.empty()) continue;
         // One mode QP (the integration's first step) rejects placements that cannot move the
         // object before anything is integrated: most random placements cannot.
@@ -177,7 +179,7 @@ bool ModeGuidedExtension::extendRelocated(const ExtensionSource& source, const C
         }
         if (!passesStabilityFilter(source, mode, fingers_O)) continue;
         if (subset != 0) ++statistics_.relocations;
-        IntegrationResult motion = integrateToward(source, mode, target, candidate_, fingers_O, terminate);
+        IntegrationResult motion = integrateToward(source, mode, target, fingers, terminate);
         if (motion.steps() == 0) continue;
         if (settings_.graspCandidates <= 1) {
             if (offer(subset != 0, std::move(motion))) return true;
@@ -204,8 +206,8 @@ bool ModeGuidedExtension::relocateFingers(const Pose2& pose, const std::vector<C
     if (subset != 0) {
         std::vector<Contact> kept;
         for (unsigned int i = 0; i < n; ++i) {
-            const double s = ManipulationStateSpace::finger(fingers, i);
-            if ((subset & (1 << i)) == 0 && PerimeterStateSpace::isOnObject(s)) kept.push_back(model.fingerContact(s));
+            const std::optional<double> s = ManipulationStateSpace::fingerCoordinate(fingers, i);
+            if ((subset & (1 << i)) == 0 && s) kept.push_back(model.fingerContact(*s));
         }
         if (!data_.modeQp().staticEquilibrium(pose, environment_O, kept).feasible()) return false;
     }
@@ -230,24 +232,22 @@ IntegrationResult ModeGuidedExtension::integrate(const Pose2& pose, const MoveCo
                                                  const std::function<bool()>& terminate) {
     ScopedTimer timer(statistics_.integrationSeconds);
     ++statistics_.integrations;
-    EdgeStops stops{goal_, space_->fingersInWorkspaces(fingers)};
     IntegrationResult result = space_->model().integrator().integrate(
-        data_, pose, space_->fingerContacts(fingers), command, maxSteps, terminate, stops);
+        data_, pose, space_->fingerContacts(fingers), command, maxSteps, terminate, EdgeStops{goal_});
     statistics_.integrationSteps += result.steps();
     return result;
 }
 
 IntegrationResult ModeGuidedExtension::integrateToward(const ExtensionSource& source, const ContactMode& mode,
-                                                       const Pose2& target, const ompl::base::State* fingers,
-                                                       const std::vector<Contact>& fingers_O,
+                                                       const Pose2& target, const FingerContacts& fingers,
                                                        const std::function<bool()>& terminate) {
     ScopedTimer timer(statistics_.integrationSeconds);
     ++statistics_.integrations;
     // An edge that passes through the goal region ends there (the authors' waypoint nodes get the
-    // goal test along every edge too); one that would take a finger out of its workspace ends before.
-    EdgeStops stops{goal_, space_->fingersInWorkspaces(fingers)};
-    IntegrationResult result =
-        space_->model().integrator().integrate(data_, source.pose, mode, fingers_O, target, 0, terminate, stops);
+    // goal test along every edge too); one that would take finger i out of workspace i ends before
+    // (the integrator's own stop).
+    IntegrationResult result = space_->model().integrator().integrate(data_, source.pose, mode, fingers, target, 0,
+                                                                      terminate, EdgeStops{goal_});
     statistics_.integrationSteps += result.steps();
     return result;
 }
@@ -275,8 +275,8 @@ bool ModeGuidedExtension::fingersCanMove(const ExtensionSource& source, const Co
         const Pose2 next = exponential(source.pose, result.V_O);
         bool clear = true;
         for (unsigned int i = 0; i < space_->fingerCount() && clear; ++i) {
-            const double s = ManipulationStateSpace::finger(fingers, i);
-            clear = !PerimeterStateSpace::isOnObject(s) || model.fingerPlacementValid(i, s, next);
+            const std::optional<double> s = ManipulationStateSpace::fingerCoordinate(fingers, i);
+            clear = !s || model.fingerPlacementValid(i, *s, next);
         }
         if (clear) return true;
     }

@@ -21,34 +21,26 @@ using Kind = ContactModeControlSpace::Kind;
 struct Outgoing {
     std::vector<Contact> contacts_W;
     ContactMode mode;
-    std::vector<Vector2> fingerForces;       // one per on-object finger, finger order
+    std::vector<Vector2> fingerForces;       // one per finger on the object, finger order
     std::vector<Vector2> environmentForces;  // one per contact
 };
 
 // A step being assembled: internal pose (as integrated), finger coordinates, event, outgoing motion.
 struct Draft {
     Pose2 pose;
-    std::vector<double> fingers;
+    FingerCoordinates fingers;
     PlanEvent event{PlanEvent::kMove};
     std::optional<Outgoing> outgoing;
 };
 
-std::vector<Contact> fingerContactsOf(const ManipulationModel& model, const std::vector<double>& fingers) {
-    std::vector<Contact> contacts;
-    for (double s : fingers) {
-        if (PerimeterStateSpace::isOnObject(s)) contacts.push_back(model.fingerContact(s));
-    }
-    return contacts;
-}
-
 // The object at rest at a pose held by `fingers` (plan rules 4 and 5), or its contacts with zero
 // forces when nothing holds it there.
 Outgoing staticOutgoing(const ManipulationModel& model, ManipulationData& data, const Pose2& pose,
-                        const std::vector<double>& fingers) {
-    const std::vector<Contact> fingers_O = fingerContactsOf(model, fingers);
+                        const FingerCoordinates& fingers) {
+    const FingerContacts fingers_O = model.fingerContacts(fingers);
     const ForwardIntegrator& integrator = model.integrator();
-    const IntegrationState rest =
-        integrator.restState(data, pose, fingers_O).value_or(integrator.unsupportedState(pose, fingers_O.size()));
+    const IntegrationState rest = integrator.restState(data, pose, fingers_O)
+                                      .value_or(integrator.unsupportedState(pose, placedContacts(fingers_O).size()));
     return Outgoing{rest.contacts_W, rest.mode, rest.fingerForces, rest.environmentForces};
 }
 
@@ -57,19 +49,20 @@ PlanStep toPlanStep(const ManipulationModel& model, const Draft& draft, const Po
     step.pose = outputPose;
     step.event = draft.event;
     const Outgoing& out = *draft.outgoing;
-    const std::size_t fingersOn = fingerContactsOf(model, draft.fingers).size();
+    const auto fingersOn = static_cast<std::size_t>(std::count_if(
+        draft.fingers.begin(), draft.fingers.end(), [](const std::optional<double>& s) { return s.has_value(); }));
     // Forces are optional in a plan: written when the motion came with a complete set.
     const bool withForces = out.fingerForces.size() == fingersOn &&
                             out.environmentForces.size() == out.contacts_W.size() &&
                             fingersOn + out.contacts_W.size() > 0;
     std::size_t onObject = 0;
-    for (double s : draft.fingers) {
-        if (!PerimeterStateSpace::isOnObject(s)) {
+    for (const std::optional<double>& s : draft.fingers) {
+        if (!s) {
             step.fingers.emplace_back();
             if (withForces) step.fingerForces.emplace_back();
             continue;
         }
-        step.fingers.emplace_back(model.problem().objectOutline.at(s).point);
+        step.fingers.emplace_back(model.problem().objectOutline.at(*s).point);
         if (withForces) step.fingerForces.emplace_back(out.fingerForces.at(onObject));
         ++onObject;
     }
@@ -96,11 +89,7 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
         Draft start;
         start.pose = problem.start;
         start.event = PlanEvent::kStart;
-        std::vector<double> fingers(space.fingerCount(), PerimeterStateSpace::kOffObject);
-        for (std::size_t i = 0; i < problem.initialFingers.size(); ++i) {
-            fingers[i] = problem.objectOutline.project(problem.initialFingers[i]);
-        }
-        start.fingers = fingers;
+        start.fingers = model.initialFingers();
         drafts.push_back(start);
     } else {
         Draft start;
@@ -121,9 +110,9 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
             }
             if (control->kind != Kind::kMove) continue;
             const auto steps = static_cast<std::size_t>(path->getControlDuration(i) + 0.5);
-            const std::vector<double> fingers = space.fingers(from);
+            const FingerCoordinates fingers = space.fingers(from);
             const IntegrationResult result = model.integrator().replay(
-                data, ManipulationStateSpace::pose(from), fingerContactsOf(model, fingers), control->move, steps);
+                data, ManipulationStateSpace::pose(from), model.fingerContacts(fingers), control->move, steps);
             for (std::size_t k = 0; k < result.path.size(); ++k) {
                 const IntegrationState& state = result.path[k];
                 Outgoing outgoing{state.contacts_W, state.mode, state.fingerForces, state.environmentForces};
@@ -144,10 +133,10 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
     // Steps followed by a relocation (or by nothing) are at rest, held by the fingers they keep.
     for (std::size_t k = 0; k < drafts.size(); ++k) {
         if (drafts[k].outgoing) continue;
-        std::vector<double> kept = drafts[k].fingers;
+        FingerCoordinates kept = drafts[k].fingers;
         if (k + 1 < drafts.size()) {
             for (std::size_t i = 0; i < kept.size(); ++i) {
-                if (drafts[k + 1].fingers[i] != kept[i]) kept[i] = PerimeterStateSpace::kOffObject;
+                if (drafts[k + 1].fingers[i] != kept[i]) kept[i].reset();
             }
         }
         Outgoing outgoing = staticOutgoing(model, data, drafts[k].pose, kept);
@@ -156,9 +145,8 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
             std::vector<Vector2> forces;
             std::size_t keptIndex = 0;
             for (std::size_t i = 0; i < kept.size(); ++i) {
-                if (!PerimeterStateSpace::isOnObject(drafts[k].fingers[i])) continue;
-                forces.push_back(PerimeterStateSpace::isOnObject(kept[i]) ? outgoing.fingerForces[keptIndex++]
-                                                                         : Vector2::Zero());
+                if (!drafts[k].fingers[i]) continue;
+                forces.push_back(kept[i] ? outgoing.fingerForces[keptIndex++] : Vector2::Zero());
             }
             outgoing.fingerForces = forces;
         }

@@ -42,7 +42,7 @@ ompl::base::Cost ContactPlanObjective::motionCost(const ompl::base::State* s1, c
     PlanQuality motion;
     motion.length = std::abs(b.x() - a.x()) + std::abs(b.y() - a.y()) + std::abs(wrapAngle(b.theta - a.theta));
     for (unsigned int i = 0; i < space_->fingerCount(); ++i) {
-        if (ManipulationStateSpace::finger(s1, i) != ManipulationStateSpace::finger(s2, i)) {
+        if (ManipulationStateSpace::fingerCoordinate(s1, i) != ManipulationStateSpace::fingerCoordinate(s2, i)) {
             motion.relocations = 1;
             break;
         }

@@ -30,7 +30,7 @@ unsigned int ContactModeControlSpace::getDimension() const { return 3 + manipula
 
 ompl::control::Control* ContactModeControlSpace::allocControl() const {
     auto* control = new ControlType();
-    control->fingers.assign(manipulationSpace_->fingerCount(), PerimeterStateSpace::kOffObject);
+    control->fingers.assign(manipulationSpace_->fingerCount(), std::nullopt);
     return control;
 }
 
@@ -77,7 +77,7 @@ void ContactModeControlSpace::nullControl(ompl::control::Control* control) const
     auto* c = control->as<ControlType>();
     c->kind = Kind::kHold;
     c->move = MoveCommand{};
-    c->fingers.assign(manipulationSpace_->fingerCount(), PerimeterStateSpace::kOffObject);
+    c->fingers.assign(manipulationSpace_->fingerCount(), std::nullopt);
 }
 
 ompl::control::ControlSamplerPtr ContactModeControlSpace::allocDefaultControlSampler() const {
@@ -92,10 +92,10 @@ void ContactModeControlSpace::printControl(const ompl::control::Control* control
             return;
         case Kind::kRelocate:
             out << "ContactModeControl [relocate";
-            for (double s : c->fingers) {
+            for (const std::optional<double>& s : c->fingers) {
                 out << " ";
-                if (PerimeterStateSpace::isOnObject(s)) {
-                    out << s;
+                if (s) {
+                    out << *s;
                 } else {
                     out << "off";
                 }
@@ -132,7 +132,7 @@ void ContactModeControlSpace::serialize(void* serialization, const ompl::control
     values[k++] = c->move.target.y();
     values[k++] = c->move.target.theta;
     values[k++] = c->move.thetaCentre;
-    for (double s : c->fingers) values[k++] = s;
+    for (const std::optional<double>& s : c->fingers) values[k++] = PerimeterStateSpace::encode(s);
     values[k++] = static_cast<double>(c->move.mode.size());
     for (const FeatureMode& m : c->move.mode) {
         values[k++] = static_cast<double>(static_cast<int>(m.feature.kind));
@@ -154,7 +154,7 @@ void ContactModeControlSpace::deserialize(ompl::control::Control* control, const
     const double y = values[k++];
     c->move.target = Pose2(x, y, values[k++]);
     c->move.thetaCentre = values[k++];
-    for (double& s : c->fingers) s = values[k++];
+    for (std::optional<double>& s : c->fingers) s = PerimeterStateSpace::decode(values[k++]);
     const auto count = static_cast<std::size_t>(values[k++]);
     c->move.mode.resize(count);
     for (FeatureMode& m : c->move.mode) {
@@ -175,7 +175,9 @@ void RandomModeControlSampler::sampleRelocation(ompl::control::Control* control)
     c->kind = Kind::kRelocate;
     c->move = MoveCommand{};
     c->fingers.resize(perimeter.fingerCount());
-    for (double& s : c->fingers) s = perimeter.allowedArcCoordinate(rng_.uniformReal(0.0, perimeter.allowedLength()));
+    for (std::optional<double>& s : c->fingers) {
+        s = perimeter.allowedArcCoordinate(rng_.uniformReal(0.0, perimeter.allowedLength()));
+    }
 }
 
 void RandomModeControlSampler::sample(ompl::control::Control* control) { sampleRelocation(control); }

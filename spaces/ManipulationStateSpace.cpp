@@ -3,7 +3,6 @@
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/spaces/RealVectorBounds.h>
 
-#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -84,47 +83,26 @@ void ManipulationStateSpace::setPose(ompl::base::State* state, const Pose2& X_WO
     se2->setYaw(so2Angle(X_WO.theta));
 }
 
-double ManipulationStateSpace::finger(const ompl::base::State* state, unsigned int i) {
-    return (*state->as<StateType>()->fingers())[i];
+std::optional<double> ManipulationStateSpace::fingerCoordinate(const ompl::base::State* state, unsigned int i) {
+    return state->as<StateType>()->fingers()->coordinate(i);
 }
 
-void ManipulationStateSpace::setFinger(ompl::base::State* state, unsigned int i, double s) {
-    (*state->as<StateType>()->fingers())[i] = s;
+void ManipulationStateSpace::setFinger(ompl::base::State* state, unsigned int i, std::optional<double> s) {
+    state->as<StateType>()->fingers()->setCoordinate(i, s);
 }
 
-std::vector<double> ManipulationStateSpace::fingers(const ompl::base::State* state) const {
-    std::vector<double> coordinates(fingerCount());
-    for (unsigned int i = 0; i < fingerCount(); ++i) coordinates[i] = finger(state, i);
+FingerCoordinates ManipulationStateSpace::fingers(const ompl::base::State* state) const {
+    FingerCoordinates coordinates(fingerCount());
+    for (unsigned int i = 0; i < fingerCount(); ++i) coordinates[i] = fingerCoordinate(state, i);
     return coordinates;
 }
 
-void ManipulationStateSpace::setFingers(ompl::base::State* state, const std::vector<double>& fingers) {
+void ManipulationStateSpace::setFingers(ompl::base::State* state, const FingerCoordinates& fingers) {
     for (unsigned int i = 0; i < fingers.size(); ++i) setFinger(state, i, fingers[i]);
 }
 
-std::vector<Contact> ManipulationStateSpace::fingerContacts(const ompl::base::State* state) const {
-    std::vector<Contact> contacts;
-    for (unsigned int i = 0; i < fingerCount(); ++i) {
-        const double s = finger(state, i);
-        if (PerimeterStateSpace::isOnObject(s)) contacts.push_back(model_->fingerContact(s));
-    }
-    return contacts;
-}
-
-std::function<bool(const Pose2& X_WO)> ManipulationStateSpace::fingersInWorkspaces(
-    const ompl::base::State* fingers) const {
-    const std::vector<Box2>& workspaces = model_->problem().fingerWorkspaces;
-    if (workspaces.empty()) return {};
-    std::vector<std::pair<Box2, Vector2>> held;  // workspace, contact point p_OC [m]
-    for (unsigned int i = 0; i < fingerCount(); ++i) {
-        const double s = finger(fingers, i);
-        if (PerimeterStateSpace::isOnObject(s)) held.emplace_back(workspaces[i], model_->fingerContact(s).point);
-    }
-    return [held = std::move(held)](const Pose2& X_WO) {
-        return std::all_of(held.begin(), held.end(), [&](const std::pair<Box2, Vector2>& finger) {
-            return finger.first.contains(X_WO.transformPoint(finger.second));
-        });
-    };
+FingerContacts ManipulationStateSpace::fingerContacts(const ompl::base::State* state) const {
+    return model_->fingerContacts(fingers(state));
 }
 
 ompl::base::StateSamplerPtr ManipulationStateSpace::allocDefaultStateSampler() const {
@@ -166,13 +144,13 @@ void ManipulationStateSampler::enforceWorkspaces(ompl::base::State* state) {
     const Pose2 X_WO = ManipulationStateSpace::pose(state);
     const PerimeterStateSpace& perimeter = manipulationSpace_->perimeterSpace();
     for (unsigned int i = 0; i < manipulationSpace_->fingerCount(); ++i) {
-        double s = ManipulationStateSpace::finger(state, i);
+        std::optional<double> s = ManipulationStateSpace::fingerCoordinate(state, i);
         const Box2& workspace = model.problem().fingerWorkspaces[i];
         auto inside = [&](double coordinate) {
             return workspace.contains(X_WO.transformPoint(model.problem().objectOutline.at(coordinate).point));
         };
-        if (!PerimeterStateSpace::isOnObject(s) || inside(s)) continue;
-        s = PerimeterStateSpace::kOffObject;
+        if (!s || inside(*s)) continue;
+        s.reset();
         for (int attempt = 0; attempt < kWorkspaceRedraws; ++attempt) {
             const double candidate = perimeter.allowedArcCoordinate(rng_.uniformReal(0.0, perimeter.allowedLength()));
             if (inside(candidate)) {

@@ -18,8 +18,8 @@ bool ManipulationValidityChecker::isValid(const ompl::base::State* state) const 
     const Pose2 X_WO = ManipulationStateSpace::pose(state);
     if (!model.poseValid(X_WO)) return false;
     for (unsigned int i = 0; i < space_->fingerCount(); ++i) {
-        const double s = ManipulationStateSpace::finger(state, i);
-        if (PerimeterStateSpace::isOnObject(s) && !model.fingerPlacementValid(i, s, X_WO)) return false;
+        const std::optional<double> s = ManipulationStateSpace::fingerCoordinate(state, i);
+        if (s && !model.fingerPlacementValid(i, *s, X_WO)) return false;
     }
     return true;
 }

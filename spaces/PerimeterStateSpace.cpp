@@ -249,12 +249,10 @@ void PerimeterStateSampler::sampleUniformNear(ompl::base::State* state, const om
     auto* s = state->as<PerimeterStateSpace::StateType>();
     const auto* c = near->as<PerimeterStateSpace::StateType>();
     for (unsigned int i = 0; i < perimeterSpace_->fingerCount(); ++i) {
-        if (!PerimeterStateSpace::isOnObject(c->values[i])) {
-            s->values[i] = PerimeterStateSpace::kOffObject;
-            continue;
-        }
-        s->values[i] =
-            snapToAllowed(perimeterSpace_->wrap(c->values[i] + rng_.uniformReal(-distance, distance)));
+        const std::optional<double> centre = c->coordinate(i);
+        s->setCoordinate(i, centre ? std::optional<double>(snapToAllowed(
+                                         perimeterSpace_->wrap(*centre + rng_.uniformReal(-distance, distance))))
+                                   : std::nullopt);
     }
 }
 
@@ -263,11 +261,10 @@ void PerimeterStateSampler::sampleGaussian(ompl::base::State* state, const ompl:
     auto* s = state->as<PerimeterStateSpace::StateType>();
     const auto* c = mean->as<PerimeterStateSpace::StateType>();
     for (unsigned int i = 0; i < perimeterSpace_->fingerCount(); ++i) {
-        if (!PerimeterStateSpace::isOnObject(c->values[i])) {
-            s->values[i] = PerimeterStateSpace::kOffObject;
-            continue;
-        }
-        s->values[i] = snapToAllowed(perimeterSpace_->wrap(c->values[i] + rng_.gaussian(0.0, stdDev)));
+        const std::optional<double> centre = c->coordinate(i);
+        s->setCoordinate(i, centre ? std::optional<double>(
+                                         snapToAllowed(perimeterSpace_->wrap(*centre + rng_.gaussian(0.0, stdDev))))
+                                   : std::nullopt);
     }
 }
 

@@ -18,7 +18,7 @@ void QuasistaticPropagator::propagate(const ompl::base::State* state, const ompl
             ManipulationStateSpace::setFingers(result, c->fingers);
             return;
         case Kind::kMove: {
-            const std::vector<Contact> fingers = space_->fingerContacts(result);
+            const FingerContacts fingers = space_->fingerContacts(result);
             // OMPL shares one propagator between all planners of a SpaceInformation (ParallelPlan)
             // and calls it const: a workspace per call keeps it reentrant without a lock, at the
             // cost of a few allocations beside a step's contact queries and QPs.

@@ -365,26 +365,16 @@ ForwardIntegrator::Candidate ForwardIntegrator::evaluate(const Pose2& X_WO, cons
     return candidate;
 }
 
-bool ForwardIntegrator::fingersValid(const Pose2& X_WO, const std::vector<Contact>& fingers_O) const {
-    // fingers_O lists the on-object fingers in finger order, some possibly lifted: finger k may
-    // only be finger i >= k, so workspaces are assigned by the earliest order-preserving match: a
-    // necessary condition. Callers that know which finger is which pass the exact rule as
-    // EdgeStops::admissible (the planners: ManipulationStateSpace::fingersInWorkspaces).
-    const std::vector<Box2>& workspaces = fingerWorkspaces_;
-    std::size_t nextWorkspace = 0;
-    for (const Contact& finger : fingers_O) {
-        const Vector2 p_W = X_WO.transformPoint(finger.point);
-        if (detector_.fingerClearance(p_W, fingerRadius_) < -parameters_.fingerTolerance) return false;
-        if (workspaces.empty()) continue;
-        if (fingers_O.size() == workspaces.size()) {
-            if (!workspaces[nextWorkspace++].contains(p_W)) return false;
-            continue;
+std::optional<IntegrationStop> ForwardIntegrator::fingerStop(const Pose2& X_WO, const FingerContacts& fingers_O) const {
+    for (std::size_t i = 0; i < fingers_O.size(); ++i) {
+        if (!fingers_O[i]) continue;
+        const Vector2 p_W = X_WO.transformPoint(fingers_O[i]->point);
+        if (detector_.fingerClearance(p_W, fingerRadius_) < -parameters_.fingerTolerance) {
+            return IntegrationStop::kFingerCollision;
         }
-        while (nextWorkspace < workspaces.size() && !workspaces[nextWorkspace].contains(p_W)) ++nextWorkspace;
-        if (nextWorkspace == workspaces.size()) return false;
-        ++nextWorkspace;
+        if (!fingerWorkspaces_.empty() && !fingerWorkspaces_[i].contains(p_W)) return IntegrationStop::kLeftWorkspace;
     }
-    return true;
+    return std::nullopt;
 }
 
 IntegrationState ForwardIntegrator::moveState(const PoseContacts& here, const ModeQpResult& qp) const {
@@ -407,11 +397,12 @@ IntegrationState ForwardIntegrator::moveState(const PoseContacts& here, const Mo
 }
 
 std::optional<IntegrationState> ForwardIntegrator::restState(ManipulationData& data, const Pose2& X_WO,
-                                                             const std::vector<Contact>& fingers_O) const {
+                                                             const FingerContacts& fingers_O) const {
     IntegrationState state;
     state.pose = X_WO;
     state.contacts_W = detector_.contacts(X_WO);
-    ModeQpResult forces = data.modeQp().staticEquilibrium(X_WO, toObjectFrame(state.contacts_W, X_WO), fingers_O);
+    ModeQpResult forces =
+        data.modeQp().staticEquilibrium(X_WO, toObjectFrame(state.contacts_W, X_WO), placedContacts(fingers_O));
     if (!forces.feasible()) return std::nullopt;
     state.mode = std::move(forces.achievedMode);
     state.fingerForces = std::move(forces.fingerForces);
@@ -437,13 +428,13 @@ IntegrationState ForwardIntegrator::unsupportedState(const Pose2& X_WO, std::siz
 }
 
 void ForwardIntegrator::endAtRest(ManipulationData& data, IntegrationResult& result, Pose2 X_WO,
-                                  const std::vector<Contact>& fingers_O) const {
+                                  const FingerContacts& fingers_O) const {
     // An edge ends where the object rests: a node of the tree is where fingers may be relocated and
     // where a plan may end (plan rules 4 and 5). Walk back along the path to the last such pose.
     for (;;) {
         std::optional<IntegrationState> rest = restState(data, X_WO, fingers_O);
         if (rest || result.path.empty()) {
-            result.path.push_back(rest ? std::move(*rest) : unsupportedState(X_WO, fingers_O.size()));
+            result.path.push_back(rest ? std::move(*rest) : unsupportedState(X_WO, placedContacts(fingers_O).size()));
             return;
         }
         X_WO = result.path.back().pose;
@@ -451,9 +442,13 @@ void ForwardIntegrator::endAtRest(ManipulationData& data, IntegrationResult& res
     }
 }
 
-StepResult ForwardIntegrator::step(ManipulationData& data, const Pose2& pose, const std::vector<Contact>& fingers_O,
+StepResult ForwardIntegrator::step(ManipulationData& data, const Pose2& pose, const FingerContacts& fingers_O,
                                    const MoveCommand& command) const {
+    CMGP_THROW_UNLESS(fingerWorkspaces_.empty() || fingers_O.size() <= fingerWorkspaces_.size(),
+                      "ForwardIntegrator: " << fingers_O.size() << " fingers but " << fingerWorkspaces_.size()
+                                            << " finger workspaces");
     ModeQp& modeQp = data.modeQp();
+    const std::vector<Contact> placed = placedContacts(fingers_O);
     StepResult out;
     out.next = pose;
     const PoseContacts here = analyse(pose, command);
@@ -473,7 +468,7 @@ StepResult ForwardIntegrator::step(ManipulationData& data, const Pose2& pose, co
     if (distance <= parameters_.reachedTolerance * l_) return hold(IntegrationStop::kReachedTarget);
     const Twist2 V_desired = limitL1(pose, V_full * std::min(1.0, h_ / distance));
 
-    ModeQpResult qp = modeQp.closestFeasibleVelocity(pose, here.tracked_O, here.trackedMode, fingers_O, V_desired);
+    ModeQpResult qp = modeQp.closestFeasibleVelocity(pose, here.tracked_O, here.trackedMode, placed, V_desired);
     if (!qp.feasible()) return hold(IntegrationStop::kNoFeasibleMotion);
     // The projection's fixed point: no motion, or none toward the target (depth terms only).
     const double speed = weightedNorm(qp.V_O);
@@ -491,7 +486,7 @@ StepResult ForwardIntegrator::step(ManipulationData& data, const Pose2& pose, co
         const double factor = std::min(distance / desiredSpeed, h_ / speed);
         if (factor > 1.0 / kShortStepFraction) {
             ModeQpResult longer =
-                modeQp.closestFeasibleVelocity(pose, here.tracked_O, here.trackedMode, fingers_O, factor * V_desired);
+                modeQp.closestFeasibleVelocity(pose, here.tracked_O, here.trackedMode, placed, factor * V_desired);
             if (longer.feasible() && weightedDot(longer.V_O, V_desired) > 0.0) {
                 qp = std::move(longer);
                 V_query = factor * V_desired;
@@ -556,7 +551,7 @@ StepResult ForwardIntegrator::step(ManipulationData& data, const Pose2& pose, co
             candidate = std::move(atLo);
         }
     }
-    if (!fingersValid(candidate.pose, fingers_O)) return hold(IntegrationStop::kFingerCollision);
+    if (const std::optional<IntegrationStop> stop = fingerStop(candidate.pose, fingers_O)) return hold(*stop);
 
     out.moved = true;
     out.landedOnContact = candidate.minUnmatchedDistance <= window;
@@ -567,7 +562,7 @@ StepResult ForwardIntegrator::step(ManipulationData& data, const Pose2& pose, co
 }
 
 IntegrationResult ForwardIntegrator::integrate(ManipulationData& data, const Pose2& start,
-                                               const std::vector<Contact>& fingers_O, const MoveCommand& command,
+                                               const FingerContacts& fingers_O, const MoveCommand& command,
                                                std::size_t maxSteps, const std::function<bool()>& terminate,
                                                const EdgeStops& stops) const {
     IntegrationResult result;
@@ -597,10 +592,6 @@ IntegrationResult ForwardIntegrator::integrate(ManipulationData& data, const Pos
             }
             break;
         }
-        if (stops.admissible && !stops.admissible(next.next)) {
-            result.stop = IntegrationStop::kLeftWorkspace;
-            break;
-        }
         // Successive steps that oppose each other straddle the optimum: stop before this one.
         if (havePrevious && weightedDot(next.V_O, previous) < 0.0) {
             result.stop = IntegrationStop::kChattering;
@@ -620,7 +611,7 @@ IntegrationResult ForwardIntegrator::integrate(ManipulationData& data, const Pos
 }
 
 IntegrationResult ForwardIntegrator::replay(ManipulationData& data, const Pose2& start,
-                                            const std::vector<Contact>& fingers_O, const MoveCommand& command,
+                                            const FingerContacts& fingers_O, const MoveCommand& command,
                                             std::size_t steps) const {
     IntegrationResult result;
     result.command = command;
@@ -636,12 +627,12 @@ IntegrationResult ForwardIntegrator::replay(ManipulationData& data, const Pose2&
         X = next.next;
     }
     std::optional<IntegrationState> rest = restState(data, X, fingers_O);
-    result.path.push_back(rest ? std::move(*rest) : unsupportedState(X, fingers_O.size()));
+    result.path.push_back(rest ? std::move(*rest) : unsupportedState(X, placedContacts(fingers_O).size()));
     return result;
 }
 
 IntegrationResult ForwardIntegrator::integrate(ManipulationData& data, const Pose2& start, const ContactMode& mode,
-                                               const std::vector<Contact>& fingers_O, const Pose2& target,
+                                               const FingerContacts& fingers_O, const Pose2& target,
                                                std::size_t maxSteps, const std::function<bool()>& terminate,
                                                const EdgeStops& stops) const {
     IntegrationResult result =

@@ -94,6 +94,22 @@ Contact ManipulationModel::fingerContact(double s) const {
     return contact;
 }
 
+FingerContacts ManipulationModel::fingerContacts(const FingerCoordinates& fingers) const {
+    FingerContacts contacts(fingers.size());
+    for (std::size_t i = 0; i < fingers.size(); ++i) {
+        if (fingers[i]) contacts[i] = fingerContact(*fingers[i]);
+    }
+    return contacts;
+}
+
+FingerCoordinates ManipulationModel::initialFingers() const {
+    FingerCoordinates fingers(static_cast<std::size_t>(problem_.fingerCount));
+    for (std::size_t i = 0; i < problem_.initialFingers.size(); ++i) {
+        fingers[i] = problem_.objectOutline.project(problem_.initialFingers[i]);
+    }
+    return fingers;
+}
+
 std::vector<EnumeratedMode> ManipulationModel::modes(const std::vector<Contact>& contacts_W,
                                                      const Pose2& X_WO) const {
     // A contact that is not touching neither constrains the motion at first order nor carries

@@ -127,7 +127,7 @@ ContactMode modeAt(const ContactDetector& detector, const Pose2& X, Pick pick) {
     return ::testing::AssertionSuccess();
 }
 
-void expectCheckerAccepts(Problem problem, const IntegrationResult& result, const std::vector<Contact>& fingers_O);
+void expectCheckerAccepts(Problem problem, const IntegrationResult& result, const FingerContacts& fingers);
 
 // The labels of the motion from `state` to pose `next`, against that exact motion (plan rule 7): a
 // touching label only on a pair within eps_gap at both poses, a fixed one slipping at most
@@ -156,8 +156,9 @@ void expectHonestLabels(const Problem& problem, const ContactDetector& detector,
 // contact pairing within the band, the recorded mode true of the exact motion, forces balanced in
 // the cones of that mode.
 void expectValidPath(const Problem& problem, const ContactDetector& detector, const IntegrationResult& result,
-                     const std::vector<Contact>& fingers_O) {
+                     const FingerContacts& fingers) {
     const MechanicsModel model = MechanicsModel::fromProblem(problem);
+    const std::vector<Contact> fingers_O = placedContacts(fingers);
     ASSERT_FALSE(result.path.empty());
     for (std::size_t k = 0; k < result.path.size(); ++k) {
         const IntegrationState& state = result.path[k];
@@ -179,12 +180,14 @@ void expectValidPath(const Problem& problem, const ContactDetector& detector, co
             EXPECT_TRUE(stateIsBalanced(model, state, fingers_O, V)) << "state " << k << " of " << result.path.size();
         }
     }
-    if (result.steps() > 0) expectCheckerAccepts(problem, result, fingers_O);
+    if (result.steps() > 0) expectCheckerAccepts(problem, result, fingers);
 }
 
 // The path as a plan (start, then moves), checked by the independent plan checker, which
 // re-detects contacts, derives every twist and re-solves the quasi-static feasibility itself.
-void expectCheckerAccepts(Problem problem, const IntegrationResult& result, const std::vector<Contact>& fingers_O) {
+// The fingers on the object are the plan's fingers, renumbered.
+void expectCheckerAccepts(Problem problem, const IntegrationResult& result, const FingerContacts& fingers) {
+    const std::vector<Contact> fingers_O = placedContacts(fingers);
     // The path's start with its fingers is the problem's start (plan rule 5).
     problem.start = result.path.front().pose;
     if (!fingers_O.empty()) {
@@ -219,7 +222,7 @@ void expectCheckerAccepts(Problem problem, const IntegrationResult& result, cons
 
 // integrate() with the recorded step count, and step() applied that many times, reproduce the path.
 void expectExactReplay(const ForwardIntegrator& integrator, ManipulationData& data, const IntegrationResult& original,
-                       const std::vector<Contact>& fingers_O) {
+                       const FingerContacts& fingers_O) {
     const Pose2 start = original.path.front().pose;
     const IntegrationResult replay = integrator.integrate(data, start, fingers_O, original.command, original.steps());
     ASSERT_EQ(replay.path.size(), original.path.size());
@@ -250,7 +253,7 @@ TEST(ForwardIntegrator, SlidingBlockStopsOnTheWall) {
         const ContactDetector detector(problem.objectPieces, environmentOf(problem));
         ForwardIntegrator integrator(problem, detector);
         ManipulationData data(MechanicsModel::fromProblem(problem));
-        const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
+        const FingerContacts fingers{finger(-1.0, 0.0, 1.0, 0.0)};
         const ContactMode mode = ContactMode::fromString("rr");
         ASSERT_EQ(detector.contacts(problem.start).size(), 2u);
         const IntegrationResult result = integrator.integrate(data, problem.start, mode, fingers, Pose2(6.0, 0.5, 0.0));
@@ -287,7 +290,7 @@ TEST(ForwardIntegrator, PivotStopsWhenTheNextFaceLands) {
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
     ManipulationData data(MechanicsModel::fromProblem(problem));
-    const std::vector<Contact> fingers{finger(-1.0, 0.9, 1.0, 0.0), finger(0.5, 1.0, 0.0, -1.0)};
+    const FingerContacts fingers{finger(-1.0, 0.9, 1.0, 0.0), finger(0.5, 1.0, 0.0, -1.0)};
     const ContactMode mode = modeAt(detector, problem.start, [](const Contact& c) {
         return c.point.x() > 2.5 ? ContactState::kFixed : ContactState::kSeparate;
     });
@@ -313,7 +316,7 @@ TEST(ForwardIntegrator, WeakFingerCannotPush) {
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
     ManipulationData data(MechanicsModel::fromProblem(problem));
-    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
+    const FingerContacts fingers{finger(-1.0, 0.0, 1.0, 0.0)};
     const ContactMode mode(std::vector<ContactState>(detector.contacts(problem.start).size(), ContactState::kRightSlide));
     const IntegrationResult result = integrator.integrate(data, problem.start, mode, fingers, Pose2(3.0, 1.0, 0.0));
     EXPECT_EQ(result.stop, IntegrationStop::kNoFeasibleMotion);
@@ -328,7 +331,7 @@ TEST(ForwardIntegrator, ProjectionFixesPointsOfTheManifold) {
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
     ManipulationData data(MechanicsModel::fromProblem(problem));
-    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
+    const FingerContacts fingers{finger(-1.0, 0.0, 1.0, 0.0)};
     const ContactMode rr = ContactMode::fromString("rr");
     const IntegrationResult atTarget = integrator.integrate(data, problem.start, rr, fingers, problem.start);
     EXPECT_EQ(atTarget.stop, IntegrationStop::kReachedTarget);
@@ -354,7 +357,7 @@ TEST(ForwardIntegrator, PlanarPushMovesTowardTheTarget) {
     ForwardIntegrator integrator(problem, detector);
     ManipulationData data(MechanicsModel::fromProblem(problem));
     ASSERT_TRUE(detector.contacts(problem.start).empty());
-    const std::vector<Contact> fingers{finger(0.0, -1.0, 0.0, 1.0)};
+    const FingerContacts fingers{finger(0.0, -1.0, 0.0, 1.0)};
     const Pose2 target(-2.0, -0.25, 0.0);
     const IntegrationResult result = integrator.integrate(data, problem.start, ContactMode(), fingers, target);
     EXPECT_EQ(result.stop, IntegrationStop::kReachedTarget) << integrationStopName(result.stop);
@@ -382,7 +385,7 @@ TEST(ForwardIntegrator, SlidingPastATableCornerKeepsTheContact) {
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
     ManipulationData data(MechanicsModel::fromProblem(problem));
-    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
+    const FingerContacts fingers{finger(-1.0, 0.0, 1.0, 0.0)};
     const IntegrationResult result =
         integrator.integrate(data, problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
     EXPECT_NE(result.stop, IntegrationStop::kNewContact) << integrationStopName(result.stop);
@@ -402,13 +405,13 @@ TEST(ForwardIntegrator, FingerCollisionStopsBeforeTheStep) {
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
     ManipulationData data(MechanicsModel::fromProblem(problem));
-    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0), finger(0.0, 0.5, 0.0, -1.0)};
+    const FingerContacts fingers{finger(-1.0, 0.0, 1.0, 0.0), finger(0.0, 0.5, 0.0, -1.0)};
     const IntegrationResult result =
         integrator.integrate(data, problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
     EXPECT_EQ(result.stop, IntegrationStop::kFingerCollision) << integrationStopName(result.stop);
     const Pose2& last = result.path.back().pose;
     const double tolerance = integrator.parameters().fingerTolerance;
-    for (const Contact& f : fingers) {
+    for (const Contact& f : placedContacts(fingers)) {
         EXPECT_GE(detector.fingerClearance(last.transformPoint(f.point), problem.fingerRadius), -tolerance);
     }
     // The disk touches the ceiling when its centre passes x = 3 - sqrt(0.15^2 - 0.05^2) ~ 2.859;
@@ -419,21 +422,30 @@ TEST(ForwardIntegrator, FingerCollisionStopsBeforeTheStep) {
     expectValidPath(problem, detector, result, fingers);
 }
 
-// A finger that would leave its workspace box stops the motion as a collision does.
+// A finger that would leave its workspace box stops the motion before the step (kLeftWorkspace),
+// finger i held to workspace i by its index: with finger 0 lifted, the pushing finger 1 is bound by
+// workspace 1 (matched in order instead, it would take workspace 0's).
 TEST(ForwardIntegrator, FingerWorkspaceBoundsTheMotion) {
-    Problem problem = blockOnFloor({});
-    problem.fingerWorkspaces = {Box2{Vector2(-5.0, -5.0), Vector2(1.0, 5.0)}, Box2{Vector2(-5.0, -5.0), Vector2(5.0, 5.0)}};
-    const ContactDetector detector(problem.objectPieces, environmentOf(problem));
-    ForwardIntegrator integrator(problem, detector);
-    ManipulationData data(MechanicsModel::fromProblem(problem));
-    // Both fingers are on the object (fingers_O[i] is finger i): finger 0 is confined to x <= 1.
-    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0), finger(0.0, 0.5, 0.0, -1.0)};
-    const IntegrationResult result =
-        integrator.integrate(data, problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
-    EXPECT_EQ(result.stop, IntegrationStop::kFingerCollision);
-    // Finger 0 sits at x - 1 and must stay at or below 1.
-    EXPECT_LE(result.path.back().pose.x() - 1.0, 1.0);
-    EXPECT_GT(result.path.back().pose.x() - 1.0, 1.0 - 0.2);
+    const Box2 anywhere{Vector2(-5.0, -5.0), Vector2(5.0, 5.0)};
+    const Box2 left{Vector2(-5.0, -5.0), Vector2(1.0, 5.0)};
+    for (const bool lifted : {false, true}) {
+        Problem problem = blockOnFloor({});
+        problem.fingerWorkspaces = lifted ? std::vector<Box2>{anywhere, left} : std::vector<Box2>{left, anywhere};
+        const ContactDetector detector(problem.objectPieces, environmentOf(problem));
+        ForwardIntegrator integrator(problem, detector);
+        ManipulationData data(MechanicsModel::fromProblem(problem));
+        // The pusher on the left face is confined to x <= 1: finger 0 beside finger 1 on the top
+        // face, or finger 1 alone.
+        const Contact pusher = finger(-1.0, 0.0, 1.0, 0.0);
+        const FingerContacts fingers = lifted ? FingerContacts{std::nullopt, pusher}
+                                              : FingerContacts{pusher, finger(0.0, 0.5, 0.0, -1.0)};
+        const IntegrationResult result =
+            integrator.integrate(data, problem.start, ContactMode::fromString("rr"), fingers, Pose2(6.0, 0.5, 0.0));
+        EXPECT_EQ(result.stop, IntegrationStop::kLeftWorkspace) << integrationStopName(result.stop);
+        // The pusher sits at x - 1 and must stay at or below 1.
+        EXPECT_LE(result.path.back().pose.x() - 1.0, 1.0) << lifted;
+        EXPECT_GT(result.path.back().pose.x() - 1.0, 1.0 - 0.2) << lifted;
+    }
 }
 
 // The step budget bounds the path; terminate() stops it at once.
@@ -442,7 +454,7 @@ TEST(ForwardIntegrator, BudgetAndTermination) {
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
     ManipulationData data(MechanicsModel::fromProblem(problem));
-    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
+    const FingerContacts fingers{finger(-1.0, 0.0, 1.0, 0.0)};
     const ContactMode rr = ContactMode::fromString("rr");
     const IntegrationResult limited = integrator.integrate(data, problem.start, rr, fingers, Pose2(6.0, 0.5, 0.0), 3);
     EXPECT_EQ(limited.stop, IntegrationStop::kStepLimit);
@@ -472,7 +484,7 @@ TEST(ForwardIntegrator, RejectsAModeOfTheWrongSize) {
 // rejected when the model is built, not when a data is first made.
 TEST(ManipulationModel, DataIsScratchOnly) {
     const ManipulationModel model(blockOnFloor({box(3.0, 0.0, 4.0, 3.0)}));
-    const std::vector<Contact> fingers{finger(-1.0, 0.0, 1.0, 0.0)};
+    const FingerContacts fingers{finger(-1.0, 0.0, 1.0, 0.0)};
     const Pose2& start = model.problem().start;
     ManipulationData used = model.createData();
     model.integrator().integrate(used, start, ContactMode::fromString("rr"), fingers, Pose2(-2.0, 0.5, 0.3));
@@ -505,10 +517,11 @@ TEST(ForwardIntegrator, ContactAcrossAGapCarriesNoForce) {
     const std::vector<Contact> contacts = detector.contacts(start);
     ASSERT_EQ(contacts.size(), 4u);
     EXPECT_GT(contacts[3].distance, 5e-3);
-    const std::vector<Contact> fingers{finger(0.5, 0.36239080286435255, -1.0, 0.0),
+    const FingerContacts fingers{finger(0.5, 0.36239080286435255, -1.0, 0.0),
                                        finger(-0.5, 0.20135359281359566, 1.0, 0.0)};
     const Pose2 target(2.5, 1.5, start.theta);
-    const IntegrationResult across = integrator.integrate(data, start, ContactMode::fromString("ssll"), fingers, target);
+    const IntegrationResult across =
+        integrator.integrate(data, start, ContactMode::fromString("ssll"), fingers, target);
     EXPECT_EQ(across.steps(), 0u);
     EXPECT_EQ(across.stop, IntegrationStop::kNoFeasibleMotion);
     const ManipulationModel model(problem);
@@ -529,7 +542,7 @@ TEST(ForwardIntegrator, TurningThroughPiWrapsAndGoesOn) {
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
     ForwardIntegrator integrator(problem, detector);
     ManipulationData data(MechanicsModel::fromProblem(problem));
-    const std::vector<Contact> fingers{finger(-0.5, 0.0, 1.0, 0.0), finger(0.5, 0.0, -1.0, 0.0)};
+    const FingerContacts fingers{finger(-0.5, 0.0, 1.0, 0.0), finger(0.5, 0.0, -1.0, 0.0)};
     const Pose2 start(0.0, 0.0, 3.0);
     const IntegrationResult result = integrator.integrate(data, start, ContactMode(), fingers, Pose2(0.0, 0.0, 3.6));
     EXPECT_EQ(result.stop, IntegrationStop::kReachedTarget) << integrationStopName(result.stop);
@@ -548,7 +561,8 @@ TEST(ForwardIntegrator, TurningThroughPiWrapsAndGoesOn) {
     for (std::size_t k = 0; k < result.steps(); ++k) {
         const Pose2& X = result.path[k].pose;
         const StepResult step = integrator.step(data, X, fingers, result.command);
-        const StepResult shifted = integrator.step(data, Pose2(X.translation, X.theta - 2.0 * kPi), fingers, result.command);
+        const StepResult shifted =
+            integrator.step(data, Pose2(X.translation, X.theta - 2.0 * kPi), fingers, result.command);
         ASSERT_TRUE(step.moved && shifted.moved) << k;
         EXPECT_TRUE(matricesNear(shifted.next.translation, step.next.translation, 1e-12)) << k;
         EXPECT_NEAR(wrapAngle(shifted.next.theta - step.next.theta), 0.0, 1e-12) << k;
@@ -578,14 +592,15 @@ TEST(ForwardIntegrator, CurvedSlidingKeepsTheContactOnTheSurface) {
         }
         const Pose2 X(0.0, -lowest, theta);
         const Outline::Point p = problem.objectOutline.at(0.5 * (unit(rng) + 1.0) * problem.objectOutline.perimeter());
-        const std::vector<Contact> fingers{finger(p.point.x(), p.point.y(), p.inwardNormal.x(), p.inwardNormal.y())};
+        const FingerContacts fingers{finger(p.point.x(), p.point.y(), p.inwardNormal.x(), p.inwardNormal.y())};
         if (detector.contacts(X).size() != 1 ||
-            detector.fingerClearance(X.transformPoint(fingers[0].point), problem.fingerRadius) < 0.0) {
+            detector.fingerClearance(X.transformPoint(fingers[0]->point), problem.fingerRadius) < 0.0) {
             continue;
         }
         for (const char* slide : {"r", "l"}) {
             const Pose2 target(X.x() + 2.0 * unit(rng), X.y() + unit(rng), X.theta + unit(rng));
-            const IntegrationResult result = integrator.integrate(data, X, ContactMode::fromString(slide), fingers, target);
+            const IntegrationResult result =
+                integrator.integrate(data, X, ContactMode::fromString(slide), fingers, target);
             if (result.steps() >= 3) ++longRuns;
             for (const IntegrationState& state : result.path) {
                 ASSERT_FALSE(state.contacts_W.empty());
@@ -634,14 +649,15 @@ TEST(ForwardIntegrator, RandomIntegrationsKeepTheInvariants) {
             enumeration.characteristicLength = l;
             const std::vector<EnumeratedMode> modes = enumerateContactModes(contacts_O, enumeration);
             const EnumeratedMode& pick = modes[static_cast<std::size_t>(trial) % modes.size()];
-            std::vector<Contact> fingers;
-            for (int f = 0; f < problem.fingerCount; ++f) {
+            // Finger f is off the object when its random spot would collide.
+            FingerContacts fingers(static_cast<std::size_t>(problem.fingerCount));
+            for (std::size_t f = 0; f < fingers.size(); ++f) {
                 const Outline::Point p =
                     problem.objectOutline.at(0.5 * (unit(rng) + 1.0) * problem.objectOutline.perimeter());
                 Contact c;
                 c.point = p.point;
                 c.normal = p.inwardNormal;
-                if (detector.fingerClearance(X.transformPoint(c.point), problem.fingerRadius) > 0.0) fingers.push_back(c);
+                if (detector.fingerClearance(X.transformPoint(c.point), problem.fingerRadius) > 0.0) fingers[f] = c;
             }
             const Pose2 target(X.x() + unit(rng), X.y() + unit(rng), X.theta + unit(rng));
             const IntegrationResult result = integrator.integrate(data, X, pick.mode, fingers, target);

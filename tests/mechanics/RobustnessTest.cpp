@@ -279,9 +279,10 @@ private:
     double l_;
 };
 
-// Random fingers clear of the environment at X (each finger within its workspace, in order).
-std::vector<Contact> randomFingers(const ManipulationModel& model, const Pose2& X, std::mt19937& rng) {
-    std::vector<Contact> fingers;
+// Random fingers clear of the environment at X, each within its workspace: fingers 0 to k - 1 on
+// the object for a random k, the others off.
+FingerContacts randomFingers(const ManipulationModel& model, const Pose2& X, std::mt19937& rng) {
+    FingerContacts fingers(static_cast<std::size_t>(model.problem().fingerCount));
     const auto& arcs = model.allowedArcs();
     std::uniform_int_distribution<std::size_t> pickArc(0, arcs.size() - 1);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -292,11 +293,11 @@ std::vector<Contact> randomFingers(const ManipulationModel& model, const Pose2& 
             const auto& arc = arcs[pickArc(rng)];
             const double s = arc.first + unit(rng) * (arc.second - arc.first);
             if (model.fingerPlacementValid(static_cast<unsigned>(finger), s, X)) {
-                fingers.push_back(model.fingerContact(s));
+                fingers[static_cast<std::size_t>(finger)] = model.fingerContact(s);
                 break;
             }
         }
-        if (fingers.size() != static_cast<std::size_t>(finger + 1)) break;  // keep the workspace order
+        if (!fingers[static_cast<std::size_t>(finger)]) break;
     }
     return fingers;
 }
@@ -332,7 +333,8 @@ TEST_P(ReferenceProblemRobustness, EnumerationQpAndIntegrationKeepTheirInvariant
         tally.contacts += contacts_O.size();
         ASSERT_TRUE(enumerationIsSound(contacts_O, enumeration, &tally.modes)) << "pose " << X.vector().transpose();
         const std::vector<EnumeratedMode> modes = enumerateContactModes(contacts_O, enumeration);
-        const std::vector<Contact> fingers = randomFingers(model, X, rng);
+        const FingerContacts placement = randomFingers(model, X, rng);
+        const std::vector<Contact> fingers = placedContacts(placement);
 
         std::uniform_int_distribution<std::size_t> pickMode(0, modes.size() - 1);
         for (int k = 0; k < kModesPerPose; ++k) {
@@ -354,7 +356,7 @@ TEST_P(ReferenceProblemRobustness, EnumerationQpAndIntegrationKeepTheirInvariant
         if (trial % kIntegrationEvery != 0) continue;
         const EnumeratedMode& m = modes[pickMode(rng)];
         const Pose2 target(X.x() + l * unit(rng), X.y() + l * unit(rng), X.theta + unit(rng));
-        const IntegrationResult result = integrator.integrate(data, X, m.mode, fingers, target, kIntegrationSteps);
+        const IntegrationResult result = integrator.integrate(data, X, m.mode, placement, target, kIntegrationSteps);
         ++tally.integrations;
         tally.steps += result.steps();
         ASSERT_FALSE(result.path.empty());

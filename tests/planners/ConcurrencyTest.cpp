@@ -2,8 +2,8 @@
 // -fsanitize=thread build; it also runs in every normal build):
 // - two ContactModeRRT planners solve concurrently on ONE SpaceInformation (shared state space,
 //   propagator, validity checker and ManipulationModel; each planner solves its QPs in a
-//   ManipulationData of its own), as OMPL's ParallelPlan runs them, while a third thread keeps reading every progress property and the
-//   statistics; both solutions are valid plans;
+//   ManipulationData of its own), as OMPL's ParallelPlan runs them, while a third thread keeps
+//   reading every progress property and the statistics; both solutions are valid plans;
 // - the same through ompl::tools::ParallelPlan on one shared ProblemDefinition, and through
 //   ManipulationSetup::solveInParallel (PlannerRace, `cmgp plan --threads`);
 // - for every planner ManipulationSetup offers, a termination fired from another thread while

@@ -148,7 +148,7 @@ protected:
             c->kind = Kind::kRelocate;
             c->fingers.resize(setup_.manipulationSpace()->fingerCount());
             for (unsigned int i = 0; i < c->fingers.size(); ++i) {
-                c->fingers[i] = ManipulationStateSpace::finger(edge.fingers, i);
+                c->fingers[i] = ManipulationStateSpace::fingerCoordinate(edge.fingers, i);
             }
             path.append(edge.fingers, control, 1.0);
             c->kind = Kind::kMove;
@@ -169,7 +169,7 @@ protected:
         ompl::control::PathControl path(setup_.getSpaceInformation());
         ompl::base::ScopedState<> start(setup_.getStateSpace());
         ManipulationStateSpace::setPose(start.get(), setup_.model().problem().start);
-        for (unsigned int i = 0; i < 2; ++i) ManipulationStateSpace::setFinger(start.get(), i, PerimeterStateSpace::kOffObject);
+        for (unsigned int i = 0; i < 2; ++i) ManipulationStateSpace::setFinger(start.get(), i, std::nullopt);
         path.append(start.get());
         ModeGuidedExtension extension(setup_.getSpaceInformation().get());
         extension.settings().relocationAttempts = kDetourRelocationAttempts;

@@ -34,9 +34,12 @@ protected:
         ompl::base::ScopedState<> s(geometric_->getStateSpace());
         ManipulationStateSpace::setPose(s.get(), pose);
         for (unsigned int i = 0; i < fingers.size(); ++i) {
-            ManipulationStateSpace::setFinger(s.get(), i,
-                                              fingers[i] ? control_.model().problem().objectOutline.project(*fingers[i])
-                                                         : PerimeterStateSpace::kOffObject);
+            if (fingers[i]) {
+                ManipulationStateSpace::setFinger(s.get(), i,
+                                                  control_.model().problem().objectOutline.project(*fingers[i]));
+            } else {
+                ManipulationStateSpace::setFinger(s.get(), i, std::nullopt);
+            }
         }
         return s;
     }

@@ -37,9 +37,9 @@ protected:
         setup_.setup();
         const Problem& problem = setup_.model().problem();
         ManipulationStateSpace::setPose(source_.get(), problem.start);
-        for (unsigned int i = 0; i < 2; ++i) ManipulationStateSpace::setFinger(source_.get(), i, PerimeterStateSpace::kOffObject);
+        for (unsigned int i = 0; i < 2; ++i) ManipulationStateSpace::setFinger(source_.get(), i, std::nullopt);
         ManipulationStateSpace::setPose(dest_.get(), Pose2(3.0, 1.0, 0.0));
-        for (unsigned int i = 0; i < 2; ++i) ManipulationStateSpace::setFinger(dest_.get(), i, PerimeterStateSpace::kOffObject);
+        for (unsigned int i = 0; i < 2; ++i) ManipulationStateSpace::setFinger(dest_.get(), i, std::nullopt);
     }
 
     ManipulationSetup setup_;
@@ -59,7 +59,7 @@ TEST_F(ModeGuidedSamplerTest, RelocatesFingersWhenNoModeCanMoveTheObject) {
     const Pose2 reached = ManipulationStateSpace::pose(dest_.get());
     EXPECT_DOUBLE_EQ(reached.x(), 2.0);
     EXPECT_DOUBLE_EQ(reached.y(), 1.0);
-    EXPECT_FALSE(setup_.manipulationSpace()->fingerContacts(dest_.get()).empty());
+    EXPECT_FALSE(placedContacts(setup_.manipulationSpace()->fingerContacts(dest_.get())).empty());
     EXPECT_TRUE(si->isValid(dest_.get()));
     si->freeControl(control);
 }
@@ -82,7 +82,8 @@ TEST_F(ModeGuidedSamplerTest, PushesTowardTheTargetAndWritesTheReplayedState) {
     ompl::base::ScopedState<> replay(setup_.getStateSpace());
     si->propagate(source_.get(), control, static_cast<int>(steps), replay.get());
     EXPECT_EQ(si->distance(replay.get(), dest_.get()), 0.0);
-    EXPECT_EQ(ManipulationStateSpace::finger(dest_.get(), 0), ManipulationStateSpace::finger(source_.get(), 0));
+    EXPECT_EQ(ManipulationStateSpace::fingerCoordinate(dest_.get(), 0),
+              ManipulationStateSpace::fingerCoordinate(source_.get(), 0));
     si->freeControl(control);
 }
 

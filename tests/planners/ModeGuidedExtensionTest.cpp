@@ -28,7 +28,7 @@ protected:
         setup_.setup();
         ManipulationStateSpace::setPose(start_.get(), setup_.model().problem().start);
         for (unsigned int i = 0; i < 2; ++i) {
-            ManipulationStateSpace::setFinger(start_.get(), i, PerimeterStateSpace::kOffObject);
+            ManipulationStateSpace::setFinger(start_.get(), i, std::nullopt);
         }
     }
 
@@ -41,7 +41,7 @@ protected:
     static ContactMode uniform(ContactState state) { return ContactMode(std::vector<ContactState>(2, state)); }
 
     // The first relocated edge toward kTarget under "both sliding right", drawn with kSeed.
-    std::optional<ExtensionEdge> firstPush(ModeGuidedExtension& extension, std::vector<double>* fingers = nullptr) {
+    std::optional<ExtensionEdge> firstPush(ModeGuidedExtension& extension, FingerCoordinates* fingers = nullptr) {
         const ExtensionSource from = source(extension);
         const ContactMode mode = uniform(ContactState::kRightSlide);
         const std::vector<Twist2> directions = extension.progressDirections(from, mode, kTarget);
@@ -52,7 +52,7 @@ protected:
             [&](const ExtensionEdge& edge) {
                 taken = edge;
                 if (fingers != nullptr) {
-                    for (unsigned int i = 0; i < 2; ++i) fingers->push_back(ManipulationStateSpace::finger(edge.fingers, i));
+                    *fingers = setup_.manipulationSpace()->fingers(edge.fingers);
                 }
                 return true;
             },
@@ -92,8 +92,8 @@ TEST_F(ModeGuidedExtensionTest, RelocationPushesTheBlockTowardTheTargetAndEndsAt
     EXPECT_LE(end.x(), kTarget.x() + 1e-9);
     EXPECT_NEAR(end.y(), 1.0, 1e-3);
     // At rest where it ends: the fingers of the edge and the table hold it (plan rule 4).
-    const std::vector<Contact> fingers_O = setup_.manipulationSpace()->fingerContacts(edge->fingers);
-    EXPECT_FALSE(fingers_O.empty());
+    const FingerContacts fingers_O = setup_.manipulationSpace()->fingerContacts(edge->fingers);
+    EXPECT_FALSE(placedContacts(fingers_O).empty());
     ManipulationData data = setup_.model().createData();
     EXPECT_TRUE(setup_.model().integrator().restState(data, end, fingers_O).has_value());
     EXPECT_GE(extension.statistics().relocations.load(), 1u);
@@ -117,8 +117,8 @@ TEST_F(ModeGuidedExtensionTest, GoalRegionEndsTheEdgeInsideTheIntegrator) {
 TEST_F(ModeGuidedExtensionTest, SameRandomNumbersGiveTheSameEdge) {
     ModeGuidedExtension first(setup_.getSpaceInformation().get());
     ModeGuidedExtension second(setup_.getSpaceInformation().get());
-    std::vector<double> fingersFirst;
-    std::vector<double> fingersSecond;
+    FingerCoordinates fingersFirst;
+    FingerCoordinates fingersSecond;
     const std::optional<ExtensionEdge> a = firstPush(first, &fingersFirst);
     const std::optional<ExtensionEdge> b = firstPush(second, &fingersSecond);
     ASSERT_TRUE(a.has_value() && b.has_value());

@@ -36,7 +36,7 @@ TEST(PathStatistics, CountsRelocationsAndModeChanges) {
         auto* c = control->as<ControlType>();
         c->kind = kind;
         c->move.mode = mode;
-        c->fingers.assign(2, PerimeterStateSpace::kOffObject);
+        c->fingers.assign(2, std::nullopt);
         path.append(state.get(), control, 1.0);
         si->freeControl(control);
     };

@@ -36,8 +36,8 @@ TEST(ContactPlanObjective, MotionCostIsLengthOverLPlusARelocation) {
     ManipulationStateSpace::setPose(a.get(), Pose2(2.0, 1.0, 0.0));
     ManipulationStateSpace::setPose(b.get(), Pose2(2.5, 0.8, -0.3));
     for (unsigned int i = 0; i < 2; ++i) {
-        ManipulationStateSpace::setFinger(a.get(), i, PerimeterStateSpace::kOffObject);
-        ManipulationStateSpace::setFinger(b.get(), i, PerimeterStateSpace::kOffObject);
+        ManipulationStateSpace::setFinger(a.get(), i, std::nullopt);
+        ManipulationStateSpace::setFinger(b.get(), i, std::nullopt);
     }
     EXPECT_NEAR(objective.motionCost(a.get(), b.get()).value(), (0.5 + 0.2 + 0.3) / l, 1e-12);
     ManipulationStateSpace::setFinger(b.get(), 0, 0.5);

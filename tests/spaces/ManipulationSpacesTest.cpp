@@ -78,12 +78,12 @@ TEST(ManipulationStateSpace, SamplingRespectsWorkspacesAndForbiddenSegments) {
             sampler->sampleUniform(s.get());
             const Pose2 X = ManipulationStateSpace::pose(s.get());
             for (unsigned int i = 0; i < space->fingerCount(); ++i) {
-                const double f = ManipulationStateSpace::finger(s.get(), i);
-                if (!PerimeterStateSpace::isOnObject(f)) continue;
-                ASSERT_TRUE(space->perimeterSpace().isAllowed(f)) << name;
+                const std::optional<double> f = ManipulationStateSpace::fingerCoordinate(s.get(), i);
+                if (!f) continue;
+                ASSERT_TRUE(space->perimeterSpace().isAllowed(*f)) << name;
                 if (!problem.fingerWorkspaces.empty()) {
                     ASSERT_TRUE(problem.fingerWorkspaces[i].contains(
-                        X.transformPoint(problem.objectOutline.at(f).point), 1e-12))
+                        X.transformPoint(problem.objectOutline.at(*f).point), 1e-12))
                         << name;
                 }
             }
@@ -92,9 +92,9 @@ TEST(ManipulationStateSpace, SamplingRespectsWorkspacesAndForbiddenSegments) {
 }
 
 // Problem 01 with workspaces: finger 1, held on the block's left face, must stay at x <= 2.4 and
-// finger 0 at x >= 2.3. The edge stop is the validity checker's exact rule, finger i in workspace
-// i, whichever fingers are lifted (matched in finger order, as the integrator alone must do, the
-// lone finger would fit workspace 0 once it leaves workspace 1).
+// finger 0 at x >= 2.3. The integrator holds finger i to workspace i by its index, whichever
+// fingers are lifted (matched in order instead, the lone finger 1 would fit workspace 0 once it
+// leaves workspace 1).
 TEST(ManipulationStateSpace, EdgesEndWhereAFingerLeavesItsOwnWorkspace) {
     Problem problem = loadProblem(test::problemPath("01_move_and_pivot_block"));
     problem.fingerWorkspaces = {Box2{{2.3, -10.0}, {10.0, 10.0}}, Box2{{-10.0, -10.0}, {2.4, 10.0}}};
@@ -102,41 +102,37 @@ TEST(ManipulationStateSpace, EdgesEndWhereAFingerLeavesItsOwnWorkspace) {
     setup.setup();
     const auto& space = setup.manipulationSpace();
     const double leftFace = 0.875 * problem.objectOutline.perimeter();
-    ASSERT_NEAR(setup.model().fingerContact(leftFace).point.x(), -1.0, 1e-12);
+    const Vector2 p_OF = setup.model().fingerContact(leftFace).point;
+    ASSERT_NEAR(p_OF.x(), -1.0, 1e-12);
     ompl::base::ScopedState<> fingers(space);
     ManipulationStateSpace::setPose(fingers.get(), problem.start);
-    ManipulationStateSpace::setFinger(fingers.get(), 0, PerimeterStateSpace::kOffObject);
+    ManipulationStateSpace::setFinger(fingers.get(), 0, std::nullopt);
     ManipulationStateSpace::setFinger(fingers.get(), 1, leftFace);
+    const FingerContacts lifted = space->fingerContacts(fingers.get());
+    ASSERT_FALSE(lifted[0].has_value());
 
-    const auto lifted = space->fingersInWorkspaces(fingers.get());
-    ASSERT_TRUE(lifted);
-    EXPECT_TRUE(lifted(Pose2(2.0, 1.0, 0.0)));
-    EXPECT_TRUE(lifted(Pose2(3.4, 1.0, 0.0)));  // finger 1 at x = 2.4, on the boundary
-    EXPECT_FALSE(lifted(Pose2(4.0, 1.0, 0.0)));
-
-    // Finger 0 on the right face too: it leaves its workspace when the block goes left.
-    ManipulationStateSpace::setFinger(fingers.get(), 0, 0.375 * problem.objectOutline.perimeter());
-    const auto held = space->fingersInWorkspaces(fingers.get());
-    EXPECT_TRUE(held(Pose2(2.0, 1.0, 0.0)));
-    EXPECT_FALSE(held(Pose2(1.2, 1.0, 0.0)));
-    EXPECT_FALSE(held(Pose2(4.0, 1.0, 0.0)));
-
-    // An integration with the stop ends at the last pose before finger 1 leaves: pushing the block
-    // right along the table from x = 2 toward x = 4 under sliding "rr".
-    EdgeStops stops;
-    stops.admissible = lifted;
+    // Pushing the block right along the table from x = 2 toward x = 4 under sliding "rr": the edge
+    // ends at the last pose before finger 1 passes x = 2.4, at most one step (|dx| <= maxStepL1)
+    // short of x = 3.4.
     ManipulationData data = setup.model().createData();
-    const IntegrationResult edge = setup.model().integrator().integrate(
-        data, problem.start, ContactMode::fromString("rr"), {setup.model().fingerContact(leftFace)},
-        Pose2(4.0, 1.0, 0.0), 0, {}, stops);
+    const ContactMode rr = ContactMode::fromString("rr");
+    const Pose2 target(4.0, 1.0, 0.0);
+    const IntegrationResult edge = setup.model().integrator().integrate(data, problem.start, rr, lifted, target);
     ASSERT_GE(edge.steps(), 1u);
-    EXPECT_EQ(edge.stop, IntegrationStop::kLeftWorkspace);
-    for (const IntegrationState& state : edge.path) EXPECT_TRUE(lifted(state.pose)) << state.pose.x();
+    EXPECT_EQ(edge.stop, IntegrationStop::kLeftWorkspace) << integrationStopName(edge.stop);
+    for (const IntegrationState& state : edge.path) {
+        EXPECT_TRUE(problem.fingerWorkspaces[1].contains(state.pose.transformPoint(p_OF))) << state.pose.x();
+    }
+    EXPECT_GT(edge.path.back().pose.x(), 3.4 - setup.model().parameters().integrator.maxStepL1);
 
-    // Without workspaces there is no stop.
+    // Without workspaces the same push goes on past x = 3.4.
     ManipulationSetup unconfined(loadProblem(test::problemPath("01_move_and_pivot_block")));
     unconfined.setup();
-    EXPECT_FALSE(unconfined.manipulationSpace()->fingersInWorkspaces(fingers.get()));
+    ManipulationData unconfinedData = unconfined.model().createData();
+    const IntegrationResult free =
+        unconfined.model().integrator().integrate(unconfinedData, problem.start, rr, lifted, target);
+    EXPECT_NE(free.stop, IntegrationStop::kLeftWorkspace);
+    EXPECT_GT(free.path.back().pose.x(), 3.5);
 }
 
 TEST(ContactModeControlSpace, SerializationRoundTripsEveryKind) {
@@ -162,11 +158,11 @@ TEST(ContactModeControlSpace, SerializationRoundTripsEveryKind) {
     EXPECT_TRUE(cs->equalControls(move, back));
 
     m->kind = Kind::kRelocate;
-    m->fingers = {0.5, PerimeterStateSpace::kOffObject};
+    m->fingers = {0.5, std::nullopt};
     cs->serialize(buffer.data(), move);
     cs->deserialize(back, buffer.data());
     EXPECT_TRUE(cs->equalControls(move, back));
-    EXPECT_EQ(back->as<ControlType>()->fingers[1], PerimeterStateSpace::kOffObject);
+    EXPECT_EQ(back->as<ControlType>()->fingers[1], std::nullopt);
 
     cs->nullControl(back);
     EXPECT_EQ(back->as<ControlType>()->kind, Kind::kHold);
@@ -298,7 +294,7 @@ TEST(ManipulationGoal, APlainGoalStateCountsTheFingersAndManipulationGoalDoesNot
     ompl::base::ScopedState<> goalState(setup.manipulationSpace());
     ManipulationStateSpace::setPose(goalState.get(), problem.goal.pose);
     for (unsigned int i = 0; i < setup.manipulationSpace()->fingerCount(); ++i) {
-        ManipulationStateSpace::setFinger(goalState.get(), i, PerimeterStateSpace::kOffObject);
+        ManipulationStateSpace::setFinger(goalState.get(), i, std::nullopt);
     }
     ompl::base::ScopedState<> reached(goalState);
     ManipulationStateSpace::setFinger(reached.get(), 0, problem.objectOutline.project(Vector2(-1.0, 0.0)));

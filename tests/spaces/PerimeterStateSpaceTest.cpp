@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "cmgp/spaces/PerimeterStateSpace.h"
 
@@ -27,12 +28,16 @@ protected:
         space_->freeState(b_);
         space_->freeState(c_);
     }
-    void set(ompl::base::State* s, double s0, double s1) const {
-        (*s->as<PerimeterStateSpace::StateType>())[0] = s0;
-        (*s->as<PerimeterStateSpace::StateType>())[1] = s1;
+    void set(ompl::base::State* s, std::optional<double> s0, std::optional<double> s1) const {
+        s->as<PerimeterStateSpace::StateType>()->setCoordinate(0, s0);
+        s->as<PerimeterStateSpace::StateType>()->setCoordinate(1, s1);
     }
+    // The coordinate of an on-object finger.
     double value(const ompl::base::State* s, unsigned int i) const {
-        return (*s->as<PerimeterStateSpace::StateType>())[i];
+        return s->as<PerimeterStateSpace::StateType>()->coordinate(i).value();
+    }
+    bool offObject(const ompl::base::State* s, unsigned int i) const {
+        return !s->as<PerimeterStateSpace::StateType>()->coordinate(i).has_value();
     }
     std::shared_ptr<PerimeterStateSpace> space_;
     ompl::base::State* a_{nullptr};
@@ -84,17 +89,17 @@ TEST_F(PerimeterStateSpaceTest, InterpolationCrossesTheSeamAndMayAlias) {
 }
 
 TEST_F(PerimeterStateSpaceTest, SerializationRoundTrip) {
-    set(a_, 0.123456789012345, PerimeterStateSpace::kOffObject);
+    set(a_, 0.123456789012345, std::nullopt);
     std::vector<unsigned char> buffer(space_->getSerializationLength());
     space_->serialize(buffer.data(), a_);
     space_->deserialize(b_, buffer.data());
     EXPECT_EQ(value(b_, 0), value(a_, 0));
-    EXPECT_EQ(value(b_, 1), PerimeterStateSpace::kOffObject);
+    EXPECT_TRUE(offObject(b_, 1));
 }
 
 TEST_F(PerimeterStateSpaceTest, OffObjectFingersAreHalfAPerimeterAway) {
     set(a_, 1.0, 2.0);
-    set(b_, PerimeterStateSpace::kOffObject, 2.0);
+    set(b_, std::nullopt, 2.0);
     EXPECT_NEAR(space_->distance(a_, b_), kPerimeter / 2.0, 1e-12);
     EXPECT_TRUE(space_->satisfiesBounds(b_));
     EXPECT_FALSE(space_->equalStates(a_, b_));
@@ -110,19 +115,22 @@ TEST(PerimeterStateSpace, NeverSamplesForbiddenArcs) {
     auto sampler = space->allocDefaultStateSampler();
     ompl::base::State* s = space->allocState();
     ompl::base::State* near = space->allocState();
-    for (unsigned int i = 0; i < 3; ++i) (*near->as<PerimeterStateSpace::StateType>())[i] = 1.4;
+    for (unsigned int i = 0; i < 3; ++i) near->as<PerimeterStateSpace::StateType>()->setCoordinate(i, 1.4);
+    const auto coordinate = [&](unsigned int i) {
+        return s->as<PerimeterStateSpace::StateType>()->coordinate(i).value();
+    };
     int inShortArc = 0;
     for (int k = 0; k < 20000; ++k) {
         sampler->sampleUniform(s);
         for (unsigned int i = 0; i < 3; ++i) {
-            const double v = (*s->as<PerimeterStateSpace::StateType>())[i];
+            const double v = coordinate(i);
             ASSERT_TRUE(space->isAllowed(v)) << v;
             if (v <= 1.5) ++inShortArc;
         }
         sampler->sampleUniformNear(s, near, 0.5);
-        for (unsigned int i = 0; i < 3; ++i) ASSERT_TRUE(space->isAllowed((*s->as<PerimeterStateSpace::StateType>())[i]));
+        for (unsigned int i = 0; i < 3; ++i) ASSERT_TRUE(space->isAllowed(coordinate(i)));
         sampler->sampleGaussian(s, near, 0.5);
-        for (unsigned int i = 0; i < 3; ++i) ASSERT_TRUE(space->isAllowed((*s->as<PerimeterStateSpace::StateType>())[i]));
+        for (unsigned int i = 0; i < 3; ++i) ASSERT_TRUE(space->isAllowed(coordinate(i)));
     }
     // Uniform by length: the 1 m arc holds a third of the 3 m of allowed outline.
     EXPECT_NEAR(inShortArc / 60000.0, 1.0 / 3.0, 0.01);

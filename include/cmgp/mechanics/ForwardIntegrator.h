@@ -17,6 +17,7 @@
 #include "cmgp/geometry/ContactDetector.h"
 #include "cmgp/domain/Problem.h"
 #include "cmgp/math/Pose2.h"
+#include "cmgp/mechanics/Fingers.h"
 #include "cmgp/mechanics/ManipulationData.h"
 #include "cmgp/mechanics/ModeQp.h"
 #include "cmgp/modes/ContactMode.h"
@@ -47,9 +48,9 @@ enum class IntegrationStop {
     kChattering,          ///< successive twists oppose each other (crossing the optimum)
     kNewContact,          ///< a new environment contact appeared (backed off onto its boundary)
     kContactLost,         ///< a contact the mode keeps contacting vanished
-    kFingerCollision,     ///< the next step would collide a finger or leave its workspace
+    kFingerCollision,     ///< the next step would push a finger disk into the environment
     kEnteredGoal,         ///< the last step entered the goal region (EdgeStops::goal)
-    kLeftWorkspace,       ///< the next step would take a finger out of its workspace (EdgeStops::admissible)
+    kLeftWorkspace,       ///< the next step would take finger i out of workspace i
     kStepLimit,           ///< the step budget was used up
     kTerminated,          ///< the caller asked to stop
 };
@@ -72,7 +73,8 @@ struct IntegrationState {
     /// a fixed one slips at most half of eps_slip, a sliding one never backwards by more; for the
     /// last state, the mode it rests under (touching contacts fixed).
     ContactMode mode;
-    /// [normal, tangential] [N] per finger: forces that balance that motion under `mode`
+    /// [normal, tangential] [N] per finger on the object, in finger order: forces that balance that
+    /// motion under `mode`
     std::vector<Vector2> fingerForces;
     std::vector<Vector2> environmentForces;  ///< [normal, tangential] [N], per environment contact
 };
@@ -118,15 +120,13 @@ struct StepResult {
 };
 
 /**
- * \brief Where an edge must end besides the integrator's own stops, as tests on the pose a step
- * reaches (either may be empty). Steps are a pure function of (pose, fingers, command), so a replay
- * of the steps taken with these stops gives the same path without them.
+ * \brief Where an edge must end besides the integrator's own stops, as a test on the pose a step
+ * reaches (may be empty). Steps are a pure function of (pose, fingers, command), so a replay of the
+ * steps taken with this stop gives the same path without it.
  */
 struct EdgeStops {
     /// The edge ends at the first pose where this holds, that pose included (kEnteredGoal).
     std::function<bool(const Pose2& X_WO)> goal;
-    /// A step to a pose where this fails is not taken (kLeftWorkspace): the finger workspaces.
-    std::function<bool(const Pose2& X_WO)> admissible;
 };
 
 /// \brief The dense path of one integration; path.front() is the start state.
@@ -184,8 +184,9 @@ public:
      * matched to the command's features (an unmatched contact within the band means a new contact:
      * hold with kNewContact; a vanished contacting one: hold with kContactLost; vanished separating
      * ones are dropped); the mode QP toward the target; the exact exponential; a step that would
-     * penetrate is bisected back onto the contact boundary; a step that would collide a finger or
-     * leave its workspace holds with kFingerCollision.
+     * penetrate is bisected back onto the contact boundary; a step that would push a finger disk
+     * into the environment holds with kFingerCollision, one that would take finger i out of
+     * workspace i with kLeftWorkspace.
      *
      * Details: contacts outside the mode farther than backoffWindow are carried along with zero
      * force (labelled separate) until the motion reaches them; a step whose maintained contacts
@@ -200,20 +201,22 @@ public:
      * displacement to the target), which keeps the convergence to a fixed point fast;
      * a step whose motion makes no progress toward the target (|V|_W <=
      * fixedPointRatio |V_d|_W, or V . W V_d <= fixedPointRatio |V|_W |V_d|_W) holds with
-     * kFixedPoint. fingers_O lists the on-object fingers in finger order; with fewer fingers than
-     * workspaces, finger k is checked against the earliest workspace that keeps the order.
+     * kFixedPoint.
      *
      * The recorded mode is the command's, which those tests make true of the motion taken, with
-     * every contact that is not touching (or not tracked) separate and force-free. Every pose the step evaluates and returns has theta in [-pi, pi), so the step is the same
-     * function of a pose whether it comes from integrate() or from an OMPL state.
+     * every contact that is not touching (or not tracked) separate and force-free. Every pose the
+     * step evaluates and returns has theta in [-pi, pi), so the step is the same function of a pose
+     * whether it comes from integrate() or from an OMPL state.
      * @param[in,out] data the calling thread's workspace (ManipulationModel::createData())
      * @param[in] pose current object pose X_WO
-     * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
+     * @param[in] fingers_O one entry per finger (none when off the object): p_OC on the outline [m],
+     * inward n_O
      * @param[in] command the mode and target, from moveCommand()
      * @return whether the object moved, the step's start state, next pose and displacements
-     * @throws cmgp::Exception if the pose, the target or a finger contact is not finite (ModeQp)
+     * @throws cmgp::Exception if the pose, the target or a finger contact is not finite (ModeQp), or
+     * there are more fingers than finger workspaces
      */
-    StepResult step(ManipulationData& data, const Pose2& pose, const std::vector<Contact>& fingers_O,
+    StepResult step(ManipulationData& data, const Pose2& pose, const FingerContacts& fingers_O,
                     const MoveCommand& command) const;
 
     /**
@@ -229,17 +232,18 @@ public:
      * that nothing holds ends an empty path unbalanced (zero forces).
      * @param[in,out] data the calling thread's workspace (ManipulationModel::createData())
      * @param[in] start object pose X_WO
-     * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
+     * @param[in] fingers_O one entry per finger (none when off the object): p_OC on the outline [m],
+     * inward n_O
      * @param[in] command the mode and target, from moveCommand()
      * @param[in] maxSteps step budget; 0 = ceil(10 dist / h) + 10, dist the weighted distance to
      *            the target [m] and h = stepLength l
      * @param[in] terminate polled before every step; integration stops with kTerminated when it
      *            returns true
-     * @param[in] stops the caller's own ends of the edge: goal entry and workspace exit
+     * @param[in] stops the caller's own end of the edge: goal entry
      * @return the stop reason, the command and the dense path
      * @throws cmgp::Exception as step()
      */
-    IntegrationResult integrate(ManipulationData& data, const Pose2& start, const std::vector<Contact>& fingers_O,
+    IntegrationResult integrate(ManipulationData& data, const Pose2& start, const FingerContacts& fingers_O,
                                 const MoveCommand& command, std::size_t maxSteps = 0,
                                 const std::function<bool()>& terminate = {}, const EdgeStops& stops = {}) const;
 
@@ -251,17 +255,18 @@ public:
      * @param[in] start object pose; its contacts are recomputed with the detector and `mode` must
      *            have one state per contact, in detector order
      * @param[in] mode the environment contact mode at `start`
-     * @param[in] fingers_O finger contacts, object frame (point on the outline, inward normal)
+     * @param[in] fingers_O one entry per finger (none when off the object): p_OC on the outline [m],
+     * inward n_O
      * @param[in] target target pose X_WO
      * @param[in] maxSteps step budget; 0 = ceil(10 dist / h) + 10
      * @param[in] terminate polled every step; integration stops with kTerminated when it returns true
-     * @param[in] stops the caller's own ends of the edge: goal entry and workspace exit
+     * @param[in] stops the caller's own end of the edge: goal entry
      * @return the stop reason, the command actually used and the dense path
      * @throws cmgp::Exception if mode.size() differs from the number of contacts at `start`, or as
      * step()
      */
     IntegrationResult integrate(ManipulationData& data, const Pose2& start, const ContactMode& mode,
-                                const std::vector<Contact>& fingers_O, const Pose2& target, std::size_t maxSteps = 0,
+                                const FingerContacts& fingers_O, const Pose2& target, std::size_t maxSteps = 0,
                                 const std::function<bool()>& terminate = {}, const EdgeStops& stops = {}) const;
 
     /**
@@ -271,13 +276,14 @@ public:
      * when nothing holds the object (a stock planner's edge may end anywhere).
      * @param[in,out] data the calling thread's workspace (ManipulationModel::createData())
      * @param[in] start object pose X_WO
-     * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
+     * @param[in] fingers_O one entry per finger (none when off the object): p_OC on the outline [m],
+     * inward n_O
      * @param[in] command the mode and target of the edge
      * @param[in] steps the number of steps of the edge
      * @return the command and the path: one state per step taken (fewer only if a step holds)
      * @throws cmgp::Exception as step()
      */
-    IntegrationResult replay(ManipulationData& data, const Pose2& start, const std::vector<Contact>& fingers_O,
+    IntegrationResult replay(ManipulationData& data, const Pose2& start, const FingerContacts& fingers_O,
                              const MoveCommand& command, std::size_t steps) const;
 
     /**
@@ -285,18 +291,19 @@ public:
      * environment contacts sticking (ModeQp::staticEquilibrium()), as plan rules 4 and 5 require.
      * @param[in,out] data the calling thread's workspace (ManipulationModel::createData())
      * @param[in] X_WO object pose in the world
-     * @param[in] fingers_O finger contacts: points p_OC on the outline [m], inward normals n_O
+     * @param[in] fingers_O one entry per finger (none when off the object): p_OC on the outline [m],
+     * inward n_O
      * @return the state with its contacts, the rest mode (touching contacts fixed, the others
      * separate) and the forces; empty when nothing holds the object there
      */
     std::optional<IntegrationState> restState(ManipulationData& data, const Pose2& X_WO,
-                                              const std::vector<Contact>& fingers_O) const;
+                                              const FingerContacts& fingers_O) const;
 
     /**
      * \brief A state where nothing holds the object: the rest labels (touching contacts fixed, the
      * others separate) and zero forces, which a plan check reports as unbalanced.
      * @param[in] X_WO object pose in the world
-     * @param[in] fingerCount the number of on-object fingers
+     * @param[in] fingerCount the number of fingers on the object
      * @return the state with its contacts, those labels and zero forces
      */
     IntegrationState unsupportedState(const Pose2& X_WO, std::size_t fingerCount) const;
@@ -309,9 +316,9 @@ private:
     Candidate evaluate(const Pose2& X_WO, const PoseContacts& from, const MoveCommand& command) const;
     IntegrationState moveState(const PoseContacts& here, const ModeQpResult& qp) const;
     void endAtRest(ManipulationData& data, IntegrationResult& result, Pose2 X_WO,
-                   const std::vector<Contact>& fingers_O) const;
+                   const FingerContacts& fingers_O) const;
     Pose2 advance(const Pose2& X_WO, const Twist2& V) const;
-    bool fingersValid(const Pose2& X_WO, const std::vector<Contact>& fingers_O) const;
+    std::optional<IntegrationStop> fingerStop(const Pose2& X_WO, const FingerContacts& fingers_O) const;
     Twist2 limitL1(const Pose2& X_WO, Twist2 V) const;
     Twist2 desired(const Pose2& X_WO, const MoveCommand& command) const;
     double weightedDot(const Twist2& a, const Twist2& b) const;

@@ -16,6 +16,7 @@
 #include "cmgp/geometry/Contact.h"
 #include "cmgp/geometry/ContactDetector.h"
 #include "cmgp/domain/Problem.h"
+#include "cmgp/mechanics/Fingers.h"
 #include "cmgp/mechanics/ForwardIntegrator.h"
 #include "cmgp/mechanics/ManipulationData.h"
 #include "cmgp/mechanics/ModeQp.h"
@@ -86,6 +87,12 @@ public:
     /// @param[in] s arc coordinate [m], wrapped into [0, L)
     /// @return point p_OC on the outline [m] and inward normal n_O, object frame, distance 0
     Contact fingerContact(double s) const;
+    /// @param[in] fingers one arc coordinate [m] per finger, or none when off the object
+    /// @return fingerContact() of each finger on the object, none for the others, in finger order
+    FingerContacts fingerContacts(const FingerCoordinates& fingers) const;
+    /// @return the problem's initial fingers projected onto the outline, every finger off the object
+    /// when it gives none
+    FingerCoordinates initialFingers() const;
 
     /// \brief Environment contacts at a pose (ContactDetector::contacts()).
     /// @param[in] X_WO object pose in the world

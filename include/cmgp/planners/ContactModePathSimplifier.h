@@ -109,7 +109,7 @@ private:
     /// One hop: the fingers held during the move (a relocation when they differ from the previous
     /// hop's), the move's command and duration, and the pose it ends at.
     struct Hop {
-        std::vector<double> fingers;  ///< one arc coordinate or kOffObject per finger
+        FingerCoordinates fingers;
         MoveCommand command;
         std::size_t steps{0};         ///< 0: a relocation only
         Pose2 end;                    ///< X_WO after the move
@@ -123,7 +123,7 @@ private:
                  bool relocateAnywhere, double& cost, PlanQuality& quality,
                  const ompl::base::PlannerTerminationCondition& ptc);
     bool finishFrom(std::vector<Hop>& hops, const std::vector<Hop>& rest, const std::function<bool()>& terminate);
-    bool relocationHolds(const Pose2& pose, const std::vector<double>& from, const std::vector<double>& to);
+    bool relocationHolds(const Pose2& pose, const FingerCoordinates& from, const FingerCoordinates& to);
     bool inGoal(const Pose2& X_WO) const;
     Pose2 goalTarget(const Pose2& from, const Pose2& pathEnd) const;
     double costOf(const PlanQuality& quality) const;

@@ -188,8 +188,7 @@ public:
 
 private:
     IntegrationResult integrateToward(const ExtensionSource& source, const ContactMode& mode, const Pose2& target,
-                                      const ompl::base::State* fingers, const std::vector<Contact>& fingers_O,
-                                      const std::function<bool()>& terminate);
+                                      const FingerContacts& fingers, const std::function<bool()>& terminate);
     bool fingersCanMove(const ExtensionSource& source, const ContactMode& mode, const ompl::base::State* fingers,
                         const std::vector<Contact>& fingers_O, const std::vector<Twist2>& directions);
     bool passesStabilityFilter(const ExtensionSource& source, const ContactMode& mode,

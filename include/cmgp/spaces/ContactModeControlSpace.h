@@ -21,7 +21,7 @@ namespace cmgp {
  * \brief The control space of the manipulation problem. A control is constant along its edge:
  * - kMove: a MoveCommand (the environment contact mode, per contact feature, and the target pose);
  *   each propagation step is one FORWARD-INTEGRATE step with the fingers held;
- * - kRelocate: the new coordinate of every finger (PerimeterStateSpace::kOffObject lifts one off);
+ * - kRelocate: the new coordinate of every finger (none lifts it off the object);
  *   the pose does not change;
  * - kHold: the null control; nothing changes.
  * Its nominal dimension is 3 + n (target pose and finger coordinates), for OMPL's bookkeeping.
@@ -40,7 +40,7 @@ public:
     public:
         Kind kind{Kind::kHold};       ///< what the edge does; selects the field that is read
         MoveCommand move;             ///< kMove
-        std::vector<double> fingers;  ///< kRelocate: one coordinate per finger
+        FingerCoordinates fingers;    ///< kRelocate: one coordinate per finger
     };
 
     /// \brief Contact modes with more contacts than this cannot be serialized.
@@ -57,7 +57,7 @@ public:
     /// \brief The nominal dimension.
     /// @return 3 + n (target pose and n finger coordinates)
     unsigned int getDimension() const override;
-    /// \brief Allocates a kHold control with every finger coordinate kOffObject.
+    /// \brief Allocates a kHold control with every finger off the object.
     /// @return a new control; release it with freeControl()
     ompl::control::Control* allocControl() const override;
     /// \brief Releases a control from allocControl().
@@ -75,7 +75,7 @@ public:
      * @return true when equal
      */
     bool equalControls(const ompl::control::Control* control1, const ompl::control::Control* control2) const override;
-    /// \brief Sets the null control: kHold, an empty move command, every finger coordinate kOffObject.
+    /// \brief Sets the null control: kHold, an empty move command, every finger off the object.
     /// @param[out] control a control of this space
     void nullControl(ompl::control::Control* control) const override;
     /// \brief The default sampler.

@@ -9,7 +9,6 @@
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
-#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -42,7 +41,7 @@ public:
         /// @return the SE(2) substate
         ompl::base::SE2StateSpace::StateType* se2() { return as<ompl::base::SE2StateSpace::StateType>(0); }
         /// \brief The finger part.
-        /// @return the perimeter substate: one arc coordinate [m] or kOffObject per finger
+        /// @return the perimeter substate: one arc coordinate [m] per finger (or none)
         const PerimeterStateSpace::StateType* fingers() const { return as<PerimeterStateSpace::StateType>(1); }
         /// \brief The finger part, for writing.
         /// @return the perimeter substate
@@ -103,39 +102,24 @@ public:
     /// @param[in,out] state a state of this space
     /// @param[in] X_WO object pose in the world; x and y are not clamped to the bounds
     static void setPose(ompl::base::State* state, const Pose2& X_WO);
-    /// \brief The coordinate of one finger.
     /// @param[in] state a state of this space
     /// @param[in] i finger index, < fingerCount() (not checked)
-    /// @return s_i [m] on the outline, or PerimeterStateSpace::kOffObject when off the object
-    static double finger(const ompl::base::State* state, unsigned int i);
-    /// \brief Sets the coordinate of one finger.
+    /// @return s_i [m] on the outline, or empty when finger i is off the object
+    static std::optional<double> fingerCoordinate(const ompl::base::State* state, unsigned int i);
     /// @param[in,out] state a state of this space
     /// @param[in] i finger index, < fingerCount() (not checked)
-    /// @param[in] s arc coordinate in [0, L) [m], or PerimeterStateSpace::kOffObject
-    static void setFinger(ompl::base::State* state, unsigned int i, double s);
-    /// \brief The coordinates of every finger.
+    /// @param[in] s arc coordinate in [0, L) [m], or empty to lift finger i off the object
+    static void setFinger(ompl::base::State* state, unsigned int i, std::optional<double> s);
     /// @param[in] state a state of this space
-    /// @return one arc coordinate [m] or PerimeterStateSpace::kOffObject per finger, in finger order
-    std::vector<double> fingers(const ompl::base::State* state) const;
-    /// \brief Sets the coordinate of every finger.
+    /// @return fingerCoordinate() of every finger, in finger order
+    FingerCoordinates fingers(const ompl::base::State* state) const;
     /// @param[in,out] state a state of this space
-    /// @param[in] fingers one arc coordinate [m] or PerimeterStateSpace::kOffObject per finger
-    /// (fingerCount() of them; not checked)
-    static void setFingers(ompl::base::State* state, const std::vector<double>& fingers);
+    /// @param[in] fingers one entry per finger (fingerCount() of them; not checked)
+    static void setFingers(ompl::base::State* state, const FingerCoordinates& fingers);
 
-    /// \brief The on-object fingers of a state as contacts.
     /// @param[in] state a state of this space
-    /// @return one contact per finger on the object, in finger order (off-object fingers skipped):
-    /// point p_OC on the outline [m] and inward normal n_O, object frame
-    std::vector<Contact> fingerContacts(const ompl::base::State* state) const;
-
-    /**
-     * \brief The workspace rule of the validity checker for an edge with these fingers held: every
-     * finger i on the object stays inside workspace i (EdgeStops::admissible of the integration).
-     * @param[in] fingers a state whose fingers are held along the edge (its pose is not used)
-     * @return a test of an object pose X_WO; empty when the problem has no workspaces
-     */
-    std::function<bool(const Pose2& X_WO)> fingersInWorkspaces(const ompl::base::State* fingers) const;
+    /// @return ManipulationModel::fingerContacts() of the state's fingers: one entry per finger
+    FingerContacts fingerContacts(const ompl::base::State* state) const;
 
     /// \brief The default sampler.
     /// @return a ManipulationStateSampler of this space

@@ -8,6 +8,7 @@
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/StateSpace.h>
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -15,31 +16,42 @@ namespace cmgp {
 
 /**
  * \brief The finger part of the manipulation state: for each of n fingers an arc-length coordinate
- * s in [0, L) on the object outline (walked counter-clockwise from its vertex 0), or kOffObject for
- * a finger that is not touching the object.
+ * s in [0, L) on the object outline (walked counter-clockwise from its vertex 0), or none for a
+ * finger that is not touching the object.
  *
  * Distance is the L2 norm over the per-finger arc distances min(|ds|, L - |ds|) (a finger on and a
  * finger off the object are L/2 apart); interpolation follows the shortest arc across the seam at
  * s = 0. The default sampler draws uniformly (by length) over the allowed arcs, i.e. the outline
- * without the forbidden segments, and never draws kOffObject.
+ * without the forbidden segments, and never lifts a finger off.
  */
 class PerimeterStateSpace : public ompl::base::StateSpace {
 public:
-    /// \brief The coordinate value of a finger that does not touch the object.
-    static constexpr double kOffObject = -1.0;
+    /**
+     * \brief A finger as OMPL sees it, a real number (state values, serialized controls): the arc
+     * coordinate, or a negative sentinel outside [0, L) when off the object, so that bounds,
+     * distance and interpolation can tell the two apart. This pair is the only place that knows
+     * the sentinel.
+     * @param[in] s arc coordinate [m] in [0, L), or empty when off the object
+     * @return the value stored
+     */
+    static double encode(std::optional<double> s) { return s.value_or(kOffObject); }
+    /// @param[in] value a value from encode()
+    /// @return the arc coordinate [m], or empty when off the object
+    static std::optional<double> decode(double value) {
+        return isOnObject(value) ? std::optional<double>(value) : std::nullopt;
+    }
 
-    /// \brief The state type: n coordinates.
+    /// \brief The state type: n encoded coordinates; read and write them with coordinate() and
+    /// setCoordinate().
     class StateType : public ompl::base::State {
     public:
-        double* values{nullptr};  ///< n coordinates s_i [m] or kOffObject, owned by the space
-        /// \brief Coordinate of one finger.
+        double* values{nullptr};  ///< n encode()d coordinates, owned by the space
         /// @param[in] i finger index, < n (not checked)
-        /// @return s_i [m] or kOffObject
-        double operator[](unsigned int i) const { return values[i]; }
-        /// \brief Coordinate of one finger, for assignment.
+        /// @return s_i [m] in [0, L), or empty when finger i is off the object
+        std::optional<double> coordinate(unsigned int i) const { return decode(values[i]); }
         /// @param[in] i finger index, < n (not checked)
-        /// @return a reference to s_i
-        double& operator[](unsigned int i) { return values[i]; }
+        /// @param[in] s arc coordinate [m] in [0, L), or empty to lift finger i off the object
+        void setCoordinate(unsigned int i, std::optional<double> s) { values[i] = encode(s); }
     };
 
     /**
@@ -83,10 +95,6 @@ public:
     /// @param[in] b coordinate in [0, L) [m]
     /// @return min(|a - b|, L - |a - b|) [m]
     double arcDistance(double a, double b) const;
-    /// \brief Whether a coordinate denotes a finger on the object.
-    /// @param[in] s a finger coordinate
-    /// @return s != kOffObject
-    static bool isOnObject(double s) { return s != kOffObject; }
 
     /// \brief The dimension.
     /// @return n
@@ -97,10 +105,10 @@ public:
     /// \brief The volume of the space.
     /// @return L^n [m^n]
     double getMeasure() const override;
-    /// \brief Wraps every on-object coordinate into [0, L); kOffObject stays.
+    /// \brief Wraps every on-object coordinate into [0, L); fingers off the object stay off.
     /// @param[in,out] state a state of this space
     void enforceBounds(ompl::base::State* state) const override;
-    /// \brief Whether every coordinate is kOffObject or in [0, L).
+    /// \brief Whether every finger is off the object or in [0, L).
     /// @param[in] state a state of this space
     /// @return true when within bounds
     bool satisfiesBounds(const ompl::base::State* state) const override;
@@ -168,6 +176,10 @@ public:
     void registerProjections() override;
 
 private:
+    // encode() of a finger off the object.
+    static constexpr double kOffObject = -1.0;
+    static bool isOnObject(double value) { return value != kOffObject; }
+
     unsigned int fingerCount_;
     double perimeter_;
     std::vector<std::pair<double, double>> allowedArcs_;
@@ -180,7 +192,7 @@ public:
     /// \brief A sampler of `space`.
     /// @param[in] space the space; must outlive the sampler
     explicit PerimeterStateSampler(const PerimeterStateSpace* space);
-    /// \brief Every finger uniformly (by length) on the allowed arcs; never kOffObject.
+    /// \brief Every finger uniformly (by length) on the allowed arcs; never off the object.
     /// @param[out] state a state of the space
     void sampleUniform(ompl::base::State* state) override;
     /**

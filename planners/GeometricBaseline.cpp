@@ -17,12 +17,6 @@ namespace cmgp {
 
 namespace {
 
-const ManipulationStateSpace* manipulationSpaceOf(const ompl::base::SpaceInformationPtr& si) {
-    const auto* space = dynamic_cast<const ManipulationStateSpace*>(si->getStateSpace().get());
-    CMGP_THROW_UNLESS(space != nullptr, "the geometric baseline needs a ManipulationStateSpace");
-    return space;
-}
-
 std::vector<std::optional<Vector2>> planFingers(const ManipulationStateSpace& space, const ompl::base::State* state) {
     std::vector<std::optional<Vector2>> fingers(space.fingerCount());
     for (unsigned int i = 0; i < space.fingerCount(); ++i) {
@@ -78,7 +72,7 @@ Plan geometricPlan(const ManipulationStateSpace& space, const std::vector<const 
 
 PhysicsValidityChecker::PhysicsValidityChecker(const ompl::base::SpaceInformationPtr& si)
     : ompl::base::StateValidityChecker(si),
-      space_(manipulationSpaceOf(si)),
+      space_(ManipulationStateSpace::of(*si, "the geometric baseline")),
       geometric_(std::make_shared<ManipulationValidityChecker>(si)) {}
 
 bool PhysicsValidityChecker::isValid(const ompl::base::State* state) const {
@@ -92,7 +86,7 @@ bool PhysicsValidityChecker::isValid(const ompl::base::State* state) const {
 }
 
 PhysicsMotionValidator::PhysicsMotionValidator(const ompl::base::SpaceInformationPtr& si)
-    : ompl::base::MotionValidator(si), space_(manipulationSpaceOf(si)) {}
+    : ompl::base::MotionValidator(si), space_(ManipulationStateSpace::of(*si, "the geometric baseline")) {}
 
 double PhysicsMotionValidator::validFraction(const ompl::base::State* s1, const ompl::base::State* s2) const {
     const Plan plan = geometricPlan(*space_, {s1, s2});

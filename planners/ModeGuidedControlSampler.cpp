@@ -3,7 +3,6 @@
 #include <limits>
 #include <vector>
 
-#include "cmgp/common/Exception.h"
 #include "cmgp/geometry/Contact.h"
 
 namespace cmgp {
@@ -17,9 +16,8 @@ ModeGuidedControlSampler::ModeGuidedControlSampler(const ompl::control::SpaceInf
                                                    unsigned int relocationAttempts)
     : ompl::control::DirectedControlSampler(si),
       siC_(si),
-      space_(dynamic_cast<const ManipulationStateSpace*>(si->getStateSpace().get())),
+      space_(ManipulationStateSpace::of(*si, "ModeGuidedControlSampler")),
       relocationAttempts_(relocationAttempts) {
-    CMGP_THROW_UNLESS(space_ != nullptr, "ModeGuidedControlSampler: the state space must be a ManipulationStateSpace");
     extension_ = std::make_unique<ModeGuidedExtension>(si);
     relocated_ = si->allocState();
 }

@@ -28,9 +28,8 @@ double PlanObjective::cost(const PlanQuality& quality, double characteristicLeng
 
 ContactPlanObjective::ContactPlanObjective(const ompl::base::SpaceInformationPtr& si, PlanObjective objective)
     : ompl::base::OptimizationObjective(si),
-      space_(dynamic_cast<const ManipulationStateSpace*>(si->getStateSpace().get())),
+      space_(ManipulationStateSpace::of(*si, "ContactPlanObjective")),
       objective_(objective) {
-    CMGP_THROW_UNLESS(space_ != nullptr, "ContactPlanObjective: the state space must be a ManipulationStateSpace");
     description_ = "contact plan cost";
 }
 

@@ -2,16 +2,11 @@
 
 #include <ompl/base/SpaceInformation.h>
 
-#include "cmgp/common/Exception.h"
-
 namespace cmgp {
 
 ManipulationValidityChecker::ManipulationValidityChecker(const ompl::base::SpaceInformationPtr& si)
     : ompl::base::StateValidityChecker(si),
-      space_(dynamic_cast<const ManipulationStateSpace*>(si->getStateSpace().get())) {
-    CMGP_THROW_UNLESS(space_ != nullptr,
-                      "ManipulationValidityChecker: the state space must be a ManipulationStateSpace");
-}
+      space_(ManipulationStateSpace::of(*si, "ManipulationValidityChecker")) {}
 
 bool ManipulationValidityChecker::isValid(const ompl::base::State* state) const {
     const ManipulationModel& model = space_->model();

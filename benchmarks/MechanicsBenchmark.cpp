@@ -93,11 +93,34 @@ void integrate(benchmark::State& state, Situation (*make)()) {
     state.counters["steps"] = static_cast<double>(steps);
 }
 
+// One propagator step (QuasistaticPropagator), with the data it makes per call or with one data
+// reused: the difference is what keeping the propagator reentrant without a lock costs.
+void step(benchmark::State& state, Situation (*make)(), bool freshData) {
+    Situation s = make();
+    ForwardIntegrator integrator(s.problem, s.detector);
+    const MechanicsModel mechanics = MechanicsModel::fromProblem(s.problem);
+    ManipulationData reused(mechanics);
+    const FingerContacts fingers(s.fingers_O.begin(), s.fingers_O.end());
+    const MoveCommand command = integrator.moveCommand(s.problem.start, s.mode, s.target);
+    for (auto _ : state) {
+        if (freshData) {
+            ManipulationData data(mechanics);
+            benchmark::DoNotOptimize(integrator.step(data, s.problem.start, fingers, command));
+        } else {
+            benchmark::DoNotOptimize(integrator.step(reused, s.problem.start, fingers, command));
+        }
+    }
+}
+
 BENCHMARK_CAPTURE(closestFeasibleVelocity, problem01_push, &problem01);
 BENCHMARK_CAPTURE(closestFeasibleVelocity, problem07_planar_push, &problem07);
 BENCHMARK_CAPTURE(closestFeasibleVelocity, problem06_pinch, &problem06);
 BENCHMARK_CAPTURE(integrate, problem01_push, &problem01)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(integrate, problem07_planar_push, &problem07)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(integrate, problem06_pinch, &problem06)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(step, problem01_push_reused_data, &problem01, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(step, problem01_push_fresh_data, &problem01, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(step, problem06_pinch_reused_data, &problem06, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(step, problem06_pinch_fresh_data, &problem06, true)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -79,10 +79,12 @@ bool PhysicsValidityChecker::isValid(const ompl::base::State* state) const {
     if (!geometric_->isValid(state)) return false;
     const ManipulationModel& model = space_->model();
     const Pose2 pose = ManipulationStateSpace::pose(state);
-    // isValid() is const and shared by every planner of the SpaceInformation: a workspace per call.
-    ManipulationData data = model.createData();
+    // isValid() is const and shared by every planner of the SpaceInformation: the thread's own data.
     const std::vector<Contact> fingers_O = placedContacts(space_->fingerContacts(state));
-    return data.modeQp().staticEquilibrium(pose, toObjectFrame(model.contacts(pose), pose), fingers_O).feasible();
+    return model.threadData()
+        .modeQp()
+        .staticEquilibrium(pose, toObjectFrame(model.contacts(pose), pose), fingers_O)
+        .feasible();
 }
 
 PhysicsMotionValidator::PhysicsMotionValidator(const ompl::base::SpaceInformationPtr& si)

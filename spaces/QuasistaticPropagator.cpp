@@ -20,11 +20,10 @@ void QuasistaticPropagator::propagate(const ompl::base::State* state, const ompl
         case Kind::kMove: {
             const FingerContacts fingers = space_->fingerContacts(result);
             // OMPL shares one propagator between all planners of a SpaceInformation (ParallelPlan)
-            // and calls it const: a workspace per call keeps it reentrant without a lock, at the
-            // cost of a few allocations beside a step's contact queries and QPs.
-            ManipulationData data = space_->model().createData();
+            // and calls it const: each thread steps in its own data.
+            const ManipulationModel& model = space_->model();
             const StepResult step =
-                space_->model().integrator().step(data, ManipulationStateSpace::pose(result), fingers, c->move);
+                model.integrator().step(model.threadData(), ManipulationStateSpace::pose(result), fingers, c->move);
             if (step.moved) ManipulationStateSpace::setPose(result, step.next);
             return;
         }

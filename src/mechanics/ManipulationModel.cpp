@@ -1,6 +1,7 @@
 #include "cmgp/mechanics/ManipulationModel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "cmgp/common/Exception.h"
@@ -46,6 +47,9 @@ std::vector<std::pair<double, double>> allowedArcsOf(const Problem& problem) {
     return allowed;
 }
 
+// ManipulationModel ids, from 1 (0 marks a thread that has no data yet).
+std::atomic<std::uint64_t> nextModelId{1};
+
 // The defaults' shares of eps_pen: the detector and the finger disks tolerate half of it, and a
 // back-off onto a new contact ends within a twentieth of it.
 constexpr double kPenetrationShare = 0.5;
@@ -66,7 +70,10 @@ PhysicsParameters PhysicsParameters::forProblem(const Problem& problem) {
 ManipulationModel::ManipulationModel(Problem problem) : ManipulationModel(problem, PhysicsParameters::forProblem(problem)) {}
 
 ManipulationModel::ManipulationModel(Problem problem, PhysicsParameters parameters)
-    : problem_(std::move(problem)), parameters_(parameters), mechanics_(MechanicsModel::fromProblem(problem_)) {
+    : problem_(std::move(problem)),
+      parameters_(parameters),
+      mechanics_(MechanicsModel::fromProblem(problem_)),
+      id_(nextModelId++) {
     // The planner must see every pair the plan checker pairs, and stay below its penetration limit.
     const double maxPenetration = ObjectTolerances::forArea(problem_.objectOutline.area()).penetration;
     CMGP_THROW_UNLESS(parameters_.contacts.contactBand > 0.0 && parameters_.contacts.contactBand <= kPlanPairingBand,
@@ -84,6 +91,18 @@ ManipulationModel::ManipulationModel(Problem problem, PhysicsParameters paramete
 }
 
 ManipulationModel::~ManipulationModel() = default;
+
+ManipulationData& ManipulationModel::threadData() const {
+    // A data per call instead costs about 1 us of a 2-3 us integration step in allocations (the
+    // mode QP's workspace; MechanicsBenchmark step/*), about 15 % of a stock OMPL planner's run.
+    thread_local std::uint64_t owner = 0;
+    thread_local std::optional<ManipulationData> data;
+    if (owner != id_) {
+        data.emplace(createData());
+        owner = id_;
+    }
+    return *data;
+}
 
 Contact ManipulationModel::fingerContact(double s) const {
     const Outline::Point p = problem_.objectOutline.at(s);

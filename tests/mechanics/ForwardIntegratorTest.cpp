@@ -14,6 +14,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cmgp/common/PlanTolerances.h"
@@ -500,6 +501,23 @@ TEST(ManipulationModel, DataIsScratchOnly) {
     PhysicsParameters bad = model.parameters();
     bad.modeQp.forceRegularization = 0.0;
     CMGP_EXPECT_THROW_WITH(ManipulationModel(model.problem(), bad), "forceRegularization");
+}
+
+// threadData() belongs to the calling thread, and is made again when the thread asks for another
+// model's (here one of another mass, so the data's mechanics tell the two apart).
+TEST(ManipulationModel, ThreadDataBelongsToTheCallingThread) {
+    const ManipulationModel light(blockOnFloor({}));
+    Problem heavyBlock = blockOnFloor({});
+    heavyBlock.mass = 2.0;
+    const ManipulationModel heavy(heavyBlock);
+    const ManipulationData* mine = &light.threadData();
+    EXPECT_EQ(&light.threadData(), mine);
+    bool distinct = false;
+    std::thread([&] { distinct = &light.threadData() != mine; }).join();
+    EXPECT_TRUE(distinct);
+    EXPECT_EQ(heavy.threadData().modeQp().model().gravityForce_W, heavy.mechanics().gravityForce_W);
+    EXPECT_EQ(light.threadData().modeQp().model().gravityForce_W, light.mechanics().gravityForce_W);
+    EXPECT_NE(light.mechanics().gravityForce_W, heavy.mechanics().gravityForce_W);
 }
 
 // Problem 05, the state the planner reached with seed 9 right after relocating a finger (before

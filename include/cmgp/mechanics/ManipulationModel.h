@@ -8,6 +8,7 @@
  * one per thread.
  */
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -135,6 +136,15 @@ public:
      */
     ManipulationData createData() const { return ManipulationData(mechanics_, parameters_.modeQp); }
 
+    /**
+     * \brief The calling thread's own data for this model, made on first use, for the callbacks
+     * OMPL calls const from every planner that shares a SpaceInformation (the propagator, the
+     * physics validity checker), which can neither own one data nor take one. A thread keeps one
+     * data, for the model it used last; code that can own its data should (createData()).
+     * @return a data that only the calling thread uses, valid until it asks for another model's
+     */
+    ManipulationData& threadData() const;
+
 private:
     Problem problem_;
     PhysicsParameters parameters_;
@@ -142,6 +152,7 @@ private:
     std::unique_ptr<ContactDetector> detector_;
     std::vector<std::pair<double, double>> allowedArcs_;
     std::unique_ptr<const ForwardIntegrator> integrator_;  ///< refers to *detector_
+    std::uint64_t id_;  ///< unique in the process, so threadData() never serves another model's data
 };
 
 }  // namespace cmgp

@@ -17,8 +17,8 @@ namespace cmgp {
  * and durations count steps): a move is one ForwardIntegrator::step() with the fingers held (it
  * holds the state, a deterministic fixed point, when the contact set changes under it, the QP has
  * no motion or a finger would collide); a relocation sets the fingers; a hold does nothing.
- * Deterministic and thread-safe (each call solves in a ManipulationData of its own; a step depends
- * on nothing but the state and the control). A step returns theta in [-pi, pi), which the state stores unchanged,
+ * Deterministic and thread-safe (each thread solves in its own ManipulationData,
+ * ManipulationModel::threadData(); a step depends on nothing but the state and the control). A step returns theta in [-pi, pi), which the state stores unchanged,
  * so every step of a replay starts from the very pose ForwardIntegrator::integrate() stepped from,
  * and OMPL's re-propagation check of a PathControl reproduces the planner's edges bit for bit.
  */

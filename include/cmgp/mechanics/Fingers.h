@@ -1,11 +1,9 @@
 #pragma once
 
-/**
- * \file
- * \brief Fingers with identity: one entry per finger, in finger order, empty while the finger is
- * off the object. Finger i is the i-th finger of the problem everywhere (state, controls,
- * integrator, plan), so per-finger rules such as workspace i apply to it by index.
- */
+/// \file
+/// \brief Fingers with identity: one entry per finger, in finger order, empty while the finger is
+/// off the object. Finger i is the problem's i-th finger everywhere (state, controls, integrator,
+/// plan), so per-finger rules such as workspace i apply to it by index.
 
 #include <optional>
 #include <vector>
@@ -20,12 +18,9 @@ using FingerCoordinates = std::vector<std::optional<double>>;
 /// Per finger: its contact, point p_OC on the outline [m] and inward normal n_O, object frame.
 using FingerContacts = std::vector<std::optional<Contact>>;
 
-/**
- * The fingers that touch the object, as the mode QP takes them (their forces come back in this
- * order).
- * @param[in] fingers one entry per finger
- * @return the contacts of the fingers on the object, in finger order
- */
+/// The fingers that touch the object, as the mode QP takes them (its finger forces come back in
+/// this order).
+/// @return the contacts of the fingers on the object, in finger order
 inline std::vector<Contact> placedContacts(const FingerContacts& fingers) {
     std::vector<Contact> placed;
     placed.reserve(fingers.size());

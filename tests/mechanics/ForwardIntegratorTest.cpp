@@ -467,7 +467,7 @@ TEST(ForwardIntegrator, BudgetAndTermination) {
     EXPECT_STREQ(integrationStopName(IntegrationStop::kChattering), "chattering");
 }
 
-// A mode with more states than contacts is rejected.
+// A mode with more states than contacts, and more fingers than workspaces, are rejected.
 TEST(ForwardIntegrator, RejectsAModeOfTheWrongSize) {
     const Problem problem = blockOnFloor({});
     const ContactDetector detector(problem.objectPieces, environmentOf(problem));
@@ -478,6 +478,16 @@ TEST(ForwardIntegrator, RejectsAModeOfTheWrongSize) {
     ForwardIntegratorParameters bad;
     bad.maxStepL1 = 0.3;
     CMGP_EXPECT_THROW_WITH(ForwardIntegrator(problem, detector, bad), "maxStepL1");
+
+    // Finger i is held to workspace i: a finger without one is an error, not an unbounded finger.
+    Problem confined = problem;
+    confined.fingerWorkspaces.assign(2, Box2{Vector2(-5.0, -5.0), Vector2(5.0, 5.0)});
+    const ForwardIntegrator held(confined, detector);
+    const FingerContacts three{finger(-1.0, 0.0, 1.0, 0.0), std::nullopt, std::nullopt};
+    const auto integrateThree = [&] {
+        held.integrate(data, problem.start, ContactMode::fromString("rr"), three, Pose2(3.0, 0.5, 0.0));
+    };
+    CMGP_EXPECT_THROW_WITH(integrateThree(), "3 fingers but 2 finger workspaces");
 }
 
 // The model's integrator is shared and the data is scratch only: one data that has already

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cmgp/common/Exception.h"
 #include "cmgp/common/ScopedTimer.h"
 #include "cmgp/common/Types.h"
 #include "cmgp/mechanics/StabilityMargin.h"

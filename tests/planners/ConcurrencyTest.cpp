@@ -6,6 +6,8 @@
 //   reading every progress property and the statistics; both solutions are valid plans;
 // - the same through ompl::tools::ParallelPlan on one shared ProblemDefinition, and through
 //   ManipulationSetup::solveInParallel (PlannerRace, `cmgp plan --threads`);
+// - OMPL's control RRT and KPIECE1 on one SpaceInformation through ParallelPlan: both propagate
+//   through its one propagator at once;
 // - for every planner ManipulationSetup offers, a termination fired from another thread while
 //   solve() is extending the tree ends the solve. Timing is not asserted here (the 50 ms latency
 //   bound is measured by benchmarks/TerminationBenchmark.cpp); the test only guards against a hang
@@ -168,6 +170,33 @@ TEST(Concurrency, ParallelPlanRunsTwoPlannersOnOneProblemDefinition) {
     EXPECT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(reader.badValues(), 0u);
     expectValidPlan(setup, pdef);
+}
+
+TEST(Concurrency, StockPlannersShareOnePropagatorAndValidityChecker) {
+    // OMPL's control RRT and KPIECE1 propagate step by step through the one QuasistaticPropagator
+    // of the SpaceInformation they share, each thread solving in its own ManipulationData
+    // (ManipulationModel::threadData()); both stop at the first solution (problem 01 takes them a
+    // fraction of a second), the time limit only guards against a hang. Run under ThreadSanitizer,
+    // this is the test of threadData().
+    ManipulationSetup setup(loadProblem(test::problemPath("01_move_and_pivot_block")));
+    setup.setup();
+    const ompl::base::ProblemDefinitionPtr& pdef = setup.getProblemDefinition();
+    ompl::tools::ParallelPlan parallel(pdef);
+    for (const char* name : {"RRT", "KPIECE1"}) {
+        const ompl::base::PlannerPtr planner = setup.allocatePlanner(name);
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+        parallel.addPlanner(planner);
+    }
+    const ompl::base::PlannerTerminationCondition hang = ompl::base::timedPlannerTerminationCondition(
+        static_cast<double>(std::chrono::duration_cast<std::chrono::seconds>(kHangBound).count()));
+    ASSERT_EQ(parallel.solve(hang, 1, 1, false), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    // Random contact modes give no physically valid plan; what the threads share must still have
+    // propagated every edge as a replay does (OMPL's check() propagates the controls again).
+    const auto* path = pdef->getSolutionPath()->as<ompl::control::PathControl>();
+    ASSERT_NE(path, nullptr);
+    EXPECT_GT(path->getControlCount(), 0u);
+    EXPECT_TRUE(path->check());
 }
 
 TEST(Concurrency, SolveInParallelKeepsTheSolutionOfOneOfItsPlanners) {

@@ -481,6 +481,17 @@ int interruptWhilePlanning(const std::string& problem, const std::string& out, i
     posix_spawn_file_actions_adddup2(&actions, errPipe[1], STDERR_FILENO);
     posix_spawn_file_actions_addclose(&actions, errPipe[0]);
     posix_spawn_file_actions_addclose(&actions, errPipe[1]);
+    // The run starts with SIGINT and SIGTERM at their defaults, whatever this test inherited: a test
+    // runner started in the background of a non-interactive shell ignores SIGINT, and cmgp keeps a
+    // signal ignored at its start ignored (SignalsIgnoredAtStartStayIgnored).
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    sigset_t defaults;
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGINT);
+    sigaddset(&defaults, SIGTERM);
+    posix_spawnattr_setsigdefault(&attributes, &defaults);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
     const std::string executable = CMGP_EXECUTABLE;
     const std::string timeLimit = std::to_string(kHangSeconds);
     std::vector<std::string> arguments{executable, "plan", problem, "--seed", "1", "--time-limit", timeLimit, "--out", out};
@@ -488,8 +499,9 @@ int interruptWhilePlanning(const std::string& problem, const std::string& out, i
     for (std::string& argument : arguments) argv.push_back(argument.data());
     argv.push_back(nullptr);
     pid_t pid = -1;
-    const int spawned = posix_spawn(&pid, executable.c_str(), &actions, nullptr, argv.data(), environ);
+    const int spawned = posix_spawn(&pid, executable.c_str(), &actions, &attributes, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
     close(errPipe[1]);
     if (spawned != 0) {
         close(errPipe[0]);
@@ -519,12 +531,6 @@ int interruptWhilePlanning(const std::string& problem, const std::string& out, i
         planning = awaitProgress(2);
     }
     kill(pid, planning ? signal : SIGKILL);
-    // Read standard error to its end before closing it: a run that reports the interruption must not
-    // die of SIGPIPE instead of the signal.
-    for (ssize_t n = 1; n > 0;) {
-        n = read(errPipe[0], buffer.data(), buffer.size());
-        if (n > 0) err.append(buffer.data(), static_cast<std::size_t>(n));
-    }
     close(errPipe[0]);
     int status = 0;
     waitpid(pid, &status, 0);

@@ -4,7 +4,8 @@
 A citation is a path to a Markdown file (`docs/mechanics.md`, `[cli.md](cli.md#parameters)`, a bare
 `contacts.md` in a code comment) or any path under docs/ or spec/. Each must name a file or folder of
 the repository: a relative path is looked up from the citing file's folder, the repository root and
-docs/; a path that leaves the repository (`../shared/...`) is an offence wherever it points. What
+docs/; a documentation path (a .md file, or one through a docs/ or spec/ folder) that climbs out of
+the repository (`../` past its root, from the citing file) is an offence wherever it points. What
 follows a Markdown citation must exist in that file too:
   - a section: `section 5.3`, `sections 2, 3 and 5`, `§4`, or a bare number (`mechanics.md 4.6`,
     `contacts.md 3.3-3.5`) names a numbered heading (`### 5.3 ...`);
@@ -35,13 +36,12 @@ NOT_DOCUMENTATION = {
 }
 FIXTURE = pathlib.PurePosixPath("tests/doc-references")
 SELF = pathlib.PurePosixPath("scripts/check-doc-references.py")
-OUTSIDE = ("../shared", "/work/shared")
 
 NUMBER = r"\d+(?:\.\d+)*"
 JOIN = r"(?:\s*(?:-|–|,|/|and|or|to)\s*)"
 REFERENCE = re.compile(r"(?<![\w./-])((?:\.\./)*(?:[\w.-]+/)*[\w-][\w.-]*\.md)(?:#([\w-]+))?(?![\w-])")
 DOCS_PATH = re.compile(r"(?<![\w./-])((?:docs|spec)/[\w./*-]*[\w*-])")
-OUTSIDE_PATH = re.compile(r"(?:\.\./)+shared\b[\w./-]*|/work/shared\b[\w./-]*")
+UP_PATH = re.compile(r"(?<![\w./-])((?:\.\./)+[\w.-]+(?:/[\w.-]+)*)")
 # What may follow a citation: closing brackets or quotes, then a comma, then the part cited.
 LEAD = r"^[\])`'*]*,?\s*"
 SECTIONS = re.compile(LEAD + r"(?:sections?|§)\s*(" + NUMBER + r"(?:" + JOIN + NUMBER + r")*)")
@@ -183,18 +183,23 @@ class Checker:
 
     def check_line(self, path: pathlib.Path, number: int, line: str, next_line: str):
         where = f"{path.relative_to(self.root).as_posix()}:{number}"
-        for match in OUTSIDE_PATH.finditer(line):
-            self.offence(where, f"cites {match.group(0)}, outside the repository")
+        for match in UP_PATH.finditer(line):
+            cited = match.group(1)
+            parts = cited.split("/")
+            if not (cited.endswith(".md") or "docs" in parts or "spec" in parts):
+                continue
+            climbed = (path.parent / cited).resolve()
+            if climbed != self.root and self.root not in climbed.parents:
+                self.offence(where, f"cites {cited}, outside the repository")
         cited_spans = []
         for match in REFERENCE.finditer(line):
             cited, anchor = match.group(1), match.group(2)
             cited_spans.append(match.span())
-            if cited in NOT_DOCUMENTATION or cited.rsplit("/", 1)[-1] in NOT_DOCUMENTATION or cited.startswith(OUTSIDE):
+            if cited in NOT_DOCUMENTATION or cited.rsplit("/", 1)[-1] in NOT_DOCUMENTATION:
                 continue
             target = self.resolve(cited, path)
             if target == "outside":
-                self.offence(where, f"cites {cited}, outside the repository")
-                continue
+                continue  # reported with the other paths that climb out (UP_PATH)
             if target is None:
                 self.offence(where, f"cites {cited}, which is not in the repository")
                 continue

@@ -579,7 +579,8 @@ std::vector<Contact> ContactDetector::contacts(const Pose2& X_WO) const {
     const Ring& body = impl.objectRing;
     Polygon objectVertices = transformPolygon(body.vertices, X_WO);
     std::vector<Vector2> objectNormals(body.outwardNormals.size());
-    for (std::size_t i = 0; i < objectNormals.size(); ++i) objectNormals[i] = X_WO.rotateVector(body.outwardNormals[i]);
+    const Matrix2 R_WO = X_WO.rotation();
+    for (std::size_t i = 0; i < objectNormals.size(); ++i) objectNormals[i] = R_WO * body.outwardNormals[i];
 
     // Only rings and edges whose boxes, grown by the feature reach, meet the object's box can make a
     // contact; vertex k of a ring is in the box of its edge k.

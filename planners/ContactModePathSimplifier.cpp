@@ -75,6 +75,32 @@ PlanQuality ContactModePathSimplifier::quality(const ompl::control::PathControl&
     return planQuality(buildPlan(*space_, &path, {}));
 }
 
+PlanQuality ContactModePathSimplifier::qualityBound(const ompl::base::State* start, const std::vector<Hop>& hops) const {
+    PlanQuality bound;
+    Pose2 pose = ManipulationStateSpace::pose(start);
+    FingerCoordinates fingers = space_->fingers(start);
+    for (const Hop& hop : hops) {
+        // A relocation step wherever pathOf() writes one.
+        if (hop.fingers != fingers) ++bound.relocations;
+        fingers = hop.fingers;
+        // The triangle inequality: the steps of a move are at least as long as the move from its
+        // start to its end, in each coordinate (theta by its shortest turn).
+        bound.length += std::abs(hop.end.x() - pose.x()) + std::abs(hop.end.y() - pose.y()) +
+                        std::abs(wrapAngle(hop.end.theta - pose.theta));
+        pose = hop.end;
+    }
+    return bound;
+}
+
+bool ContactModePathSimplifier::cannotWin(const ompl::base::State* start, const std::vector<Hop>& hops,
+                                          double cost, const PlanQuality& quality) const {
+    // The hops' relocations are the plan's, mode switches are at least 0 and the length is at least
+    // the bound's (up to rounding of the replayed poses, which the strict comparisons leave room for:
+    // a shortcut must win by more than kCostTolerance).
+    const PlanQuality bound = qualityBound(start, hops);
+    return costOf(bound) >= cost || bound.length > quality.length + 2.0 * kCostTolerance;
+}
+
 std::vector<ContactModePathSimplifier::Hop> ContactModePathSimplifier::hopsOf(
     const ompl::control::PathControl& path) const {
     std::vector<Hop> hops;
@@ -200,7 +226,10 @@ bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vec
         if (!toGoal && weightedDistance(end, target, l) > kNodeReachTolerance * l) return false;
         std::vector<Hop> candidate(hops.begin(), hops.begin() + static_cast<std::ptrdiff_t>(i));
         candidate.push_back(Hop{space_->fingers(edge.fingers), edge.motion.command, edge.motion.steps(), end});
-        if (!finishFrom(candidate, rest, terminate)) return false;
+        // Most candidates lose on a bound of their cost alone: then the rest of the path is not
+        // integrated again (before the rest, the bound of the hops so far) nor replayed as a plan.
+        if (cannotWin(start, candidate, cost, quality)) return false;
+        if (!finishFrom(candidate, rest, terminate) || cannotWin(start, candidate, cost, quality)) return false;
         const PlanQuality candidateQuality = this->quality(*pathOf(start, candidate));
         const double candidateCost = costOf(candidateQuality);
         if (candidateCost >= cost - kCostTolerance || candidateQuality.length > quality.length + kCostTolerance) {

@@ -127,6 +127,12 @@ private:
     bool inGoal(const Pose2& X_WO) const;
     Pose2 goalTarget(const Pose2& from, const Pose2& pathEnd) const;
     double costOf(const PlanQuality& quality) const;
+    /// A lower bound of the quality of the plan `hops` build from `start`: its relocations, no mode
+    /// switches, and the length of straight moves between the hops' ends.
+    PlanQuality qualityBound(const ompl::base::State* start, const std::vector<Hop>& hops) const;
+    /// Whether a plan of `hops` is sure to cost at least `cost` or be longer than `quality`.
+    bool cannotWin(const ompl::base::State* start, const std::vector<Hop>& hops, double cost,
+                   const PlanQuality& quality) const;
 
     ompl::control::SpaceInformationPtr si_;
     const ManipulationStateSpace* space_;

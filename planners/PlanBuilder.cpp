@@ -21,7 +21,7 @@ using Kind = ContactModeControlSpace::Kind;
 struct Outgoing {
     std::vector<Contact> contacts_W;
     ContactMode mode;
-    std::vector<Vector2> fingerForces;       // one per finger on the object, finger order
+    FingerForces fingerForces;               // one per finger, empty while it is off the object
     std::vector<Vector2> environmentForces;  // one per contact
 };
 
@@ -40,7 +40,7 @@ Outgoing staticOutgoing(const ManipulationModel& model, ManipulationData& data, 
     const FingerContacts fingers_O = model.fingerContacts(fingers);
     const ForwardIntegrator& integrator = model.integrator();
     const IntegrationState rest = integrator.restState(data, pose, fingers_O)
-                                      .value_or(integrator.unsupportedState(pose, placedContacts(fingers_O).size()));
+                                      .value_or(integrator.unsupportedState(pose, fingers_O));
     return Outgoing{rest.contacts_W, rest.mode, rest.fingerForces, rest.environmentForces};
 }
 
@@ -49,23 +49,22 @@ PlanStep toPlanStep(const ManipulationModel& model, const Draft& draft, const Po
     step.pose = outputPose;
     step.event = draft.event;
     const Outgoing& out = *draft.outgoing;
-    const auto fingersOn = static_cast<std::size_t>(std::count_if(
-        draft.fingers.begin(), draft.fingers.end(), [](const std::optional<double>& s) { return s.has_value(); }));
-    // Forces are optional in a plan: written when the motion came with a complete set.
-    const bool withForces = out.fingerForces.size() == fingersOn &&
-                            out.environmentForces.size() == out.contacts_W.size() &&
-                            fingersOn + out.contacts_W.size() > 0;
-    std::size_t onObject = 0;
-    for (const std::optional<double>& s : draft.fingers) {
-        if (!s) {
-            step.fingers.emplace_back();
-            if (withForces) step.fingerForces.emplace_back();
-            continue;
+    // Forces are optional in a plan: written when the motion came with a complete set, one per
+    // finger on the object (and none for a finger off it) and one per contact.
+    bool fingerForcesMatch = out.fingerForces.size() == draft.fingers.size();
+    std::size_t fingersOn = 0;
+    for (std::size_t i = 0; i < draft.fingers.size(); ++i) {
+        if (draft.fingers[i]) ++fingersOn;
+        if (fingerForcesMatch && out.fingerForces[i].has_value() != draft.fingers[i].has_value()) {
+            fingerForcesMatch = false;
         }
-        step.fingers.emplace_back(model.problem().objectOutline.at(*s).point);
-        if (withForces) step.fingerForces.emplace_back(out.fingerForces.at(onObject));
-        ++onObject;
     }
+    const bool withForces = fingerForcesMatch && out.environmentForces.size() == out.contacts_W.size() &&
+                            fingersOn + out.contacts_W.size() > 0;
+    for (const std::optional<double>& s : draft.fingers) {
+        step.fingers.push_back(s ? std::optional<Vector2>(model.problem().objectOutline.at(*s).point) : std::nullopt);
+    }
+    if (withForces) step.fingerForces = out.fingerForces;
     for (std::size_t i = 0; i < out.contacts_W.size(); ++i) {
         PlanContact contact;
         contact.point = out.contacts_W[i].point;
@@ -140,15 +139,13 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
             }
         }
         Outgoing outgoing = staticOutgoing(model, data, drafts[k].pose, kept);
-        if (!outgoing.fingerForces.empty()) {
+        if (std::any_of(kept.begin(), kept.end(), [](const std::optional<double>& s) { return s.has_value(); })) {
             // Report the forces on the step's own fingers: the ones being moved carry none.
-            std::vector<Vector2> forces;
-            std::size_t keptIndex = 0;
+            FingerForces forces(kept.size());
             for (std::size_t i = 0; i < kept.size(); ++i) {
-                if (!drafts[k].fingers[i]) continue;
-                forces.push_back(kept[i] ? outgoing.fingerForces[keptIndex++] : Vector2::Zero());
+                if (drafts[k].fingers[i]) forces[i] = kept[i] ? *outgoing.fingerForces[i] : Vector2::Zero();
             }
-            outgoing.fingerForces = forces;
+            outgoing.fingerForces = std::move(forces);
         }
         drafts[k].outgoing = outgoing;
     }

@@ -377,7 +377,8 @@ std::optional<IntegrationStop> ForwardIntegrator::fingerStop(const Pose2& X_WO, 
     return std::nullopt;
 }
 
-IntegrationState ForwardIntegrator::moveState(const PoseContacts& here, const ModeQpResult& qp) const {
+IntegrationState ForwardIntegrator::moveState(const PoseContacts& here, const FingerContacts& fingers_O,
+                                              const ModeQpResult& qp) const {
     // A tracked contact is labelled with its commanded state, which evaluate() has held it to along
     // the exact motion, unless it is not touching: then it carries nothing and separates. Contacts
     // the command does not track carry nothing either.
@@ -392,7 +393,7 @@ IntegrationState ForwardIntegrator::moveState(const PoseContacts& here, const Mo
         state.environmentForces[i] = qp.environmentForces[t];
     }
     state.mode = ContactMode(std::move(labels));
-    state.fingerForces = qp.fingerForces;
+    state.fingerForces = perFinger(fingers_O, qp.fingerForces);
     return state;
 }
 
@@ -405,12 +406,12 @@ std::optional<IntegrationState> ForwardIntegrator::restState(ManipulationData& d
         data.modeQp().staticEquilibrium(X_WO, toObjectFrame(state.contacts_W, X_WO), placedContacts(fingers_O));
     if (!forces.feasible()) return std::nullopt;
     state.mode = std::move(forces.achievedMode);
-    state.fingerForces = std::move(forces.fingerForces);
+    state.fingerForces = perFinger(fingers_O, forces.fingerForces);
     state.environmentForces = std::move(forces.environmentForces);
     return state;
 }
 
-IntegrationState ForwardIntegrator::unsupportedState(const Pose2& X_WO, std::size_t fingerCount) const {
+IntegrationState ForwardIntegrator::unsupportedState(const Pose2& X_WO, const FingerContacts& fingers_O) const {
     // Nothing holds the object here (only possible at a start that is not at rest): the labels of
     // rest, and no forces.
     IntegrationState state;
@@ -422,7 +423,7 @@ IntegrationState ForwardIntegrator::unsupportedState(const Pose2& X_WO, std::siz
         labels.push_back(contact.distance <= forceGap_ ? ContactState::kFixed : ContactState::kSeparate);
     }
     state.mode = ContactMode(std::move(labels));
-    state.fingerForces.assign(fingerCount, Vector2::Zero());
+    state.fingerForces = perFinger(fingers_O, std::vector<Vector2>(placedContacts(fingers_O).size(), Vector2::Zero()));
     state.environmentForces.assign(state.contacts_W.size(), Vector2::Zero());
     return state;
 }
@@ -434,7 +435,7 @@ void ForwardIntegrator::endAtRest(ManipulationData& data, IntegrationResult& res
     for (;;) {
         std::optional<IntegrationState> rest = restState(data, X_WO, fingers_O);
         if (rest || result.path.empty()) {
-            result.path.push_back(rest ? std::move(*rest) : unsupportedState(X_WO, placedContacts(fingers_O).size()));
+            result.path.push_back(rest ? std::move(*rest) : unsupportedState(X_WO, fingers_O));
             return;
         }
         X_WO = result.path.back().pose;
@@ -557,7 +558,7 @@ StepResult ForwardIntegrator::step(ManipulationData& data, const Pose2& pose, co
     out.landedOnContact = candidate.minUnmatchedDistance <= window;
     out.next = candidate.pose;
     out.V_O = s * xi;
-    out.from = moveState(here, qp);
+    out.from = moveState(here, fingers_O, qp);
     return out;
 }
 
@@ -627,7 +628,7 @@ IntegrationResult ForwardIntegrator::replay(ManipulationData& data, const Pose2&
         X = next.next;
     }
     std::optional<IntegrationState> rest = restState(data, X, fingers_O);
-    result.path.push_back(rest ? std::move(*rest) : unsupportedState(X, placedContacts(fingers_O).size()));
+    result.path.push_back(rest ? std::move(*rest) : unsupportedState(X, fingers_O));
     return result;
 }
 

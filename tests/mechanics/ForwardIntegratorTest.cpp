@@ -80,7 +80,7 @@ ContactMode modeAt(const ContactDetector& detector, const Pose2& X, Pick pick) {
 // Equilibrium and cones of one recorded state: its contacts (world frame, moved into the object
 // frame), its fingers, the recorded forces, gravity or the support wrench of the motion V.
 ::testing::AssertionResult stateIsBalanced(const MechanicsModel& model, const IntegrationState& state,
-                                           const std::vector<Contact>& fingers_O, const Twist2& V) {
+                                           const FingerContacts& fingers_O, const Twist2& V) {
     if (state.mode.size() != state.contacts_W.size() || state.environmentForces.size() != state.contacts_W.size() ||
         state.fingerForces.size() != fingers_O.size()) {
         return ::testing::AssertionFailure() << "state sizes disagree";
@@ -90,8 +90,12 @@ ContactMode modeAt(const ContactDetector& detector, const Pose2& X, Pick pick) {
                                                             : supportWrench(model, V);
     const double tol = 1e-8 * model.forceScale;
     for (std::size_t j = 0; j < fingers_O.size(); ++j) {
-        const Vector2 f = state.fingerForces[j];
-        total += contactWrench(fingers_O[j], f);
+        if (state.fingerForces[j].has_value() != fingers_O[j].has_value()) {
+            return ::testing::AssertionFailure() << "finger " << j << ": a force exactly when it is on the object";
+        }
+        if (!fingers_O[j]) continue;
+        const Vector2 f = *state.fingerForces[j];
+        total += contactWrench(*fingers_O[j], f);
         if (f.x() < -tol || std::abs(f.y()) > model.muManipulator * f.x() + tol ||
             (model.fingerMaxNormalForce && f.x() > *model.fingerMaxNormalForce + tol)) {
             return ::testing::AssertionFailure() << "finger " << j << " force " << f.transpose();
@@ -159,7 +163,6 @@ void expectHonestLabels(const Problem& problem, const ContactDetector& detector,
 void expectValidPath(const Problem& problem, const ContactDetector& detector, const IntegrationResult& result,
                      const FingerContacts& fingers) {
     const MechanicsModel model = MechanicsModel::fromProblem(problem);
-    const std::vector<Contact> fingers_O = placedContacts(fingers);
     ASSERT_FALSE(result.path.empty());
     for (std::size_t k = 0; k < result.path.size(); ++k) {
         const IntegrationState& state = result.path[k];
@@ -178,7 +181,7 @@ void expectValidPath(const Problem& problem, const ContactDetector& detector, co
             expectHonestLabels(problem, detector, state, b);
         }
         if (!unbalanceable) {
-            EXPECT_TRUE(stateIsBalanced(model, state, fingers_O, V)) << "state " << k << " of " << result.path.size();
+            EXPECT_TRUE(stateIsBalanced(model, state, fingers, V)) << "state " << k << " of " << result.path.size();
         }
     }
     if (result.steps() > 0) expectCheckerAccepts(problem, result, fingers);
@@ -203,11 +206,14 @@ void expectCheckerAccepts(Problem problem, const IntegrationResult& result, cons
         PlanStep step;
         step.pose = state.pose;
         step.event = k == 0 ? PlanEvent::kStart : PlanEvent::kMove;
+        FingerForces placedForces;
+        for (std::size_t i = 0; i < fingers.size(); ++i) {
+            if (fingers[i]) placedForces.push_back(state.fingerForces.at(i));
+        }
         for (int f = 0; f < problem.fingerCount; ++f) {
             const auto i = static_cast<std::size_t>(f);
             step.fingers.push_back(i < fingers_O.size() ? std::optional<Vector2>(fingers_O[i].point) : std::nullopt);
-            step.fingerForces.push_back(i < fingers_O.size() ? std::optional<Vector2>(state.fingerForces[i])
-                                                             : std::nullopt);
+            step.fingerForces.push_back(i < fingers_O.size() ? placedForces[i] : std::nullopt);
         }
         for (std::size_t i = 0; i < state.contacts_W.size(); ++i) {
             step.envContacts.push_back(
@@ -370,7 +376,7 @@ TEST(ForwardIntegrator, PlanarPushMovesTowardTheTarget) {
     }
     EXPECT_LE(previous, 2e-3 * problem.characteristicLength());
     // Pushing through the centre: the finger force is the support's f_max, straight up.
-    EXPECT_TRUE(matricesNear(result.path.front().fingerForces[0], Vector2(problem.supportMaxForce, 0.0), 1e-6));
+    EXPECT_TRUE(matricesNear(result.path.front().fingerForces[0].value_or(Vector2::Zero()), Vector2(problem.supportMaxForce, 0.0), 1e-6));
     expectValidPath(problem, detector, result, fingers);
     expectExactReplay(integrator, data, result, fingers);
 }

@@ -5,9 +5,11 @@
 /// off the object. Finger i is the problem's i-th finger everywhere (state, controls, integrator,
 /// plan), so per-finger rules such as workspace i apply to it by index.
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
+#include "cmgp/common/Types.h"
 #include "cmgp/geometry/Contact.h"
 
 namespace cmgp {
@@ -17,6 +19,9 @@ using FingerCoordinates = std::vector<std::optional<double>>;
 
 /// Per finger: its contact, point p_OC on the outline [m] and inward normal n_O, object frame.
 using FingerContacts = std::vector<std::optional<Contact>>;
+
+/// Per finger: its contact force [normal, tangential] [N], empty while the finger is off the object.
+using FingerForces = std::vector<std::optional<Vector2>>;
 
 /// The fingers that touch the object, as the mode QP takes them (its finger forces come back in
 /// this order).
@@ -28,6 +33,16 @@ inline std::vector<Contact> placedContacts(const FingerContacts& fingers) {
         if (finger) placed.push_back(*finger);
     }
     return placed;
+}
+
+/// The forces of placedContacts(fingers), in that order, given back to their fingers.
+inline FingerForces perFinger(const FingerContacts& fingers, const std::vector<Vector2>& placedForces) {
+    FingerForces forces(fingers.size());
+    std::size_t placed = 0;
+    for (std::size_t i = 0; i < fingers.size(); ++i) {
+        if (fingers[i]) forces[i] = placedForces.at(placed++);
+    }
+    return forces;
 }
 
 }  // namespace cmgp

@@ -73,9 +73,9 @@ struct IntegrationState {
     /// a fixed one slips at most half of eps_slip, a sliding one never backwards by more; for the
     /// last state, the mode it rests under (touching contacts fixed).
     ContactMode mode;
-    /// [normal, tangential] [N] per finger on the object, in finger order: forces that balance that
-    /// motion under `mode`
-    std::vector<Vector2> fingerForces;
+    /// Per finger, empty while it is off the object: the force that, with environmentForces,
+    /// balances that motion under `mode`
+    FingerForces fingerForces;
     std::vector<Vector2> environmentForces;  ///< [normal, tangential] [N], per environment contact
 };
 
@@ -306,7 +306,7 @@ public:
      * @param[in] fingerCount the number of fingers on the object
      * @return the state with its contacts, those labels and zero forces
      */
-    IntegrationState unsupportedState(const Pose2& X_WO, std::size_t fingerCount) const;
+    IntegrationState unsupportedState(const Pose2& X_WO, const FingerContacts& fingers_O) const;
 
 private:
     struct PoseContacts;  // the contacts at a pose matched to a command (defined in the .cpp)
@@ -314,7 +314,7 @@ private:
 
     PoseContacts analyse(const Pose2& X_WO, const MoveCommand& command) const;
     Candidate evaluate(const Pose2& X_WO, const PoseContacts& from, const MoveCommand& command) const;
-    IntegrationState moveState(const PoseContacts& here, const ModeQpResult& qp) const;
+    IntegrationState moveState(const PoseContacts& here, const FingerContacts& fingers_O, const ModeQpResult& qp) const;
     void endAtRest(ManipulationData& data, IntegrationResult& result, Pose2 X_WO,
                    const FingerContacts& fingers_O) const;
     Pose2 advance(const Pose2& X_WO, const Twist2& V) const;

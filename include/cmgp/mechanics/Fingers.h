@@ -1,9 +1,8 @@
 #pragma once
 
 /// \file
-/// \brief Fingers with identity: one entry per finger, in finger order, empty while the finger is
-/// off the object. Finger i is the problem's i-th finger everywhere (state, controls, integrator,
-/// plan), so per-finger rules such as workspace i apply to it by index.
+/// \brief Fingers with identity: one entry per finger, in problem order, empty while the finger is
+/// off the object, so finger i (and workspace i) is the same finger in state, controls and plan.
 
 #include <optional>
 #include <vector>
@@ -18,9 +17,8 @@ using FingerCoordinates = std::vector<std::optional<double>>;
 /// Per finger: its contact, point p_OC on the outline [m] and inward normal n_O, object frame.
 using FingerContacts = std::vector<std::optional<Contact>>;
 
-/// The fingers that touch the object, as the mode QP takes them (its finger forces come back in
-/// this order).
-/// @return the contacts of the fingers on the object, in finger order
+/// The contacts of the fingers on the object, in finger order (the order of the mode QP's finger
+/// forces).
 inline std::vector<Contact> placedContacts(const FingerContacts& fingers) {
     std::vector<Contact> placed;
     placed.reserve(fingers.size());

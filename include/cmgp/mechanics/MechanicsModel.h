@@ -1,9 +1,7 @@
 #pragma once
 
-/**
- * \file
- * \brief The physical constants of one problem that the quasi-static mechanics needs.
- */
+/// \file
+/// \brief The physical constants of one problem that the quasi-static mechanics needs.
 
 #include <optional>
 
@@ -30,12 +28,8 @@ struct MechanicsModel {
     /// rules' eps_gap, so that a plan's contacts stay honest when its numbers are rounded.
     double forceGap{std::numeric_limits<double>::infinity()};
 
-    /**
-     * \brief The model of a loaded problem.
-     * @param[in] problem a validated problem
-     * @return its constants; gravity m g when vertical, zero when planar; forceScale the weight, or
-     * f_max in a planar world with a support limit
-     */
+    /// \brief The constants of a validated problem: gravity m g when vertical, zero when planar;
+    /// forceScale the weight, or f_max in a planar world with a support limit.
     static MechanicsModel fromProblem(const Problem& problem);
 };
 

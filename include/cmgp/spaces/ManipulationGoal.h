@@ -1,9 +1,7 @@
 #pragma once
 
-/**
- * \file
- * \brief The problem's goal region as an OMPL goal.
- */
+/// \file
+/// \brief The problem's goal region as an OMPL goal.
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 
@@ -14,38 +12,27 @@
 
 namespace cmgp {
 
-/**
- * \brief The ellipsoid of GoalRegion in (x, y, theta): distanceGoal() = sqrt(sum (d_i / r_i)^2), so
- * the threshold is 1. Sampling yields the goal pose with fingers drawn by the state sampler.
- */
+/// \brief The ellipsoid of GoalRegion in (x, y, theta): distanceGoal() = sqrt(sum (d_i / r_i)^2), so
+/// the threshold is 1. Sampling yields the goal pose with fingers drawn by the state sampler.
 class ManipulationGoal : public ompl::base::GoalSampleableRegion {
 public:
-    /// \brief The goal of `region` in the space of `si`; the threshold is set to 1.
-    /// @param[in] si space information whose state space is a ManipulationStateSpace
-    /// @param[in] region the goal ellipsoid (world frame)
+    /// \brief The goal `region` (world frame) in the space of `si`, a ManipulationStateSpace.
     ManipulationGoal(const ompl::base::SpaceInformationPtr& si, cmgp::GoalRegion region);
 
-    /// \brief The goal ellipsoid.
-    /// @return the region given at construction
+    /// \brief The region given at construction.
     const cmgp::GoalRegion& region() const { return region_; }
-    /// \brief The ellipsoidal distance of the state's object pose (fingers ignored); also lowers
-    /// closestDistance().
-    /// @param[in] state a ManipulationStateSpace state
-    /// @return sqrt(GoalRegion::normalizedDistance()), dimensionless; <= 1 inside
+    /// \brief sqrt(GoalRegion::normalizedDistance()) of the state's object pose, fingers ignored
+    /// (dimensionless, <= 1 inside); also lowers closestDistance().
     double distanceGoal(const ompl::base::State* state) const override;
-    /// \brief The smallest distanceGoal() so far, i.e. how close planning came: OMPL's planners
-    /// and ContactModeRRT test every new state with isSatisfied(), which asks distanceGoal().
-    /// Safe to read while planners run (and with several planners on one goal).
-    /// @return the smallest distance returned since construction or the last
-    /// resetClosestDistance(); +infinity before the first
+    /// \brief The smallest distanceGoal() since construction or resetClosestDistance() (+infinity
+    /// before the first), i.e. how close planning came: every planner tests each new state with
+    /// isSatisfied(), which asks distanceGoal(). Safe to read while planners run.
     double closestDistance() const { return closest_.load(std::memory_order_relaxed); }
     /// \brief Forgets the distances so far (before another solve, for instance).
     void resetClosestDistance();
-    /// \brief A goal state: fingers drawn by the space's default sampler, pose the goal pose.
-    /// @param[out] state a ManipulationStateSpace state
+    /// \brief The goal pose with fingers drawn by the space's default sampler.
     void sampleGoal(ompl::base::State* state) const override;
-    /// \brief Unlimited samples.
-    /// @return the largest unsigned int
+    /// \brief Unlimited: the largest unsigned int.
     unsigned int maxSampleCount() const override;
 
 private:

@@ -1,9 +1,7 @@
 #pragma once
 
-/**
- * \file
- * \brief Geometric validity of a manipulation state.
- */
+/// \file
+/// \brief Geometric validity of a manipulation state.
 
 #include <ompl/base/StateValidityChecker.h>
 
@@ -11,21 +9,16 @@
 
 namespace cmgp {
 
-/**
- * \brief A state is valid when the object penetrates the environment by at most the contact
- * detector's tolerance and every finger on the object is clear of the environment (its disk) and
- * inside its workspace. Thread-safe.
- */
+/// \brief A state is valid when the object penetrates the environment by at most the contact
+/// detector's tolerance and every finger on the object is clear of the environment (its disk) and
+/// inside its workspace. Thread-safe.
 class ManipulationValidityChecker : public ompl::base::StateValidityChecker {
 public:
     /// \brief The checker for the space of `si`.
-    /// @param[in] si space information whose state space is a ManipulationStateSpace
     /// @throws cmgp::Exception if the state space is not a ManipulationStateSpace
     explicit ManipulationValidityChecker(const ompl::base::SpaceInformationPtr& si);
     /// \brief ManipulationModel::poseValid() of the pose and fingerPlacementValid() of every
     /// on-object finger.
-    /// @param[in] state a ManipulationStateSpace state
-    /// @return true when valid
     bool isValid(const ompl::base::State* state) const override;
 
 private:

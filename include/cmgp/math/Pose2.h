@@ -48,11 +48,8 @@ struct Pose2 {
     Vector3 vector() const { return Vector3(translation.x(), translation.y(), theta); }
 };
 
-/// \brief Right-multiplies the exponential of a body displacement: X exp(xi^), i.e.
-/// theta' = theta + omega, p' = p + R(theta) V(omega) v (exact, with a small-angle series).
-/// @param[in] X starting pose X_WO
-/// @param[in] xi body displacement (v_x [m], v_y [m], omega [rad]) in O, applied for unit time
-/// @return the displaced pose; its angle is X.theta + omega, not wrapped
+/// \brief X exp(xi^) for the body displacement xi = (v_x [m], v_y [m], omega [rad]) in O over unit
+/// time: theta' = theta + omega, not wrapped, p' = p + R(theta) V(omega) v (exact, small-angle series).
 Pose2 exponential(const Pose2& X, const Twist2& xi);
 
 /// The true SE(2) logarithm: xi = (v_x [m], v_y [m], omega [rad]) in the frame of X1 = X_WO1 with

@@ -33,10 +33,9 @@ struct ContactFeature {
     friend bool operator!=(const ContactFeature& a, const ContactFeature& b) { return !(a == b); }
 };
 
-/// \brief A contact: point, unit normal pointing *into the object*, signed distance.
-///
-/// The frame is the caller's: ContactDetector returns world-frame contacts (p_WC, n_W); the mechanics
-/// take object-frame contacts (p_OC, n_O), obtained with toObjectFrame().
+/// \brief A contact: point, unit normal pointing *into the object*, signed distance, in the caller's
+/// frame: ContactDetector returns world-frame contacts (p_WC, n_W), the mechanics take object-frame
+/// ones (p_OC, n_O) from toObjectFrame().
 struct Contact {
     Vector2 point{Vector2::Zero()};   ///< contact point [m]
     Vector2 normal{Vector2::UnitY()}; ///< unit normal from the environment into the object

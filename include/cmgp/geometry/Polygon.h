@@ -41,12 +41,10 @@ double distanceToSegment(const Vector2& p, const Vector2& a, const Vector2& b);
 /// outside (> 0), minus the distance to the boundary when inside (<= 0).
 double signedDistanceToConvex(const Vector2& p, const Polygon& convexCcw);
 
-/// \brief The union of polygons of one frame and either orientation (Boost.Geometry), as rings
-/// oriented with the material on their left: outer boundaries counter-clockwise, holes clockwise;
-/// collinear and duplicate vertices removed. The outward normal of every edge a -> b is the
-/// right-hand normal of (b - a).
-/// @return for each connected region its outer ring, then its holes; each starts at its lowest
-/// vertex (smallest y, then x), and degenerate sliver rings are dropped
+/// \brief The union of polygons of one frame and either orientation (Boost.Geometry): for each
+/// connected region its outer ring (counter-clockwise), then its holes (clockwise), each from its
+/// lowest vertex (smallest y, then x), without collinear or duplicate vertices or sliver rings. The
+/// material is on the left, so the outward normal of every edge a -> b is the right-hand normal.
 /// @throws cmgp::Exception if a piece has fewer than 3 vertices
 std::vector<Polygon> unionRings(const std::vector<Polygon>& pieces);
 
@@ -81,10 +79,9 @@ public:
     double project(const Vector2& p) const;
     /// Distance [m] to the nearest edge, inside or outside.
     double distance(const Vector2& p) const;
-    /// \brief The arc interval covered by a segment lying on the outline, whose ends and the outline
-    /// vertices it passes may be off it by `tolerance` [m].
-    /// @return [s0, s1] with s0 in [0, L) and s1 >= s0 (s1 may exceed L when the segment crosses
-    /// vertex 0), or nothing when the segment is not on the outline within tolerance
+    /// \brief The arc interval [s0, s1] of a segment on the outline (its ends and the vertices it passes
+    /// within `tolerance` [m]), s0 in [0, L), s1 >= s0 (beyond L when it crosses vertex 0); nothing
+    /// when the segment is not on the outline.
     std::optional<std::pair<double, double>> arcInterval(const Segment& segment, double tolerance) const;
     /// [m^2], > 0.
     double area() const;

@@ -13,10 +13,8 @@ namespace cmgp {
 
 /// Tolerances of the enumeration.
 struct ModeEnumerationParameters {
-    /// Moment entries of the contact rows are divided by this [m] (scale-free tolerances).
-    double characteristicLength{1.0};
-    /// Sign tolerance on unit-normalised rows (1e-9 exact data; up to 1e-6 for noisy normals).
-    double tolerance{1e-9};
+    double characteristicLength{1.0};  ///< [m] divides the rows' moment entries (scale-free tolerances)
+    double tolerance{1e-9};  ///< sign tolerance on unit-normalised rows (1e-9 exact data; up to 1e-6 noisy)
 };
 
 /// A feasible mode with a twist that realises it.
@@ -35,12 +33,10 @@ struct EnumeratedMode {
 std::vector<EnumeratedMode> enumerateContactModes(const std::vector<Contact>& contacts_O,
                                                   const ModeEnumerationParameters& parameters = {});
 
-/// \brief The mode of twist V_O at the contacts (separate if a.V > tol, else fixed / right / left by
-/// the sign of b.V), with the tolerance relative to the unit-normalised rows and |V|. Duplicate
-/// contacts (same point and normal within 1e-4, as in enumerateContactModes()) are classified as
-/// one and get its letter, so classifyTwist(witness) is the mode of every enumerated witness.
-/// Contacts as for enumerateContactModes(); any positive multiple of V_O gives the same mode; a
-/// penetrating direction (a.V < -tol) is classified by its tangential sign like a contacting one.
+/// \brief The mode of twist V_O (any positive multiple gives the same) at contacts_O: separate if
+/// a.V > tol, else fixed / right / left by the sign of b.V, tol relative to the unit rows and |V|
+/// (so a penetrating direction is classified like a contacting one). Duplicate contacts are
+/// classified as one, as in enumerateContactModes(), so every enumerated witness gets its mode.
 /// @throws cmgp::Exception on invalid parameters or contacts (as enumerateContactModes()) or a
 /// non-finite twist
 ContactMode classifyTwist(const std::vector<Contact>& contacts_O, const Twist2& V_O,

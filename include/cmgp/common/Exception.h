@@ -1,11 +1,8 @@
 #pragma once
 
 /// \file
-/// \brief cmgp's exception type and its two checking macros.
-///
-/// Three tiers of errors: CMGP_ASSERT for invariants (debug builds only); CMGP_THROW_UNLESS for bad
-/// input at public entry points (throws cmgp::Exception, a std::runtime_error, which OMPL's
-/// Benchmark catches); numerical and search outcomes are returned as values, never thrown.
+/// \brief cmgp's exception type and its two checking macros, one per tier of docs/contributing.md,
+/// "Errors" (numerical and search outcomes are values, never thrown).
 
 #include <cassert>
 #include <sstream>
@@ -14,26 +11,21 @@
 
 namespace cmgp {
 
-/// \brief `text` on one line and of bounded length: each control character (a byte below 0x20, or
-/// 0x7f) becomes a C-style escape (a backslash and n, r or t, else a backslash, x and two hex digits);
-/// the text inside each pair of double quotes (a quoted value: a name, a number, a key) keeps at most
-/// 200 bytes and the whole line at most 2000, each cut at a UTF-8 character boundary and marked
-/// "… (N more bytes)"; other bytes are kept.
-///
-/// Every error message passes through it (cmgp::Exception's constructor and the cmgp executable's
-/// error lines), so a line break quoted from a file, a key or an argument cannot break the one-line
-/// "cmgp: error: <file>: <field path>: <what>" contract, and a 10 MB name or a 400-digit number is
-/// not echoed whole.
+/// \brief `text` on one line and of bounded length, so that a line break quoted from a file, key or
+/// argument cannot break the one-line "cmgp: error: <file>: <field path>: <what>" contract and a
+/// 10 MB name is not echoed whole. A control byte (below 0x20, or 0x7f) becomes a C-style escape
+/// (a backslash and n, r or t, else x and two hex digits); each double-quoted value keeps at most
+/// 200 bytes and the line 2000, cut at a UTF-8 character boundary and marked "… (N more bytes)".
+/// Every error message passes through it (cmgp::Exception and the executable's error lines).
 std::string singleLine(const std::string& text);
 
 /// `text` as the readers quote a key or a value of a file in a message: at most 60 bytes, cut at a
 /// UTF-8 character boundary and marked "… (N more bytes)".
 std::string clipForMessage(const std::string& text);
 
-/// \brief The exception thrown for bad input at load time or at a public entry point.
-///
-/// Derived from std::runtime_error, like ompl::Exception, so OMPL's Benchmark catches it. Loader
-/// messages read "<file>: <field path>: <what is wrong>".
+/// \brief The exception for bad input at load time or at a public entry point; a std::runtime_error,
+/// like ompl::Exception, so OMPL's Benchmark catches it. Loader messages read
+/// "<file>: <field path>: <what is wrong>".
 class Exception : public std::runtime_error {
 public:
     /// what() returns singleLine(what).

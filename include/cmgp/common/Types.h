@@ -18,16 +18,11 @@ namespace cmgp {
 
 /// A 2-vector of doubles: a point [m], a direction or a 2D force [N], in the frame its name states.
 using Vector2 = Eigen::Vector2d;
-/// A 3-vector of doubles, e.g. a pose (x [m], y [m], theta [rad]).
-using Vector3 = Eigen::Vector3d;
-/// e.g. a rotation R(theta).
-using Matrix2 = Eigen::Matrix2d;
-/// e.g. a QP block.
-using Matrix3 = Eigen::Matrix3d;
-/// QP variables and multipliers.
-using VectorX = Eigen::VectorXd;
-/// QP data.
-using MatrixX = Eigen::MatrixXd;
+using Vector3 = Eigen::Vector3d;  ///< a 3-vector of doubles, e.g. a pose (x [m], y [m], theta [rad])
+using Matrix2 = Eigen::Matrix2d;  ///< e.g. a rotation R(theta)
+using Matrix3 = Eigen::Matrix3d;  ///< e.g. a QP block
+using VectorX = Eigen::VectorXd;  ///< QP variables and multipliers
+using MatrixX = Eigen::MatrixXd;  ///< QP data
 
 /// Body twist (v_x [m/s], v_y [m/s], omega [rad/s]), or a per-step displacement in the same units
 /// times seconds.

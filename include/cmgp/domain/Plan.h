@@ -45,9 +45,8 @@ struct PlanStep {
     PlanEvent event{PlanEvent::kMove};     ///< how this step was reached from the previous one
 };
 
-/// \brief What a plan costs a robot to execute: finger relocations (each a regrasp, with a risk of
-/// dropping the object), switches of the environment contact mode (each a controller switch) and the
-/// path length.
+/// \brief What a plan costs a robot: relocations (each a regrasp, risking a drop), mode switches (each
+/// a controller switch) and the path length.
 struct PlanQuality {
     std::size_t relocations{0};   ///< steps whose event is "relocate"
     /// consecutive "move" steps whose environment contact modes differ: the labels of the
@@ -83,8 +82,7 @@ struct PlanVerdictViolation {
 /// The writer's own verdict on a plan (the plan's `valid` and `violations` fields).
 struct PlanVerdict {
     std::vector<PlanVerdictViolation> violations;  ///< every broken rule, ordered by step
-    /// No violations.
-    bool valid() const { return violations.empty(); }
+    bool valid() const { return violations.empty(); }  ///< no violations
 };
 
 /// A whole `cmgp-plan/1` plan.
@@ -98,7 +96,6 @@ struct Plan {
     std::optional<PlanVerdict> verdict;
 };
 
-/// Relocations, mode switches and length of a plan's steps.
-PlanQuality planQuality(const Plan& plan);
+PlanQuality planQuality(const Plan& plan);  ///< relocations, mode switches and length of a plan's steps
 
 }  // namespace cmgp

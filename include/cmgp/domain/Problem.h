@@ -92,8 +92,7 @@ struct Problem {
     /// Planner parameter overrides from the `planner:` block, in file order, as strings.
     std::vector<std::pair<std::string, std::string>> plannerParameters;
 
-    /// The force scale: m |g| [N] (vertical) or m * 9.81 [N] (planar).
-    double weight() const;
+    double weight() const;  ///< the force scale: m |g| [N] (vertical) or m * 9.81 [N] (planar)
     /// Half the diagonal of the bounding box of objectPieces [m]; 0 without pieces.
     double characteristicLength() const;
 };

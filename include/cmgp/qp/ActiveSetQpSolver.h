@@ -1,17 +1,11 @@
 #pragma once
 
 /// \file
-/// \brief A dense Goldfarb-Idnani dual active-set QP solver on Eigen.
-///
-/// Solves  min 1/2 x'Hx + g'x  s.t.  A_E x = b_E,  A_I x >= b_I  for small dense problems (up to
-/// ~60 variables and ~100 constraints), H symmetric positive definite.
-///
-/// Departures from textbook GI (Goldfarb & Idnani, Math. Programming 27 (1983) 1-33), following
-/// docs/mechanics.md section 6: rows are scaled to unit norm; zero rows are handled explicitly; a
-/// rank-revealing (column-pivoted QR) pre-pass drops linearly dependent equalities after checking
-/// their consistency; all tolerances are relative; infeasibility comes with a Farkas certificate;
-/// inputs are never modified; the workspace is preallocated and reused, so repeated solves of
-/// problems no larger than the last do not allocate.
+/// \brief A dense Goldfarb-Idnani dual active-set QP solver on Eigen for small problems (up to ~60
+/// variables and ~100 constraints): min 1/2 x'Hx + g'x s.t. A_E x = b_E, A_I x >= b_I, H symmetric
+/// positive definite. Its departures from textbook GI (unit-norm rows, a rank-revealing pre-pass on
+/// the equalities, relative tolerances, Farkas certificates, no allocation once the workspace has
+/// grown) are in docs/mechanics.md section 6.
 
 #include <vector>
 
@@ -57,8 +51,7 @@ struct QpResult {
     VectorX certificateE;
     VectorX certificateI;  ///< y_I (m_I) of the Farkas certificate; see certificateE
 
-    /// status == QpStatus::kOptimal.
-    bool optimal() const { return status == QpStatus::kOptimal; }
+    bool optimal() const { return status == QpStatus::kOptimal; }  ///< status == QpStatus::kOptimal
 };
 
 /// Dense Goldfarb-Idnani solver with a reusable workspace. Not thread-safe: one per thread.
@@ -77,15 +70,11 @@ public:
     /// `parameters` are used as given, not validated.
     explicit ActiveSetQpSolver(Parameters parameters) : parameters_(parameters) {}
 
-    /// As given at construction.
-    const Parameters& parameters() const { return parameters_; }
+    const Parameters& parameters() const { return parameters_; }  ///< as given at construction
 
-    /// \brief Solves a QP of n >= 1 variables. The problem is only read; the workspace is reused.
-    /// `warmStart` lists inequalities to try adding first (e.g. a previous active set); indices out
-    /// of range are ignored.
-    /// @return valid until the next call. x is the optimum (kOptimal), the last iterate
-    ///         (kMaxIterations, with its dual-feasible multipliers; kInfeasible found by the
-    ///         active-set loop) or zero (otherwise).
+    /// \brief Solves a QP of n >= 1 variables, trying the inequalities in `warmStart` first (indices out
+    /// of range ignored). The result is valid until the next call; x is the optimum, the last iterate
+    /// (kMaxIterations, or kInfeasible from the active-set loop) or zero.
     /// @throws cmgp::Exception if H is empty or not square, the dimensions of g, A_E, b_E, A_I, b_I
     ///         disagree with H, or an entry is not finite
     const QpResult& solve(const QpProblem& problem, const std::vector<int>* warmStart = nullptr);

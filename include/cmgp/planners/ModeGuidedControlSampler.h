@@ -1,8 +1,8 @@
 #pragma once
 
 /// \file
-/// \brief The paper's mode-guided extension packaged as an OMPL DirectedControlSampler, and stock
-/// control::RRT using it: isolates the planner loop (OMPL's RRT) from the contact-mode guidance.
+/// \brief The mode-guided extension as an OMPL DirectedControlSampler, and stock control::RRT using it
+/// (which isolates the planner loop from the contact-mode guidance).
 
 #include <ompl/control/DirectedControlSampler.h>
 #include <ompl/control/SpaceInformation.h>
@@ -17,20 +17,14 @@
 
 namespace cmgp {
 
-/// \brief Steers toward a target by contact modes: at the source it enumerates every feasible contact
-/// mode of the environment contacts, integrates each with the source's fingers held toward the
-/// target pose (FORWARD-INTEGRATE, at most the SpaceInformation's maximum control duration in steps)
-/// and keeps the move that ends closest to the target under the state-space distance. When no mode
-/// moves the object (no fingers yet, or the fingers cannot push it) it relocates a random non-empty
-/// subset of fingers to random collision-free points of the allowed outline, but only if the kept
-/// fingers and the environment contacts (all sticking) hold the object in static equilibrium
-/// (CHANGE-MANIP-CONTACT), trying up to relocationAttempts subsets. The reached state is written to
-/// `dest` by re-propagating the chosen control, so it is exactly what OMPL's PathControl::check()
-/// and the plan builder replay. One sampler per planner (it owns an RNG); not thread-safe.
+/// \brief Steers by contact modes: every feasible mode at the source is integrated toward the target
+/// with the fingers held and the move ending closest is kept; when none moves the object, up to
+/// relocationAttempts random finger subsets are tried (CHANGE-MANIP-CONTACT). `dest` is written by
+/// re-propagating the chosen control, so PathControl::check() replays it exactly. One per planner
+/// (it owns an RNG); not thread-safe.
 class ModeGuidedControlSampler : public ompl::control::DirectedControlSampler {
 public:
-    /// Finger subsets tried per relocation.
-    static constexpr unsigned int kDefaultRelocationAttempts = 8;
+    static constexpr unsigned int kDefaultRelocationAttempts = 8;  ///< finger subsets tried per relocation
 
     /// \brief `si`, over a ManipulationStateSpace and a ContactModeControlSpace, must outlive the sampler.
     /// @throws cmgp::Exception if the state space is not a ManipulationStateSpace
@@ -40,9 +34,8 @@ public:
     ModeGuidedControlSampler(const ModeGuidedControlSampler&) = delete;
     ModeGuidedControlSampler& operator=(const ModeGuidedControlSampler&) = delete;
 
-    /// \brief Writes the best control toward the pose of `dest` (the null control when nothing
-    /// works) and the state it reaches into `dest` (a copy of `source` when nothing works or the
-    /// reached state is invalid).
+    /// \brief Writes the best control toward `dest`'s pose and the state it reaches into `dest` (the null
+    /// control and a copy of `source` when nothing works or the reached state is invalid).
     /// @return the control's duration in steps (1 for a relocation); 0 when nothing works
     unsigned int sampleTo(ompl::control::Control* control, const ompl::base::State* source,
                           ompl::base::State* dest) override;
@@ -63,9 +56,8 @@ private:
     ompl::RNG rng_;
 };
 
-/// \brief OMPL's control::RRT with a ModeGuidedControlSampler instead of the SpaceInformation's
-/// directed control sampler (random modes); named "ModeGuidedRRT". Everything else, including
-/// goal_bias and its other parameters, is stock control::RRT.
+/// \brief "ModeGuidedRRT": stock control::RRT, parameters included, with a ModeGuidedControlSampler
+/// instead of the directed control sampler of random modes.
 class ModeGuidedRRT : public ompl::control::RRT {
 public:
     /// `si` over a ManipulationStateSpace and a ContactModeControlSpace.

@@ -16,12 +16,9 @@ struct PathStatistics {
     std::size_t contactModes{0};  ///< distinct contact states along the path (see pathStatistics())
 };
 
-/// \brief Counts the nodes and the contact modes of a path over a ContactModeControlSpace, by the
-/// rule ContactModeRRT applies to its own solutions: every relocation counts (it changes the finger
-/// contacts), a move counts when its environment mode (per contact feature) differs from the
-/// previous move's or follows a relocation, and hold controls count nothing. Works for any planner's
-/// path on a ManipulationSetup whose controls are ContactModeControlSpace::ControlType, so stock
-/// OMPL planners get the same columns.
+/// \brief The counts of any planner's path, as ContactModeRRT counts its own: every relocation counts
+/// as a mode, a move when its per-feature mode differs from the previous move's or follows a
+/// relocation, a hold not at all.
 PathStatistics pathStatistics(const ompl::control::PathControl& path);
 
 }  // namespace cmgp

@@ -34,13 +34,11 @@ inline constexpr double kPlanPlanarBalance = 3e-2;
 /// \brief Rule 7: cone, edge and zero-force conditions hold within this fraction of the force scale.
 inline constexpr double kPlanDeclaredForceTolerance = 1e-4;
 
-/// \brief The checker's tolerances: the plan format's numbers by default (the eps_* that scale with
-/// the object come from ObjectTolerances::forArea of the problem's outline), and the checker's own
-/// numerical choices. Torque limits are the force limits times L = sqrt(object area).
+/// \brief The checker's tolerances, the plan format's numbers by default (eps_* from
+/// ObjectTolerances::forArea); torque limits are the force limits times L = sqrt(object area).
 struct PlanCheckerTolerances {
     double startTolerance{kPlanStartTolerance};          ///< [m, m, rad], per component
-    /// Candidate pairs lie within this of their edge segment at the first pose of a step; pairs
-    /// penetrating up to this deep are still listed (rule 2 reports beyond eps_pen) [m].
+    /// [m] candidate pairs lie within this of their edge segment at a step's first pose, either side.
     double pairingBand{kPlanPairingBand};
     double onOutlineTolerance{kPlanOnOutlineTolerance};  ///< [m]; also the forbidden-segment and workspace slack
     double maxStepLength{kPlanMaxStepLength};            ///< [m + rad]
@@ -57,8 +55,7 @@ struct PlanCheckerTolerances {
 
 /// One broken rule at one step.
 struct PlanViolation {
-    /// Index into Plan::steps: the later step of a transition (rules 3, 4, 6), the step that
-    /// declares them (rule 7: its labels and forces belong to the motion to the next step).
+    /// Index into Plan::steps: the later step of a transition (rules 3, 4, 6), the declaring one (rule 7).
     std::size_t step{0};
     std::string rule;     ///< stable id, see the file comment
     std::string message;  ///< what is wrong, with the numbers and their limits
@@ -68,29 +65,24 @@ struct PlanViolation {
 struct PlanCheckReport {
     std::vector<PlanViolation> violations;  ///< every broken rule, ordered by step
     std::size_t steps{0};  ///< number of steps checked
-    /// The largest gap [m], at either pose of its motion, of an environment contact the plan loads
-    /// with a force (empty when it declares none): what rule 3 holds to eps_gap.
+    /// The largest gap [m], at either pose of its motion, of a contact the plan loads with a force
+    /// (empty when it declares none): what rule 3 holds to eps_gap.
     std::optional<double> largestLoadedGap;
     double gapLimit{0.0};  ///< eps_gap of the problem [m]
-    /// No violations.
-    bool valid() const { return violations.empty(); }
+    bool valid() const { return violations.empty(); }  ///< no violations
     /// How many steps break `rule`, a stable id such as "penetration".
     std::size_t count(const std::string& rule) const;
 };
 
 /// \brief Checks a plan against every rule; `problem`'s name is not compared, and bad plan content is
-/// reported, never thrown. A move's pairs are ContactDetector::contacts() at X_k within the pairing
-/// band, followed to X_k+1 with followPair() and judged sticking or sliding by pairSlip(); the planar
-/// support is the limit surface of docs/mechanics.md 5.4 for the body twist log(X_k^-1 X_k+1).
-/// Declared environment contacts (rule 7) are matched to their step's pairs by point and normal.
+/// reported, never thrown. A move's pairs are followed with ContactDetector::followPair() and judged
+/// by pairSlip(); the planar support is the limit surface (docs/mechanics.md 5.4) of log(X_k^-1 X_k+1).
 /// @throws cmgp::Exception only if ContactDetector rejects the problem's geometry or
 ///         tolerances.pairingBand (never for a loaded problem and the default tolerances)
 PlanCheckReport checkPlan(const Problem& problem, const Plan& plan, const PlanCheckerTolerances& tolerances = {});
 
-/// \brief Rule 5, and the loader's at-rest rule: whether the object is in static equilibrium at X_WO
-/// with the fingers and the environment pairs within eps_gap, all sticking (in the planar world the
-/// support holds a resting object). `problem` must be loaded (outline, centre of mass, environment);
-/// `fingers_O` are finger points p_OF [m], object frame, nullopt (or no entry) = not touching.
+/// \brief Rule 5 (and the loader's at-rest rule) at X_WO with finger points p_OF [m] (nullopt or no
+/// entry: not touching); `problem` must be loaded (outline, centre of mass, environment derived).
 /// @return nothing when at rest; else one clause with the unbalanced force and torque and their limits
 std::optional<std::string> restViolation(const Problem& problem, const Pose2& X_WO,
                                          const std::vector<std::optional<Vector2>>& fingers_O);

@@ -10,9 +10,8 @@
 
 namespace cmgp {
 
-/// \brief Which pair of features touches: an object vertex on an environment edge, or an environment
-/// vertex on an object edge. Stable while the same features stay in contact, so contacts can be
-/// tracked across poses (and a contact mode carried along a motion) independently of their order.
+/// \brief Which vertex touches which edge: stable while the same features stay in contact, so contacts
+/// (and a mode) can be tracked across poses independently of their order.
 struct ContactFeature {
     /// Which body contributes the vertex.
     enum class Kind {
@@ -29,8 +28,7 @@ struct ContactFeature {
         return a.kind == b.kind && a.objectIndex == b.objectIndex && a.environmentRing == b.environmentRing &&
                a.environmentIndex == b.environmentIndex;
     }
-    /// !(a == b).
-    friend bool operator!=(const ContactFeature& a, const ContactFeature& b) { return !(a == b); }
+    friend bool operator!=(const ContactFeature& a, const ContactFeature& b) { return !(a == b); }  ///< !(a == b)
 };
 
 /// \brief A contact: point, unit normal pointing *into the object*, signed distance, in the caller's

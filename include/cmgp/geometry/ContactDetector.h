@@ -1,10 +1,8 @@
 #pragma once
 
 /// \file
-/// \brief Object-environment contacts, penetration and finger clearance (docs/contacts.md section 3).
-/// FCL does only the broadphase and boolean overlaps, behind a pimpl; contact sets, depths and
-/// distances are exact 2D vertex-edge geometry on the unioned outlines, so seams between
-/// environment pieces never create contacts.
+/// \brief Object-environment contacts, penetration and finger clearance by exact 2D geometry on the
+/// unioned outlines, FCL only for the broadphase, behind a pimpl (docs/contacts.md section 3).
 
 #include <memory>
 #include <vector>
@@ -25,23 +23,19 @@ struct ContactDetectorParameters {
 /// thread-safe (several planners may share one detector).
 class ContactDetector {
 public:
-    /// \brief Builds the outlines and the FCL broadphase once, from the convex CCW `objectPieces` (object
-    /// frame O [m]) and `environmentPieces` (world frame W [m]; may be empty).
+    /// \brief From convex CCW pieces [m], the object's in O, the environment's (maybe none) in W.
     /// @throws cmgp::Exception if contactBand is not positive and finite, maxPenetration is negative
     /// or not finite, the object has no pieces, a piece is not convex counter-clockwise, or the
     /// object pieces do not form one connected region without holes
     ContactDetector(const std::vector<Polygon>& objectPieces, const std::vector<Polygon>& environmentPieces,
                     ContactDetectorParameters parameters = {});
     ~ContactDetector();
-    /// A moved-from detector must not be queried.
-    ContactDetector(ContactDetector&& other) noexcept;
-    /// A moved-from detector must not be queried.
-    ContactDetector& operator=(ContactDetector&& other) noexcept;
+    ContactDetector(ContactDetector&& other) noexcept;  ///< a moved-from detector must not be queried
+    ContactDetector& operator=(ContactDetector&& other) noexcept;  ///< a moved-from detector must not be queried
     ContactDetector(const ContactDetector&) = delete;
     ContactDetector& operator=(const ContactDetector&) = delete;
 
-    /// As given at construction.
-    const ContactDetectorParameters& parameters() const;
+    const ContactDetectorParameters& parameters() const;  ///< as given at construction
 
     /// \brief Every pair at X_WO with -maxPenetration <= d <= contactBand (docs/contacts.md 3.3), in the
     /// order given there, world frame (p_WC [m], n_W into the object), with its features. A deeper
@@ -49,34 +43,28 @@ public:
     std::vector<Contact> contacts(const Pose2& X_WO) const;
 
     /// \brief The pair `feature` (from contacts() of this detector) at X_WO whatever its distance, so a
-    /// contact can be followed through a motion (plan-format.md rule 3): p_W [m] on the edge segment,
-    /// n_W into the object, and the signed distance to the *segment* (a vertex past an end of its edge
-    /// measures to that end), `feature` copied through.
+    /// contact can be followed through a motion (plan-format.md rule 3); the distance is to the edge
+    /// *segment*, so a vertex past an end of its edge measures to that end.
     /// @throws cmgp::Exception if an index of `feature` is out of range
     Contact followPair(const ContactFeature& feature, const Pose2& X_WO) const;
 
-    /// \brief The exact slip [m] from X1 to X2 of the object's material contact point relative to the
-    /// environment, along t = (n_y, -n_x) of the pair's normal at X1 (positive = right-slide).
-    /// `feature` must come from contacts() of this detector.
+    /// \brief The exact slip [m] from X1 to X2 of the object's material contact point along t = (n_y, -n_x)
+    /// of the pair's normal at X1 (positive = right-slide); `feature` from contacts() of this detector.
     /// @throws cmgp::Exception if an index of `feature` is out of range
     double pairSlip(const ContactFeature& feature, const Pose2& X1, const Pose2& X2) const;
 
-    /// \brief The exact signed distance of the object to the environment [m]: minus the largest
-    /// penetration depth (per convex pair, by SAT) when overlapping, else the separation; capped at
-    /// `cap` [m] (returned when nothing is closer; pieces farther than max(cap, 0) are not measured).
+    /// \brief The exact signed distance [m] of the object to the environment (minus the SAT penetration
+    /// depth when overlapping), at most `cap` [m]: pieces farther than max(cap, 0) are not measured.
     double signedDistance(const Pose2& X_WO, double cap) const;
 
-    /// \brief Whether `a` and `b` describe one corner contact (object vertex i on environment edge j,
-    /// environment vertex k on object edge e, i an end of e and k an end of j): a contact sliding past
-    /// a corner hands over from one to the other. False for a ring index out of range.
+    /// \brief Whether `a` and `b` are the two descriptions of one corner contact, which a contact sliding
+    /// past the corner hands over between (docs/contacts.md 3.3); false for a ring out of range.
     bool sameCorner(const ContactFeature& a, const ContactFeature& b) const;
 
-    /// Largest penetration depth [m] into any environment piece (exact SAT):
-    /// max(0, -signedDistance(X_WO, 0)), 0 when clear or touching.
+    /// Largest penetration depth [m] into any environment piece: max(0, -signedDistance(X_WO, 0)).
     double penetrationDepth(const Pose2& X_WO) const;
 
-    /// Whether some object piece overlaps or touches some environment piece (FCL collide with
-    /// libccd; the exact 2D test if FCL throws).
+    /// Whether some object piece overlaps or touches some environment piece (FCL, or exact 2D if it throws).
     bool overlaps(const Pose2& X_WO) const;
 
     /// Signed distance [m] of p_W to the nearest environment piece minus `radius` [m]: negative when

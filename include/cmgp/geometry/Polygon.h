@@ -14,11 +14,9 @@
 
 namespace cmgp {
 
-/// A polygon as its vertex list, not closed (the last vertex is not repeated).
-using Polygon = std::vector<Vector2>;
+using Polygon = std::vector<Vector2>;  ///< a polygon as its vertex list, not closed (the last vertex is not repeated)
 
-/// A directed segment [a, b] [m].
-using Segment = std::pair<Vector2, Vector2>;
+using Segment = std::pair<Vector2, Vector2>;  ///< a directed segment [a, b] [m]
 
 /// Shoelace area [m^2], positive for counter-clockwise order; 0 for fewer than 3 vertices.
 double signedArea(const Polygon& polygon);
@@ -37,20 +35,17 @@ Polygon transformPolygon(const Polygon& polygon, const Pose2& X);
 /// Euclidean distance [m]; a == b is allowed (a point).
 double distanceToSegment(const Vector2& p, const Vector2& a, const Vector2& b);
 
-/// The distance [m] from `p` to a convex counter-clockwise polygon in the same frame when p is
-/// outside (> 0), minus the distance to the boundary when inside (<= 0).
+/// Signed distance [m] from `p` to a convex CCW polygon of its frame: > 0 outside, <= 0 inside.
 double signedDistanceToConvex(const Vector2& p, const Polygon& convexCcw);
 
-/// \brief The union of polygons of one frame and either orientation (Boost.Geometry): for each
-/// connected region its outer ring (counter-clockwise), then its holes (clockwise), each from its
-/// lowest vertex (smallest y, then x), without collinear or duplicate vertices or sliver rings. The
-/// material is on the left, so the outward normal of every edge a -> b is the right-hand normal.
+/// \brief The union of polygons of one frame and either orientation (Boost.Geometry): per connected
+/// region its outer ring (CCW), then its holes (CW), material on the left, each from its lowest
+/// vertex (smallest y, then x), without collinear or duplicate vertices or sliver rings.
 /// @throws cmgp::Exception if a piece has fewer than 3 vertices
 std::vector<Polygon> unionRings(const std::vector<Polygon>& pieces);
 
-/// \brief A simple counter-clockwise closed outline with an arc-length parameterisation s in
-/// [0, L) [m], walked counter-clockwise from vertex 0. At a vertex the edge that starts there wins.
-/// Points and normals are in the outline's frame.
+/// \brief A simple counter-clockwise outline, in its own frame, with the arc-length coordinate s in
+/// [0, L) [m] from vertex 0; at a vertex the edge that starts there wins.
 class Outline {
 public:
     /// A point on the outline with its normal and edge.
@@ -65,30 +60,20 @@ public:
     /// @throws cmgp::Exception if `ccwRing` (not closed) has fewer than 3 vertices or no positive area
     explicit Outline(Polygon ccwRing);
 
-    /// Counter-clockwise, vertex 0 at s = 0.
-    const Polygon& vertices() const { return vertices_; }
-    /// L [m].
-    double perimeter() const { return perimeter_; }
-    /// s of vertex i, in [0, L); `i` is not checked.
-    double vertexArc(std::size_t i) const { return cumulative_[i]; }
-    /// s modulo L, in [0, L).
-    double wrap(double s) const;
-    /// `s` is wrapped first; at a vertex, the edge starting there.
-    Point at(double s) const;
+    const Polygon& vertices() const { return vertices_; }  ///< counter-clockwise, vertex 0 at s = 0
+    double perimeter() const { return perimeter_; }  ///< L [m]
+    double vertexArc(std::size_t i) const { return cumulative_[i]; }  ///< s of vertex i, in [0, L); `i` is not checked
+    double wrap(double s) const;  ///< s modulo L, in [0, L)
+    Point at(double s) const;  ///< `s` is wrapped first; at a vertex, the edge starting there
     /// s in [0, L) of the outline point closest to p; the lowest-index edge wins a tie.
     double project(const Vector2& p) const;
-    /// Distance [m] to the nearest edge, inside or outside.
-    double distance(const Vector2& p) const;
-    /// \brief The arc interval [s0, s1] of a segment on the outline (its ends and the vertices it passes
-    /// within `tolerance` [m]), s0 in [0, L), s1 >= s0 (beyond L when it crosses vertex 0); nothing
-    /// when the segment is not on the outline.
+    double distance(const Vector2& p) const;  ///< distance [m] to the nearest edge, inside or outside
+    /// \brief The arc interval [s0, s1], s0 in [0, L), s1 >= s0 (beyond L across vertex 0), of a segment
+    /// on the outline within `tolerance` [m]; nothing when it is not on the outline.
     std::optional<std::pair<double, double>> arcInterval(const Segment& segment, double tolerance) const;
-    /// [m^2], > 0.
-    double area() const;
-    /// The area centroid of the enclosed region [m].
-    Vector2 centroid() const;
-    /// (1 / area) * integral of |x - c| over the enclosed region [m], integrated exactly, for any
-    /// point c (for the uniform-pressure limit surface).
+    double area() const;  ///< [m^2], > 0
+    Vector2 centroid() const;  ///< the area centroid of the enclosed region [m]
+    /// The exact mean distance [m] of the enclosed area from c (for the uniform-pressure limit surface).
     double meanDistanceFrom(const Vector2& c) const;
 
 private:

@@ -7,8 +7,7 @@
 
 namespace cmgp {
 
-/// `angle` minus a multiple of 2 pi, in (-pi, pi] [rad]; `angle` must be finite.
-double wrapAngle(double angle);
+double wrapAngle(double angle);  ///< `angle` minus a multiple of 2 pi, in (-pi, pi] [rad]; `angle` must be finite
 
 /// \brief A rigid transform of the plane: X_AB maps coordinates in B to coordinates in A,
 /// p_A = R(theta) p_B + translation.
@@ -20,29 +19,19 @@ struct Pose2 {
     Pose2() = default;
     /// Origin (x, y) [m] of B in A; `angle` [rad] is stored as given.
     Pose2(double x, double y, double angle) : translation(x, y), theta(angle) {}
-    /// Origin p [m] of B in A.
-    Pose2(const Vector2& p, double angle) : translation(p), theta(angle) {}
+    Pose2(const Vector2& p, double angle) : translation(p), theta(angle) {}  ///< origin p [m] of B in A
 
-    /// [m]
-    double x() const { return translation.x(); }
-    /// [m]
-    double y() const { return translation.y(); }
+    double x() const { return translation.x(); }  ///< [m]
+    double y() const { return translation.y(); }  ///< [m]
 
-    /// R(theta) = [[cos, -sin], [sin, cos]].
-    Matrix2 rotation() const;
-    /// p_A = R(theta) p_B + translation [m].
-    Vector2 transformPoint(const Vector2& p_B) const;
-    /// R(theta) v_B, expressed in A (any unit).
-    Vector2 rotateVector(const Vector2& v_B) const;
-    /// p_B = R(theta)^T (p_A - translation) [m].
-    Vector2 inverseTransformPoint(const Vector2& p_A) const;
-    /// R(theta)^T v_A, expressed in B (any unit).
-    Vector2 inverseRotateVector(const Vector2& v_A) const;
+    Matrix2 rotation() const;  ///< R(theta) = [[cos, -sin], [sin, cos]]
+    Vector2 transformPoint(const Vector2& p_B) const;  ///< p_A = R(theta) p_B + translation [m]
+    Vector2 rotateVector(const Vector2& v_B) const;  ///< R(theta) v_B, expressed in A (any unit)
+    Vector2 inverseTransformPoint(const Vector2& p_A) const;  ///< p_B = R(theta)^T (p_A - translation) [m]
+    Vector2 inverseRotateVector(const Vector2& v_A) const;  ///< R(theta)^T v_A, expressed in B (any unit)
 
-    /// X_AB * X_BC = X_AC; its angle is theta + X_BC.theta, not wrapped.
-    Pose2 operator*(const Pose2& X_BC) const;
-    /// X_BA, with angle -theta.
-    Pose2 inverse() const;
+    Pose2 operator*(const Pose2& X_BC) const;  ///< X_AB * X_BC = X_AC; its angle is theta + X_BC.theta, not wrapped
+    Pose2 inverse() const;  ///< X_BA, with angle -theta
 
     /// (x [m], y [m], theta [rad]).
     Vector3 vector() const { return Vector3(translation.x(), translation.y(), theta); }

@@ -60,9 +60,8 @@ const char* integrationStopName(IntegrationStop stop);
 struct IntegrationState {
     Pose2 pose;                        ///< X_WO
     std::vector<Contact> contacts_W;   ///< environment contacts at this pose, world frame
-    /// Mode of the motion to the next state, per contact of contacts_W, true of the exact motion: a
-    /// contact with gap > MechanicsModel::forceGap separates force-free, a fixed one slips at most
-    /// eps_slip / 2, a sliding one never backwards by more. The last state: the mode it rests under.
+    /// Mode of the motion to the next state, per contact of contacts_W, true of the exact motion
+    /// (docs/mechanics.md 7.3 item 8); for the last state, the mode it rests under.
     ContactMode mode;
     std::vector<Vector2> fingerForces;  ///< [normal, tangential] [N] per finger on the object, balancing that motion
     std::vector<Vector2> environmentForces;  ///< [normal, tangential] [N], per environment contact
@@ -74,14 +73,12 @@ struct FeatureMode {
     ContactState state{ContactState::kFixed};  ///< its state under the motion
 };
 
-/// \brief What a step needs besides the pose and fingers: the mode per contact feature (so it survives
+/// \brief What a step needs besides the pose and fingers: the mode per contact feature (it survives
 /// contacts reordering or vanishing) and the target with an unwrapped theta (the turn direction is
-/// fixed once). A step is a pure function of (pose, fingers, command), periodic in theta, so OMPL's
-/// step-wise StatePropagator (theta in [-pi, pi)) replays an edge exactly.
+/// fixed once), so OMPL's step-wise propagation replays an edge (docs/mechanics.md 7.3 items 6, 9).
 struct MoveCommand {
     std::vector<FeatureMode> mode;  ///< one entry per environment contact at the start pose
-    /// X_WO to move toward; v_d uses target.theta - theta, theta unwrapped around thetaCentre
-    Pose2 target;
+    Pose2 target;  ///< X_WO to move toward; v_d uses target.theta - theta, theta unwrapped around thetaCentre
     double thetaCentre{0.0};  ///< [rad] the middle of the commanded turn, start theta + turn / 2
 };
 
@@ -111,9 +108,8 @@ struct IntegrationResult {
     std::size_t steps() const { return path.empty() ? 0 : path.size() - 1; }
 };
 
-/// \brief Forward integration for one problem. Immutable once built (a ManipulationModel holds one
-/// and shares it between threads): a call that solves a mode QP writes only the ManipulationData it
-/// is given, so concurrent calls need one data each (ManipulationModel::createData()).
+/// \brief Forward integration for one problem, immutable once built and shared between threads: a call
+/// that solves a mode QP writes only the ManipulationData it is given, one per thread.
 class ForwardIntegrator {
 public:
     /// \brief Copies what the steps need from the problem (finger radius and workspaces, length and
@@ -128,28 +124,25 @@ public:
     /// \brief The parameters given at construction.
     const ForwardIntegratorParameters& parameters() const { return parameters_; }
 
-    /// \brief The command for moving from `start` toward `target` (only its angle modulo 2 pi
-    /// matters) under `mode`, one state per contact at `start` in detector order. Theta turns the
-    /// short way, or by the complement the other way when `longWayRound`: the command's target angle
-    /// is start.theta + turn, its thetaCentre start.theta + turn / 2 [rad].
+    /// \brief The command for moving from `start` toward `target` (its angle modulo 2 pi) under `mode`,
+    /// one state per contact at `start` in detector order; theta turns the short way, or by the
+    /// complement the other way when `longWayRound`, and is unwrapped to start.theta + turn [rad].
     /// @throws cmgp::Exception if mode.size() differs from the number of contacts at `start`
     MoveCommand moveCommand(const Pose2& start, const ContactMode& mode, const Pose2& target,
                             bool longWayRound = false) const;
 
-    /// \brief One step from `pose` (X_WO) with the fingers fixed, as docs/mechanics.md 7.3 describes
-    /// (contact matching by features, back-off onto a new contact, halving while a maintained contact
-    /// drifts). Every pose it evaluates and returns has theta in [-pi, pi), so it is the same function
-    /// of a pose from integrate() or from an OMPL state. `data` is the calling thread's workspace.
+    /// \brief One step from `pose` (X_WO) with the fingers fixed, as docs/mechanics.md 7.3 describes.
+    /// Every pose it evaluates and returns has theta in [-pi, pi), so it is the same function of a pose
+    /// from integrate() or from an OMPL state. `data` is the calling thread's workspace.
     /// @throws cmgp::Exception if the pose, the target or a finger contact is not finite (ModeQp), or
     /// there are more fingers than finger workspaces
     StepResult step(ManipulationData& data, const Pose2& pose, const FingerContacts& fingers_O,
                     const MoveCommand& command) const;
 
     /// \brief Repeats step() until a stop of docs/mechanics.md 7.3 holds, and ends the path at the last
-    /// pose where the fingers and the touching contacts (fixed) hold the object, so every edge ends
-    /// where fingers may be relocated or a plan may end (a start nothing holds: an empty path).
-    /// `maxSteps` 0 means ceil(10 dist / h) + 10, dist the weighted distance to the target [m] and
-    /// h = stepLength l; `terminate` is polled before every step.
+    /// pose where the object rests, so that fingers may be relocated or a plan may end there.
+    /// `maxSteps` 0 means ceil(10 dist / h) + 10 (dist to the target [m], weighted; h = stepLength l);
+    /// `terminate` is polled before every step.
     /// @throws cmgp::Exception as step()
     IntegrationResult integrate(ManipulationData& data, const Pose2& start, const FingerContacts& fingers_O,
                                 const MoveCommand& command, std::size_t maxSteps = 0,
@@ -170,9 +163,8 @@ public:
     IntegrationResult replay(ManipulationData& data, const Pose2& start, const FingerContacts& fingers_O,
                              const MoveCommand& command, std::size_t steps) const;
 
-    /// \brief The object at rest at X_WO: static equilibrium with the fingers and the touching
-    /// contacts sticking (ModeQp::staticEquilibrium(), plan rules 4 and 5), the others separate.
-    /// Empty when nothing holds the object there.
+    /// \brief The object at rest at X_WO (ModeQp::staticEquilibrium(), plan rules 4 and 5): touching
+    /// contacts fixed, the others separate; empty when nothing holds the object there.
     std::optional<IntegrationState> restState(ManipulationData& data, const Pose2& X_WO,
                                               const FingerContacts& fingers_O) const;
 

@@ -2,8 +2,7 @@
 
 /// \file
 /// \brief The mutable half of a planning setup (Pinocchio's model / data split): the scratch that a
-/// mode QP writes. The ManipulationModel is shared read-only by every thread and each thread owns a
-/// data, so the hot path takes no lock.
+/// mode QP writes, one per thread, so the shared ManipulationModel needs no lock.
 
 #include <utility>
 

@@ -1,9 +1,7 @@
 #pragma once
 
 /// \file
-/// \brief One problem with everything the planners, propagators and validity checkers share: the
-/// contact detector, the physics parameters, the finger perimeter and the integrator. It does not
-/// change while planning; the scratch that QPs write is a ManipulationData per thread.
+/// \brief One problem with everything the planners, propagators and validity checkers share.
 
 #include <cstdint>
 #include <memory>
@@ -30,21 +28,19 @@ struct PhysicsParameters {
     /// Sign tolerance of mode enumeration; its characteristicLength is replaced by the problem's.
     ModeEnumerationParameters enumeration;
 
-    /// \brief The defaults, with the tolerances scaled down for an object whose eps_pen (plan rule 2)
-    /// is small: maxPenetration and fingerTolerance = min(1e-3, eps_pen / 2), backoffWindow =
-    /// min(1e-4, eps_pen / 20) [m].
+    /// \brief The defaults, scaled down for a small object (eps_pen of plan rule 2): maxPenetration and
+    /// fingerTolerance = min(1e-3, eps_pen / 2), backoffWindow = min(1e-4, eps_pen / 20) [m].
     static PhysicsParameters forProblem(const Problem& problem);
 };
 
-/// \brief A problem prepared for planning (Pinocchio's model): immutable after construction, so
-/// every method is safe to call from any number of threads.
+/// \brief A problem prepared for planning (Pinocchio's model): the contact detector, physics
+/// parameters, finger perimeter and integrator. Immutable, so every method is thread-safe.
 class ManipulationModel {
 public:
     /// \brief Builds the contact detector and the finger perimeter of a validated problem.
     /// @throws cmgp::Exception if contactBand is outside (0, 1e-2] m or maxPenetration outside
-    /// (0, eps_pen) (the plan checker's limits), the ContactDetector rejects the geometry, a
-    /// forbidden segment is not on the object outline, the forbidden segments cover the whole
-    /// outline, or the ForwardIntegrator or the ModeQp rejects its parameters
+    /// (0, eps_pen) (the plan checker's limits), a forbidden segment is not on the outline or they
+    /// cover all of it, or the ContactDetector, ForwardIntegrator or ModeQp rejects its input
     ManipulationModel(Problem problem, PhysicsParameters parameters);
     /// \brief A problem prepared with PhysicsParameters::forProblem().
     /// @throws cmgp::Exception as the constructor with parameters
@@ -52,14 +48,12 @@ public:
     /// The integrator refers to the detector and every data to nothing: data may outlive the model.
     ~ManipulationModel();
 
-    /// \brief The problem given at construction.
-    const Problem& problem() const { return problem_; }
+    const Problem& problem() const { return problem_; }  ///< the problem given at construction
     /// \brief The tunables, with enumeration.characteristicLength set to the problem's.
     const PhysicsParameters& parameters() const { return parameters_; }
     /// \brief The shared, thread-safe contact detector of the problem's object and environment.
     const ContactDetector& detector() const { return *detector_; }
-    /// \brief MechanicsModel::fromProblem(problem()).
-    const MechanicsModel& mechanics() const { return mechanics_; }
+    const MechanicsModel& mechanics() const { return mechanics_; }  ///< MechanicsModel::fromProblem(problem())
 
     /// \brief The finger perimeter: arcs [s0, s1] [m] of the outline fingers may touch (forbidden
     /// segments removed), sorted, within [0, L], never empty.
@@ -76,16 +70,14 @@ public:
     /// \brief Environment contacts at X_WO (ContactDetector::contacts()): p_WC [m], n_W, world frame.
     std::vector<Contact> contacts(const Pose2& X_WO) const { return detector_->contacts(X_WO); }
 
-    /// \brief Every feasible mode of the contacts at a pose: enumerateContactModes() of the touching
-    /// contacts (gap <= MechanicsModel::forceGap), every other contact separate; one state per
-    /// contact of contacts_W, sorted by letters, with witness twists.
+    /// \brief enumerateContactModes() of the touching contacts at X_WO (gap <= MechanicsModel::forceGap),
+    /// every other contact of contacts_W separate (docs/mechanics.md 7.3 item 3).
     /// @throws cmgp::Exception if a contact is not finite or has a zero normal, or
     /// parameters().enumeration.tolerance is negative or not finite
     std::vector<EnumeratedMode> modes(const std::vector<Contact>& contacts_W, const Pose2& X_WO) const;
 
-    /// \brief Whether finger `finger` may be placed at arc coordinate s [m]: its disk is clear of the
-    /// environment within the integrator's fingerTolerance and its centre is in its workspace (if
-    /// the problem has any; `finger` is then not range-checked).
+    /// \brief Whether finger `finger`'s disk at arc coordinate s [m] is clear within fingerTolerance and
+    /// inside its workspace, if the problem has any (`finger` is then not range-checked).
     bool fingerPlacementValid(unsigned int finger, double s, const Pose2& X_WO) const;
 
     /// \brief Whether the penetration depth at X_WO is at most the detector's maxPenetration.

@@ -47,33 +47,28 @@ public:
     /// depthGain is outside [0, 1]
     explicit ModeQp(MechanicsModel model, ModeQpParameters parameters = {});
 
-    /// \brief The physical constants given at construction.
-    const MechanicsModel& model() const { return model_; }
-    /// \brief The tunables given at construction.
-    const ModeQpParameters& parameters() const { return parameters_; }
+    const MechanicsModel& model() const { return model_; }  ///< the physical constants given at construction
+    const ModeQpParameters& parameters() const { return parameters_; }  ///< the tunables given at construction
 
     /// \brief The body displacement V_O of one step (v_x [m], v_y [m], omega [rad], in O) closest to
-    /// V_desired in the norm diag(1, 1, l^2) under `mode` (one state per contact of environment_O),
-    /// with the contact forces: docs/mechanics.md 5.3, planar support 5.4. achievedMode is the mode of
-    /// V_O with the depth terms, the requested one or a face of it; kInfeasible (V_O = 0) when no
-    /// forces realise any motion of the mode. X_WO only sets the gravity direction in O.
+    /// V_desired in the norm diag(1, 1, l^2) under `mode`, with its forces (docs/mechanics.md 5.3,
+    /// 5.4); achievedMode is the requested mode or a face of it, V_O = 0 when infeasible. X_WO only
+    /// orients gravity in O.
     /// @throws cmgp::Exception if mode.size() differs from environment_O.size(), V_desired or X_WO is
     /// not finite, or a contact is not finite or has a zero normal
     ModeQpResult closestFeasibleVelocity(const Pose2& X_WO, const std::vector<Contact>& environment_O,
                                          const ContactMode& mode, const std::vector<Contact>& fingers_O,
                                          const Twist2& V_desired);
 
-    /// \brief Static equilibrium with the given fingers and every touching environment contact
-    /// sticking, with the friction margin (the acceptance test of CHANGE-MANIP-CONTACT); always
-    /// feasible with zero forces in the planar world. V_O = 0; achievedMode is fixed for the contacts
-    /// within MechanicsModel::forceGap and separate (force-free) for the rest.
+    /// \brief Static equilibrium with the fingers and the contacts within MechanicsModel::forceGap
+    /// sticking, the rest separate (the acceptance test of CHANGE-MANIP-CONTACT); V_O = 0. Always
+    /// feasible, with zero forces, in the planar world.
     /// @throws cmgp::Exception if X_WO is not finite, or a contact is not finite or has a zero normal
     ModeQpResult staticEquilibrium(const Pose2& X_WO, const std::vector<Contact>& environment_O,
                                    const std::vector<Contact>& fingers_O);
 
-    /// \brief The force part of CLOSEST-FEASIBLE-VEL alone, for a displacement V_O already chosen (only
-    /// its direction matters): the integrator's re-solve for the mode a step actually realises.
-    /// V_O and achievedMode come back as given.
+    /// \brief The force part of CLOSEST-FEASIBLE-VEL alone, for a chosen V_O (only its direction
+    /// matters): the integrator's re-solve for the mode a step realises. V_O and mode as given.
     /// @throws cmgp::Exception if mode.size() differs from environment_O.size(), X_WO or V_O is not
     /// finite, or a contact is not finite or has a zero normal
     ModeQpResult balancingForces(const Pose2& X_WO, const std::vector<Contact>& environment_O, const ContactMode& mode,
@@ -119,10 +114,8 @@ private:
 /// planar world.
 Wrench2 gravityWrench(const MechanicsModel& model, const Pose2& X_WO);
 
-/// \brief The support friction wrench F_O about O's origin, in O, of the ellipsoidal limit surface
-/// (planar world) for the body twist V_O at any positive scale: w = -f_max D xi_G / sqrt(xi_G' D xi_G),
-/// xi_G the twist of the centre of mass, D = diag(1, 1, (m_max / f_max)^2) (docs/mechanics.md 5.4).
-/// Zero for a zero twist and in the vertical world.
+/// \brief The support friction wrench F_O about O's origin, in O, of the limit surface for the body
+/// twist V_O at any positive scale (docs/mechanics.md 5.4); zero for V_O = 0 or a vertical world.
 Wrench2 supportWrench(const MechanicsModel& model, const Twist2& V_O);
 
 /// \brief The wrench F_O about O's origin, in O, of a [normal, tangential] force [N] at contact_O

@@ -1,10 +1,8 @@
 #pragma once
 
 /// \file
-/// \brief The geometric stability margin of Hou, Jia & Mason (RSS 2020) for a planar contact mode:
-/// the distance from balance to the boundary of the zonotope of net wrenches the contacts can reach,
-/// i.e. how large a force disturbance they can still resist. Derivation, and the departures from the
-/// reference implementation, in docs/mechanics.md section 8.
+/// \brief The geometric stability margin of Hou, Jia & Mason (RSS 2020) of a planar contact mode: how
+/// large a force disturbance the contacts can still resist (docs/mechanics.md section 8).
 
 #include <vector>
 
@@ -29,16 +27,14 @@ struct StabilityMarginInput {
     double characteristicLength{1.0};  ///< L [m]: torques are divided by it
 };
 
-/// \brief The force generators (f_x, f_y, tau / L) [N] of the mode, each of norm F_max: environment
-/// contacts first, in order, then fingers; a fixed contact gives n + mu t then n - mu t, a
-/// right-slide contact n - mu t, a left-slide one n + mu t (t = (n_y, -n_x)), a separating one none.
+/// \brief The mode's force generators (f_x, f_y, tau / L) [N], each of norm F_max, environment contacts
+/// first: fixed n + mu t then n - mu t, right-slide n - mu t, left-slide n + mu t, separate none.
 /// @throws cmgp::Exception on invalid input (see geometricStabilityMargin())
 std::vector<Wrench2> stabilityMarginGenerators(const StabilityMarginInput& input);
 
-/// \brief The margin [N, scaled wrench units], >= 0: the minimum over pairs j < k of generators and
-/// both signs of h(+-u_jk) = +-u_jk . F_G + sum_i max(0, +-u_jk . g_i), u_jk = unit(g_j x g_k); 0 when
-/// the mode cannot balance (a value <= kStabilityMarginBalanceTolerance, or the generators span
-/// fewer than 3 dimensions). Cost O(k^3) for k generators.
+/// \brief The margin [N, scaled wrench units] >= 0: min over generator pairs and signs of the support
+/// value h(+-u_jk); 0 when one is <= kStabilityMarginBalanceTolerance or the generators span fewer
+/// than 3 dimensions. Cost O(k^3) for k generators.
 /// @throws cmgp::Exception if the mode size differs from the number of environment contacts, a
 /// friction coefficient is negative, F_max or L is not positive, or any value is not finite
 double geometricStabilityMargin(const StabilityMarginInput& input);

@@ -1,12 +1,8 @@
 #pragma once
 
 /// \file
-/// \brief Contact states and contact modes, with their one-letter and JSON names.
-///
-/// For a contact with inward normal n and tangent t = (n_y, -n_x), and v_n, v_t the normal and
-/// tangential velocity of the object's material point (docs/mechanics.md 1.3):
-/// fixed (f): v_n = 0, v_t = 0; separate (s): v_n > 0; right-slide (r): v_n = 0, v_t > 0;
-/// left-slide (l): v_n = 0, v_t < 0. A mode holds one state per contact, in contact-detector order.
+/// \brief Contact states and contact modes, with their one-letter and JSON names; v_n, v_t are the
+/// object's material point velocity along the inward normal n and t = (n_y, -n_x) (docs/mechanics.md 1.3).
 
 #include <string>
 #include <vector>
@@ -21,8 +17,7 @@ enum class ContactState {
     kLeftSlide    ///< l: v_n = 0, v_t < 0; force on the cone edge, friction along +t
 };
 
-/// 'f', 's', 'r' or 'l'.
-char contactStateLetter(ContactState state);
+char contactStateLetter(ContactState state);  ///< 'f', 's', 'r' or 'l'
 /// The plan format's name: "fixed", "separate", "right-slide" or "left-slide" (a static string).
 const char* contactStateName(ContactState state);
 /// @throws cmgp::Exception for a character other than 'f', 's', 'r' or 'l'
@@ -43,26 +38,18 @@ public:
     /// @throws cmgp::Exception on an unknown letter
     static ContactMode fromString(const std::string& letters);
 
-    /// The number of contacts.
-    std::size_t size() const { return states_.size(); }
-    /// No contacts.
-    bool empty() const { return states_.empty(); }
-    /// `i` < size(), not checked.
-    ContactState operator[](std::size_t i) const { return states_[i]; }
-    /// For assignment; `i` < size(), not checked.
-    ContactState& operator[](std::size_t i) { return states_[i]; }
-    /// In contact-detector order.
-    const std::vector<ContactState>& states() const { return states_; }
+    std::size_t size() const { return states_.size(); }  ///< the number of contacts
+    bool empty() const { return states_.empty(); }  ///< no contacts
+    ContactState operator[](std::size_t i) const { return states_[i]; }  ///< `i` < size(), not checked
+    ContactState& operator[](std::size_t i) { return states_[i]; }  ///< for assignment; `i` < size(), not checked
+    const std::vector<ContactState>& states() const { return states_; }  ///< in contact-detector order
 
-    /// One letter per contact, e.g. "fsr"; "" for the empty mode.
-    std::string toString() const;
-    /// True when every contact is separate, including the empty mode.
-    bool allSeparate() const;
+    std::string toString() const;  ///< one letter per contact, e.g. "fsr"; "" for the empty mode
+    bool allSeparate() const;  ///< true when every contact is separate, including the empty mode
 
     /// Same size and states.
     friend bool operator==(const ContactMode& a, const ContactMode& b) { return a.states_ == b.states_; }
-    /// !(a == b).
-    friend bool operator!=(const ContactMode& a, const ContactMode& b) { return !(a == b); }
+    friend bool operator!=(const ContactMode& a, const ContactMode& b) { return !(a == b); }  ///< !(a == b)
     /// Lexicographic order of the letter strings (the order of enumerateContactModes()).
     friend bool operator<(const ContactMode& a, const ContactMode& b) { return a.toString() < b.toString(); }
 

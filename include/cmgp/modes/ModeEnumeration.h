@@ -23,30 +23,26 @@ struct EnumeratedMode {
     Twist2 witness{Twist2::Zero()};  ///< body twist whose mode (within tolerance) is `mode`
 };
 
-/// \brief Every mode in {f, s, r, l}^n realisable by a twist with A xi >= 0, one witness each,
-/// sorted by letters. All-separate only when {A xi > 0} is non-empty; n = 0 gives one empty mode.
-/// Duplicate contacts (same point and normal within 1e-4) get identical letters. `contacts_O` are
-/// in the object frame: points p_OC [m], normals n_O into the object (any non-zero length); each
-/// mode has their order, its witness is a body twist V_O (v_x [m/s], v_y [m/s], omega [rad/s]).
+/// \brief Every mode in {f, s, r, l}^n realisable by a twist with A xi >= 0, sorted by letters, each
+/// with a witness body twist V_O; all-separate only when {A xi > 0} is non-empty, one empty mode for
+/// n = 0. Duplicate contacts (same point and normal within 1e-4) get identical letters. Normals n_O
+/// point into the object and may have any non-zero length.
 /// @throws cmgp::Exception if characteristicLength is not positive and finite, tolerance is negative
 /// or not finite, or a contact has a non-finite point or normal or a zero normal
 std::vector<EnumeratedMode> enumerateContactModes(const std::vector<Contact>& contacts_O,
                                                   const ModeEnumerationParameters& parameters = {});
 
-/// \brief The mode of twist V_O (any positive multiple gives the same) at contacts_O: separate if
-/// a.V > tol, else fixed / right / left by the sign of b.V, tol relative to the unit rows and |V|
-/// (so a penetrating direction is classified like a contacting one). Duplicate contacts are
-/// classified as one, as in enumerateContactModes(), so every enumerated witness gets its mode.
+/// \brief The mode of twist V_O (any positive multiple) at contacts_O: separate if a.V > tol, else by
+/// the sign of b.V, tol relative to the unit rows and |V| (a penetrating direction counts as
+/// contacting); duplicates as in enumerateContactModes(), so each witness gets its own mode back.
 /// @throws cmgp::Exception on invalid parameters or contacts (as enumerateContactModes()) or a
 /// non-finite twist
 ContactMode classifyTwist(const std::vector<Contact>& contacts_O, const Twist2& V_O,
                           const ModeEnumerationParameters& parameters = {});
 
-/// The normal contact row of docs/mechanics.md section 3, v_n = a . V_O, of an object-frame contact
-/// (p_OC [m], unit n_O): a = (n_x, n_y, p x n) (p x n in m).
+/// The normal contact row a = (n_x, n_y, p x n), v_n = a . V_O, of docs/mechanics.md section 3.
 Vector3 normalRow(const Contact& contact_O);
-/// The tangential contact row of docs/mechanics.md section 3, v_t = b . V_O: b = (t_x, t_y, p x t)
-/// with t = (n_y, -n_x) (p x t in m).
+/// The tangential contact row b = (t_x, t_y, p x t), v_t = b . V_O, of docs/mechanics.md section 3.
 Vector3 tangentRow(const Contact& contact_O);
 
 }  // namespace cmgp

@@ -19,8 +19,7 @@
 
 namespace cmgp {
 
-/// \brief The complete HTML document (UTF-8). Without a plan the scene alone is drawn and the
-/// controls are disabled; a tree is an optional faint layer toggled by `#show-tree`.
+/// \brief The HTML document (UTF-8); without a plan only the scene, with the controls disabled.
 /// @throws cmgp::Exception under the same conditions as renderSvg()
 std::string renderHtml(const Problem& problem, const Plan* plan, const PlanningTree* tree = nullptr);
 

@@ -1,8 +1,7 @@
 #pragma once
 
 /// \file
-/// \brief Controls are contact modes: an edge either moves the object under a mode toward a target
-/// with the fingers held, or relocates fingers with the object at rest.
+/// \brief Controls are contact modes: an edge moves the object under a mode, or relocates fingers.
 
 #include <ompl/control/ControlSampler.h>
 #include <ompl/control/ControlSpace.h>
@@ -43,12 +42,10 @@ public:
     /// \brief The ManipulationStateSpace given at construction.
     const ManipulationStateSpace& manipulationSpace() const { return *manipulationSpace_; }
 
-    /// \brief 3 + n (target pose and n finger coordinates).
-    unsigned int getDimension() const override;
+    unsigned int getDimension() const override;  ///< 3 + n (target pose and n finger coordinates)
     /// \brief A kHold control with every finger off the object; release it with freeControl().
     ompl::control::Control* allocControl() const override;
-    /// \brief Releases a control from allocControl().
-    void freeControl(ompl::control::Control* control) const override;
+    void freeControl(ompl::control::Control* control) const override;  ///< releases a control from allocControl()
     /// \brief Copies kind, move command and finger coordinates.
     void copyControl(ompl::control::Control* destination, const ompl::control::Control* source) const override;
     /// \brief Exact equality of the fields the kind uses: none for kHold, the finger coordinates for
@@ -64,9 +61,8 @@ public:
     void printSettings(std::ostream& out) const override;
     /// \brief (5 + n + 1 + 5 kMaxSerializedContacts) * sizeof(double) bytes.
     unsigned int getSerializationLength() const override;
-    /// \brief Writes the control as doubles: kind, target (x, y, theta), theta centre, n finger
-    /// coordinates, the contact count, then per contact its feature (kind, object index, ring,
-    /// environment index) and state.
+    /// \brief Writes doubles: kind, target (x, y, theta), theta centre, n finger coordinates, the
+    /// contact count, then per contact its feature (kind, object index, ring, environment index), state.
     /// @throws cmgp::Exception if the move command has more than kMaxSerializedContacts contacts
     void serialize(void* serialization, const ompl::control::Control* control) const override;
     /// \brief Reads a control written by serialize().
@@ -85,8 +81,7 @@ public:
     /// \brief `space` must outlive the sampler; relocationProbability is in [0, 1].
     explicit RandomModeControlSampler(const ContactModeControlSpace* space,
                                       double relocationProbability = kDefaultRelocationProbability);
-    /// \brief A random relocation, every finger uniform on the allowed arcs: without a state there
-    /// are no contacts to choose a mode for.
+    /// \brief A random relocation: without a state there are no contacts to choose a mode for.
     void sample(ompl::control::Control* control) override;
     /// \brief A random relocation with probability relocationProbability, else a move under a mode
     /// drawn uniformly from those enumerated at the state's pose toward a target drawn uniformly in

@@ -19,21 +19,17 @@ public:
     /// \brief The goal `region` (world frame) in the space of `si`, a ManipulationStateSpace.
     ManipulationGoal(const ompl::base::SpaceInformationPtr& si, cmgp::GoalRegion region);
 
-    /// \brief The region given at construction.
-    const cmgp::GoalRegion& region() const { return region_; }
+    const cmgp::GoalRegion& region() const { return region_; }  ///< the region given at construction
     /// \brief sqrt(GoalRegion::normalizedDistance()) of the state's object pose, fingers ignored
     /// (dimensionless, <= 1 inside); also lowers closestDistance().
     double distanceGoal(const ompl::base::State* state) const override;
-    /// \brief The smallest distanceGoal() since construction or resetClosestDistance() (+infinity
-    /// before the first), i.e. how close planning came: every planner tests each new state with
-    /// isSatisfied(), which asks distanceGoal(). Safe to read while planners run.
+    /// \brief The smallest distanceGoal() since construction or resetClosestDistance() (+infinity before):
+    /// how close planning came, since every planner tests its new states. Safe to read while they run.
     double closestDistance() const { return closest_.load(std::memory_order_relaxed); }
-    /// \brief Forgets the distances so far (before another solve, for instance).
-    void resetClosestDistance();
+    void resetClosestDistance();  ///< forgets the distances so far (before another solve, for instance)
     /// \brief The goal pose with fingers drawn by the space's default sampler.
     void sampleGoal(ompl::base::State* state) const override;
-    /// \brief Unlimited: the largest unsigned int.
-    unsigned int maxSampleCount() const override;
+    unsigned int maxSampleCount() const override;  ///< unlimited: the largest unsigned int
 
 private:
     cmgp::GoalRegion region_;

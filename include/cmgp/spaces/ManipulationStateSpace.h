@@ -17,11 +17,9 @@
 
 namespace cmgp {
 
-/// \brief SE(2) x PerimeterStateSpace(n fingers), values x, y, theta, s_0, ..., s_{n-1}. The SE(2)
-/// distance is the paper's eq. (8) metric |dp| + w_r |dtheta|, the finger part weighted by
-/// `fingerWeight`. Environment contacts, modes and forces are functions of the pose (or the edge),
-/// never part of the state. x, y are bounded by the problem's sampling bounds; theta is stored in
-/// OMPL's SO(2) range [-pi, pi).
+/// \brief SE(2) x PerimeterStateSpace(n fingers), values x, y, theta in [-pi, pi), s_0, ..., s_{n-1},
+/// with the paper's eq. (8) pose metric (docs/ompl.md section 4.1). Contacts, modes and forces are
+/// functions of the pose (or the edge), never part of the state.
 class ManipulationStateSpace : public ompl::base::CompoundStateSpace {
 public:
     /// \brief The compound state with typed accessors.
@@ -39,8 +37,8 @@ public:
         PerimeterStateSpace::StateType* fingers() { return as<PerimeterStateSpace::StateType>(1); }
     };
 
-    /// \brief The space of a problem: SE(2) bounded by its x-y sampling bounds, and one perimeter
-    /// coordinate per finger over the model's allowed arcs; rotationWeight w_r [m/rad] of eq. (8).
+    /// \brief SE(2) in the problem's x-y sampling bounds, a perimeter coordinate per finger over the
+    /// allowed arcs; rotationWeight is w_r [m/rad] of eq. (8), fingerWeight the perimeter part's.
     /// @throws cmgp::Exception if model is null or a weight is not positive (and as
     ///         PerimeterStateSpace)
     ManipulationStateSpace(std::shared_ptr<const ManipulationModel> model, double rotationWeight,
@@ -50,14 +48,10 @@ public:
     /// @throws cmgp::Exception "<user>: the state space must be a ManipulationStateSpace"
     static const ManipulationStateSpace* of(const ompl::base::SpaceInformation& si, const char* user);
 
-    /// \brief The model given at construction.
-    const ManipulationModel& model() const { return *model_; }
-    /// \brief The model, shared.
-    const std::shared_ptr<const ManipulationModel>& modelPointer() const { return model_; }
-    /// \brief The problem's finger count n.
-    unsigned int fingerCount() const { return perimeter_->fingerCount(); }
-    /// \brief The finger subspace (subspace 1).
-    const PerimeterStateSpace& perimeterSpace() const { return *perimeter_; }
+    const ManipulationModel& model() const { return *model_; }  ///< the model given at construction
+    const std::shared_ptr<const ManipulationModel>& modelPointer() const { return model_; }  ///< the model, shared
+    unsigned int fingerCount() const { return perimeter_->fingerCount(); }  ///< the problem's finger count n
+    const PerimeterStateSpace& perimeterSpace() const { return *perimeter_; }  ///< the finger subspace (subspace 1)
 
     /// \brief A new state allocated as StateType, so its typed accessors are valid.
     ompl::base::State* allocState() const override;
@@ -65,11 +59,9 @@ public:
     /// \brief Sets w_r [m/rad], the SO(2) weight inside SE(2).
     /// @throws cmgp::Exception "rotation_weight: must be > 0"
     void setRotationWeight(double rotationWeight);
-    /// \brief w_r [m/rad].
-    double rotationWeight() const { return rotationWeight_; }
+    double rotationWeight() const { return rotationWeight_; }  ///< w_r [m/rad]
 
-    /// \brief X_WO of a state, theta as stored, in [-pi, pi).
-    static Pose2 pose(const ompl::base::State* state);
+    static Pose2 pose(const ompl::base::State* state);  ///< X_WO of a state, theta as stored, in [-pi, pi)
     /// \brief Sets X_WO, theta wrapped to [-pi, pi) (OMPL's SO(2) range); x and y are not clamped.
     static void setPose(ompl::base::State* state, const Pose2& X_WO);
     /// \brief s_i [m] on the outline, or empty when finger i is off the object; i is not checked.
@@ -96,21 +88,18 @@ private:
     double rotationWeight_;
 };
 
-/// \brief Uniform sampling of poses in the problem's bounds and of fingers over the allowed outline
-/// arcs; a finger whose sampled contact point falls outside its workspace is re-drawn (a bounded
-/// number of times), else sampled off the object, so no sample violates a workspace.
+/// \brief Uniform sampling of poses in the bounds and fingers on the allowed arcs; a finger outside its
+/// workspace is re-drawn a bounded number of times, then lifted off, so no sample violates one.
 class ManipulationStateSampler : public ompl::base::StateSampler {
 public:
-    /// \brief `space` must outlive the sampler.
-    explicit ManipulationStateSampler(const ManipulationStateSpace* space);
+    explicit ManipulationStateSampler(const ManipulationStateSpace* space);  ///< `space` must outlive the sampler
     /// \brief x, y uniform in the bounds, theta uniform in the problem's theta bounds (then wrapped),
     /// fingers by PerimeterStateSampler::sampleUniform(), then the workspace rule.
     void sampleUniform(ompl::base::State* state) override;
-    /// \brief SE(2) and fingers by their samplers' sampleUniformNear() with the same `distance`
-    /// (the SE(2) centre first clamped into the bounds), then the workspace rule.
+    /// \brief Both subspace samplers' sampleUniformNear() (SE(2) centre clamped into the bounds), then
+    /// the workspace rule.
     void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near, double distance) override;
-    /// \brief SE(2) and fingers by their samplers' sampleGaussian() with the same `stdDev`, then the
-    /// workspace rule.
+    /// \brief Both subspace samplers' sampleGaussian(), then the workspace rule.
     void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double stdDev) override;
 
 private:

@@ -9,16 +9,14 @@
 
 namespace cmgp {
 
-/// \brief A state is valid when the object penetrates the environment by at most the contact
-/// detector's tolerance and every finger on the object is clear of the environment (its disk) and
-/// inside its workspace. Thread-safe.
+/// \brief Geometric validity: the object penetrates by at most the detector's tolerance, every finger
+/// disk is clear and in its workspace. Thread-safe.
 class ManipulationValidityChecker : public ompl::base::StateValidityChecker {
 public:
     /// \brief The checker for the space of `si`.
     /// @throws cmgp::Exception if the state space is not a ManipulationStateSpace
     explicit ManipulationValidityChecker(const ompl::base::SpaceInformationPtr& si);
-    /// \brief ManipulationModel::poseValid() of the pose and fingerPlacementValid() of every
-    /// on-object finger.
+    /// \brief ManipulationModel::poseValid() and fingerPlacementValid() of every finger on the object.
     bool isValid(const ompl::base::State* state) const override;
 
 private:

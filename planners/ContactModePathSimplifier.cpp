@@ -75,6 +75,13 @@ PlanQuality ContactModePathSimplifier::quality(const ompl::control::PathControl&
     return planQuality(buildPlan(*space_, &path, {}));
 }
 
+PlanQuality ContactModePathSimplifier::qualityOf(const ompl::base::State* start, const std::vector<Hop>& hops) const {
+    // Built from the hops' own integrations: no move is integrated a second time to be costed.
+    std::vector<const IntegrationResult*> motions;
+    const std::unique_ptr<ompl::control::PathControl> path = pathOf(start, hops, &motions);
+    return planQuality(buildPlan(*space_, path.get(), {}, [&motions](std::size_t i) { return motions.at(i); }));
+}
+
 PlanQuality ContactModePathSimplifier::qualityBound(const ompl::base::State* start, const std::vector<Hop>& hops) const {
     PlanQuality bound;
     Pose2 pose = ManipulationStateSpace::pose(start);
@@ -101,8 +108,8 @@ bool ContactModePathSimplifier::cannotWin(const ompl::base::State* start, const 
     return costOf(bound) >= cost || bound.length > quality.length + 2.0 * kCostTolerance;
 }
 
-std::vector<ContactModePathSimplifier::Hop> ContactModePathSimplifier::hopsOf(
-    const ompl::control::PathControl& path) const {
+std::vector<ContactModePathSimplifier::Hop> ContactModePathSimplifier::hopsOf(const ompl::control::PathControl& path) {
+    const ManipulationModel& model = space_->model();
     std::vector<Hop> hops;
     FingerCoordinates fingers = space_->fingers(path.getState(0));
     bool relocationPending = false;
@@ -113,7 +120,12 @@ std::vector<ContactModePathSimplifier::Hop> ContactModePathSimplifier::hopsOf(
             relocationPending = true;
         } else if (control->kind == Kind::kMove) {
             const auto steps = static_cast<std::size_t>(std::llround(path.getControlDuration(i)));
-            hops.push_back(Hop{fingers, control->move, steps, ManipulationStateSpace::pose(path.getState(i + 1))});
+            const ompl::base::State* from = path.getState(i);
+            auto motion = std::make_shared<const IntegrationResult>(model.integrator().replay(
+                data_, ManipulationStateSpace::pose(from), model.fingerContacts(space_->fingers(from)), control->move,
+                steps));
+            hops.push_back(Hop{fingers, control->move, steps, ManipulationStateSpace::pose(path.getState(i + 1)),
+                               std::move(motion)});
             relocationPending = false;
         }
     }
@@ -126,8 +138,8 @@ std::vector<ContactModePathSimplifier::Hop> ContactModePathSimplifier::hopsOf(
     return hops;
 }
 
-std::unique_ptr<ompl::control::PathControl> ContactModePathSimplifier::pathOf(const ompl::base::State* start,
-                                                                             const std::vector<Hop>& hops) const {
+std::unique_ptr<ompl::control::PathControl> ContactModePathSimplifier::pathOf(
+    const ompl::base::State* start, const std::vector<Hop>& hops, std::vector<const IntegrationResult*>* motions) const {
     auto path = std::make_unique<ompl::control::PathControl>(si_);
     path->append(start);
     ompl::control::Control* control = si_->allocControl();
@@ -141,6 +153,7 @@ std::unique_ptr<ompl::control::PathControl> ContactModePathSimplifier::pathOf(co
             c->fingers = hop.fingers;
             ManipulationStateSpace::setFingers(scratch_, hop.fingers);
             path->append(scratch_, control, 1.0);
+            if (motions != nullptr) motions->push_back(nullptr);
             fingers = hop.fingers;
         }
         if (hop.steps == 0) continue;
@@ -149,6 +162,7 @@ std::unique_ptr<ompl::control::PathControl> ContactModePathSimplifier::pathOf(co
         c->fingers.clear();
         ManipulationStateSpace::setPose(scratch_, hop.end);
         path->append(scratch_, control, static_cast<double>(hop.steps));
+        if (motions != nullptr) motions->push_back(hop.motion.get());
     }
     si_->freeControl(control);
     return path;
@@ -178,11 +192,12 @@ bool ContactModePathSimplifier::finishFrom(std::vector<Hop>& hops, const std::ve
         if (hop.steps > 0 && hop.fingers != fingers) {
             // Keep the grasp the object arrives with if it still makes this move: one relocation fewer.
             ManipulationStateSpace::setFingers(tail_, fingers);
-            const IntegrationResult kept = extension_.integrate(pose, hop.command, tail_, 0, terminate);
-            if (kept.steps() > 0 &&
-                weightedDistance(kept.path.back().pose, hop.end, l) <= kNodeReachTolerance * l) {
-                pose = kept.path.back().pose;
-                hops.push_back(Hop{fingers, hop.command, kept.steps(), pose});
+            auto kept = std::make_shared<const IntegrationResult>(
+                extension_.integrate(pose, hop.command, tail_, 0, terminate));
+            if (kept->steps() > 0 &&
+                weightedDistance(kept->path.back().pose, hop.end, l) <= kNodeReachTolerance * l) {
+                pose = kept->path.back().pose;
+                hops.push_back(Hop{fingers, hop.command, kept->steps(), pose, std::move(kept)});
                 continue;
             }
         }
@@ -196,10 +211,11 @@ bool ContactModePathSimplifier::finishFrom(std::vector<Hop>& hops, const std::ve
             continue;
         }
         ManipulationStateSpace::setFingers(tail_, fingers);
-        const IntegrationResult motion = extension_.integrate(pose, hop.command, tail_, 0, terminate);
-        if (motion.steps() == 0) return false;
-        pose = motion.path.back().pose;
-        hops.push_back(Hop{fingers, hop.command, motion.steps(), pose});
+        auto motion = std::make_shared<const IntegrationResult>(
+            extension_.integrate(pose, hop.command, tail_, 0, terminate));
+        if (motion->steps() == 0) return false;
+        pose = motion->path.back().pose;
+        hops.push_back(Hop{fingers, hop.command, motion->steps(), pose, std::move(motion)});
     }
     return inGoal(pose);
 }
@@ -225,12 +241,13 @@ bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vec
         const Pose2 end = edge.motion.path.back().pose;
         if (!toGoal && weightedDistance(end, target, l) > kNodeReachTolerance * l) return false;
         std::vector<Hop> candidate(hops.begin(), hops.begin() + static_cast<std::ptrdiff_t>(i));
-        candidate.push_back(Hop{space_->fingers(edge.fingers), edge.motion.command, edge.motion.steps(), end});
+        candidate.push_back(Hop{space_->fingers(edge.fingers), edge.motion.command, edge.motion.steps(), end,
+                                std::make_shared<const IntegrationResult>(edge.motion)});
         // Most candidates lose on a bound of their cost alone: then the rest of the path is not
         // integrated again (before the rest, the bound of the hops so far) nor replayed as a plan.
         if (cannotWin(start, candidate, cost, quality)) return false;
         if (!finishFrom(candidate, rest, terminate) || cannotWin(start, candidate, cost, quality)) return false;
-        const PlanQuality candidateQuality = this->quality(*pathOf(start, candidate));
+        const PlanQuality candidateQuality = qualityOf(start, candidate);
         const double candidateCost = costOf(candidateQuality);
         if (candidateCost >= cost - kCostTolerance || candidateQuality.length > quality.length + kCostTolerance) {
             return false;

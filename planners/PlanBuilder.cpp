@@ -78,7 +78,8 @@ PlanStep toPlanStep(const ManipulationModel& model, const Draft& draft, const Po
 
 }  // namespace
 
-Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathControl* path, PlanPlannerInfo info) {
+Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathControl* path, PlanPlannerInfo info,
+               const std::function<const IntegrationResult*(std::size_t control)>& integrated) {
     const ManipulationModel& model = space.model();
     const Problem& problem = model.problem();
     std::vector<Draft> drafts;
@@ -110,8 +111,13 @@ Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathCon
             if (control->kind != Kind::kMove) continue;
             const auto steps = static_cast<std::size_t>(path->getControlDuration(i) + 0.5);
             const FingerCoordinates fingers = space.fingers(from);
-            const IntegrationResult result = model.integrator().replay(
-                data, ManipulationStateSpace::pose(from), model.fingerContacts(fingers), control->move, steps);
+            const IntegrationResult* known = integrated ? integrated(i) : nullptr;
+            IntegrationResult replayed;
+            if (known == nullptr) {
+                replayed = model.integrator().replay(data, ManipulationStateSpace::pose(from),
+                                                     model.fingerContacts(fingers), control->move, steps);
+            }
+            const IntegrationResult& result = known != nullptr ? *known : replayed;
             for (std::size_t k = 0; k < result.path.size(); ++k) {
                 const IntegrationState& state = result.path[k];
                 Outgoing outgoing{state.contacts_W, state.mode, state.fingerForces, state.environmentForces};

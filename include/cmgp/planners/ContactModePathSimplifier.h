@@ -113,12 +113,17 @@ private:
         MoveCommand command;
         std::size_t steps{0};         ///< 0: a relocation only
         Pose2 end;                    ///< X_WO after the move
+        std::shared_ptr<const IntegrationResult> motion;  ///< the move's dense path (null: none)
     };
     struct Candidate;  // a path under evaluation (defined in the .cpp)
 
-    std::vector<Hop> hopsOf(const ompl::control::PathControl& path) const;
-    std::unique_ptr<ompl::control::PathControl> pathOf(const ompl::base::State* start,
-                                                      const std::vector<Hop>& hops) const;
+    std::vector<Hop> hopsOf(const ompl::control::PathControl& path);
+    /// The path of `hops`; `motions`, if given, receives per control its hop's dense path (null for
+    /// a relocation).
+    std::unique_ptr<ompl::control::PathControl> pathOf(const ompl::base::State* start, const std::vector<Hop>& hops,
+                                                      std::vector<const IntegrationResult*>* motions = nullptr) const;
+    /// quality() of the path of `hops`, from their own dense paths.
+    PlanQuality qualityOf(const ompl::base::State* start, const std::vector<Hop>& hops) const;
     bool connect(const ompl::base::State* start, std::vector<Hop>& hops, std::size_t i, std::size_t j,
                  bool relocateAnywhere, double& cost, PlanQuality& quality,
                  const ompl::base::PlannerTerminationCondition& ptc);

@@ -6,7 +6,11 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/control/PathControl.h>
 
+#include <cstddef>
+#include <functional>
+
 #include "cmgp/domain/Plan.h"
+#include "cmgp/mechanics/ForwardIntegrator.h"
 #include "cmgp/planners/ManipulationSetup.h"
 #include "cmgp/domain/PlanningTree.h"
 #include "cmgp/spaces/ManipulationStateSpace.h"
@@ -18,8 +22,12 @@ namespace cmgp {
 /// plan checker's rules by construction; each relocation edge is one `relocate` step, and the steps
 /// before it and the last carry rest forces. A null or empty `path` gives the start alone.
 /// @return poses X_WO, fingers p_OF [m] in the body frame, contacts and forces [N]
+/// `integrated`, when given, returns for control i of a move the dense path its integration already
+/// gave (exactly what replaying it would: the integrator is deterministic), or null to replay it;
+/// the path simplifier costs its candidates this way without integrating them twice.
 /// @throws cmgp::Exception as ForwardIntegrator::replay()
-Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathControl* path, PlanPlannerInfo info);
+Plan buildPlan(const ManipulationStateSpace& space, const ompl::control::PathControl* path, PlanPlannerInfo info,
+               const std::function<const IntegrationResult*(std::size_t control)>& integrated = {});
 
 /// \brief What a plan records about `planner` (maybe not setup.getPlanner(), e.g. a Benchmark's): name,
 /// OMPL's seed, `timeSeconds` [s], tree nodes, its and the physics parameters sorted by name.

@@ -1,10 +1,8 @@
 #pragma once
 
-/**
- * \file
- * \brief The path simplifier for contact-mode paths (OMPL's PathSimplifier serves geometric paths
- * only): shortcuts by the planner's own extension step, with the same physics and validity.
- */
+/// \file
+/// \brief Shortcuts for contact-mode paths (OMPL's PathSimplifier handles geometric paths only), made
+/// by the planners' own extension step, so they obey the same physics and validity.
 
 #include <ompl/base/Goal.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -25,33 +23,26 @@
 
 namespace cmgp {
 
-/**
- * \brief Shortens a solution path over a ManipulationSetup's spaces in the plan cost a robot pays
- * (PlanObjective: length, relocations, mode switches).
- *
- * The path is read as hops, each an optional finger relocation at rest followed by one move. In
- * greedy passes, for each node i from the start and each later node j from the goal backwards, it
- * tries to reach node j from node i in ONE hop: under every contact mode at node i, first with
- * node i's fingers held, then with relocated fingers (ModeGuidedExtension, the planner's own
- * step). A hop that ends in the goal (j the last node) or near node j is followed by the rest of
- * the path re-integrated from where it ended: each later move's command integrated again, with
- * the fingers the object arrives with when they still make the move, else with its own fingers
- * and a relocation inserted (held only if the kept fingers hold the object). Besides node i's
- * fingers and random relocations, a hop may start by regrasping to the fingers the path uses at
- * node j, so that what follows needs no relocation of its own. The candidate replaces the path when it reaches the goal, costs less and is not
- * longer. This removes detours, relocations that a kept grasp makes unnecessary (j = i + 1) and
- * merges consecutive moves under one mode. It works in two phases, cheap first: relocated
- * fingers only for hops to the goal (the fingers held toward every other node), then relocated
- * fingers toward every node, so that a small budget still gets the cheap shortcuts. In each phase,
- * passes repeat until one changes nothing, the termination condition holds or eight passes are
- * done; and all of it stops once the integrations have taken kStepBudgetPerPlanStep steps per step
- * of the plan given. So the work is bounded without a clock, in proportion to the plan, and a
- * simplification that no time limit cuts is deterministic.
- *
- * Every candidate is built and costed as the plan it would be; the result is checked with the plan
- * rules (checkPlan()), and a result that would fail them is discarded for the path given.
- * Deterministic for a given ompl::RNG seed. Not thread-safe.
- */
+/// \brief Shortens a solution path over a ManipulationSetup's spaces in the cost a robot pays
+/// (PlanObjective: length, relocations, mode switches), never making it longer.
+///
+/// The path is read as hops, each an optional finger relocation at rest and then one move. A greedy
+/// pass takes each node i from the start and each later node j from the goal backwards (j = i + 1
+/// only to drop a relocation) and tries to reach j from i in one hop, under each contact mode at i:
+/// with i's fingers held, then regrasped to a grasp the path uses arriving at or leaving j, then
+/// with random relocations (ModeGuidedExtension). A hop ending in the goal or near j is followed by
+/// the rest of the path's moves integrated again from its end, each with the grasp the object
+/// arrives with if that still makes the move, else with its own fingers after a relocation the kept
+/// fingers must hold. The first candidate that reaches the goal, costs less and is not longer
+/// replaces the path; one whose cost bound already loses is neither finished nor replayed.
+///
+/// Phase 1 relocates only on hops to the goal and never regrasps; phase 2 does both toward every
+/// node. The cheap phase first lets a small budget still get the cheap shortcuts
+/// (docs/benchmarks/README.md, "Plan quality: the path simplifier"). Each phase repeats passes until
+/// one changes nothing, at most eight; all stops at `ptc` or after kStepBudgetPerPlanStep integration
+/// steps per plan step, so the work is bounded without a clock and, unless a time limit cuts it,
+/// deterministic for a given ompl::RNG seed. A result that fails checkPlan() leaves the path as
+/// given. Not thread-safe.
 class ContactModePathSimplifier {
 public:
     /// \brief What a simplification did.
@@ -63,51 +54,33 @@ public:
         bool checked{true};           ///< the result passed the plan rules (false: the path is unchanged)
     };
 
-    /// Integration steps the simplifier may take per step of the plan it is given (a large
-    /// world's long plan would otherwise keep it busy for many seconds).
+    /// Integration steps per step of the plan given; a large world's long plan would otherwise take seconds.
     static constexpr std::size_t kStepBudgetPerPlanStep = 1000;
 
-    /**
-     * \brief A simplifier for paths of `si` toward `goal`.
-     * @param[in] si control space information over a ManipulationStateSpace and ContactModeControlSpace
-     * @param[in] goal the goal the path must still reach
-     * @param[in] objective the plan cost to lower
-     * @throws cmgp::Exception if the state space is not a ManipulationStateSpace
-     */
+    /// \brief Simplifies paths of `si` (a ManipulationStateSpace and ContactModeControlSpace) that must
+    /// still reach `goal`, lowering `objective`.
+    /// @throws cmgp::Exception if the state space is not a ManipulationStateSpace
     ContactModePathSimplifier(ompl::control::SpaceInformationPtr si, ompl::base::GoalPtr goal,
                               PlanObjective objective = {});
     ~ContactModePathSimplifier();
     ContactModePathSimplifier(const ContactModePathSimplifier&) = delete;
     ContactModePathSimplifier& operator=(const ContactModePathSimplifier&) = delete;
 
-    /// \brief The extension step's tunables (relocation attempts, stability filter).
-    /// @return the settings, for writing
+    /// \brief The extension step's tunables (relocation attempts, stability filter), for writing.
     ModeGuidedExtension::Settings& extensionSettings() { return extension_.settings(); }
 
-    /// \brief Seeds the simplifier's random numbers (relocation draws); by default they come from
-    /// ompl::RNG's seed sequence, like every planner's.
-    /// @param[in] seed the seed
+    /// \brief Seeds the relocation draws; by default they come from ompl::RNG's seed sequence.
     void setSeed(std::uint_fast32_t seed) { rng_.setLocalSeed(seed); }
 
-    /**
-     * \brief Simplifies `path` in place until no shortcut helps or `ptc` holds.
-     * @param[in,out] path a solution path whose last state satisfies the goal; replaced by the
-     * simplified one (start kept, goal reached, never longer, lower or equal cost)
-     * @param[in] ptc termination condition, polled between candidates and inside integrations
-     * @return before and after, and what was done
-     */
+    /// \brief Simplifies `path`, whose last state satisfies the goal, in place (start kept, goal
+    /// reached, never longer, cost not higher); `ptc` is polled between candidates and in integrations.
     Report simplify(ompl::control::PathControl& path, const ompl::base::PlannerTerminationCondition& ptc);
 
-    /**
-     * \brief The quality of `path` as the plan it builds.
-     * @param[in] path a path over the simplifier's spaces
-     * @return its relocations, mode switches and length
-     */
+    /// \brief The relocations, mode switches and length of the plan `path` builds.
     PlanQuality quality(const ompl::control::PathControl& path) const;
 
 private:
-    /// One hop: the fingers held during the move (a relocation when they differ from the previous
-    /// hop's), the move's command and duration, and the pose it ends at.
+    /// The fingers held during the move (a relocation where they differ from the previous hop's).
     struct Hop {
         FingerCoordinates fingers;
         MoveCommand command;
@@ -127,10 +100,8 @@ private:
     bool inGoal(const Pose2& X_WO) const;
     Pose2 goalTarget(const Pose2& from, const Pose2& pathEnd) const;
     double costOf(const PlanQuality& quality) const;
-    /// A lower bound of the quality of the plan `hops` build from `start`: its relocations, no mode
-    /// switches, and the length of straight moves between the hops' ends.
+    /// A lower bound: the hops' relocations, no mode switches, straight moves between the hops' ends.
     PlanQuality qualityBound(const ompl::base::State* start, const std::vector<Hop>& hops) const;
-    /// Whether a plan of `hops` is sure to cost at least `cost` or be longer than `quality`.
     bool cannotWin(const ompl::base::State* start, const std::vector<Hop>& hops, double cost,
                    const PlanQuality& quality) const;
 

@@ -34,7 +34,8 @@ namespace cmgp {
 /// the rest of the path's moves integrated again from its end, each with the grasp the object
 /// arrives with if that still makes the move, else with its own fingers after a relocation the kept
 /// fingers must hold. The first candidate that reaches the goal, costs less and is not longer
-/// replaces the path; one whose cost bound already loses is neither finished nor replayed.
+/// replaces the path; one whose cost bound already loses is not finished, and candidates are costed
+/// from their hops' own dense paths, never integrated twice.
 ///
 /// Phase 1 relocates only on hops to the goal and never regrasps; phase 2 does both toward every
 /// node. The cheap phase first lets a small budget still get the cheap shortcuts

@@ -78,6 +78,8 @@ std::string capQuoted(const std::string& text) {
     return out;
 }
 
+}  // namespace
+
 std::string escapeControlCharacters(const std::string& text) {
     std::string out;
     out.reserve(text.size());
@@ -95,8 +97,6 @@ std::string escapeControlCharacters(const std::string& text) {
     }
     return out;
 }
-
-}  // namespace
 
 std::string clipForMessage(const std::string& text) { return capped(text, kMaxEchoedBytes); }
 

@@ -368,6 +368,9 @@ TEST(ProblemLoader, WriterQuotesAwkwardStrings) {
     EXPECT_EQ(q.description, p.description);
     EXPECT_EQ(q.environment[0].name, p.environment[0].name);
     EXPECT_EQ(q.plannerParameters, p.plannerParameters);
+    // Strings are written whole: cut like a message at 2000 bytes, they did not read back.
+    p.description = std::string(5000, 'x');
+    EXPECT_EQ(parseProblem(problemToYaml(p), "written.yaml").description, p.description);
 }
 
 TEST(ProblemLoader, WriteProblemFile) {

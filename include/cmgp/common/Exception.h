@@ -14,11 +14,14 @@
 
 namespace cmgp {
 
-/// \brief `text` on one line and of bounded length: each control character (a byte below 0x20, or
-/// 0x7f) becomes a C-style escape (a backslash and n, r or t, else a backslash, x and two hex digits);
-/// the text inside each pair of double quotes (a quoted value: a name, a number, a key) keeps at most
-/// 200 bytes and the whole line at most 2000, each cut at a UTF-8 character boundary and marked
-/// "… (N more bytes)"; other bytes are kept.
+/// `text` with each control character (a byte below 0x20, or 0x7f) as a C-style escape: a
+/// backslash and n, r or t, else a backslash, x and two hex digits; other bytes are kept.
+std::string escapeControlCharacters(const std::string& text);
+
+/// \brief `text` on one line and of bounded length: control characters escaped
+/// (escapeControlCharacters()), the text inside each pair of double quotes (a quoted value: a name,
+/// a number, a key) cut to 200 bytes and the whole line to 2000, each cut at a UTF-8 character
+/// boundary and marked "… (N more bytes)".
 ///
 /// Every error message passes through it (cmgp::Exception's constructor and the cmgp executable's
 /// error lines), so a line break quoted from a file, a key or an argument cannot break the one-line

@@ -28,8 +28,9 @@ std::string yamlQuoted(const std::string& text) {
         if (c == '"' || c == '\\') escaped += '\\';
         escaped += c;
     }
-    // YAML's double-quoted style knows the C escapes singleLine() writes (\n, \r, \t, \xNN).
-    return "\"" + singleLine(escaped) + "\"";
+    // YAML's double-quoted style knows the C escapes of escapeControlCharacters() (\n, \r, \t,
+    // \xNN); a value, unlike a message, is never cut.
+    return "\"" + escapeControlCharacters(escaped) + "\"";
 }
 
 std::string yamlPoint(const Vector2& p) { return "[" + yamlNumber(p.x()) + ", " + yamlNumber(p.y()) + "]"; }

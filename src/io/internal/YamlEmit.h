@@ -12,7 +12,7 @@ namespace cmgp::internal {
 
 /// The shortest decimal that reads back as exactly `value`; YAML's .nan / .inf / -.inf otherwise.
 std::string yamlNumber(double value);
-/// A YAML double-quoted scalar, control characters escaped.
+/// A YAML double-quoted scalar, control characters escaped, the text whole.
 std::string yamlQuoted(const std::string& text);
 /// [x, y]
 std::string yamlPoint(const Vector2& p);

@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cstdio>
+#include <locale>
+#include <sstream>
 
 namespace cmgp {
 
@@ -18,6 +20,8 @@ constexpr std::size_t kMaxQuotedBytes = 200;
 constexpr std::size_t kMaxMessageBytes = 2000;
 // What the readers quote of a key or a value of a file: enough to recognise it.
 constexpr std::size_t kMaxEchoedBytes = 60;
+// Significant digits of numbers quoted in messages.
+constexpr int kMessageDigits = 6;
 constexpr const char* kCutMark = "\u2026 (";
 // UTF-8 continuation bytes are 10xxxxxx: a cut never splits a character.
 constexpr unsigned char kContinuationMask = 0xc0;
@@ -99,6 +103,14 @@ std::string escapeControlCharacters(const std::string& text) {
 }
 
 std::string clipForMessage(const std::string& text) { return capped(text, kMaxEchoedBytes); }
+
+std::string showNumber(double value) {
+    std::ostringstream out;
+    out.imbue(std::locale::classic());
+    out.precision(kMessageDigits);
+    out << value;
+    return out.str();
+}
 
 std::string singleLine(const std::string& text) {
     return capped(escapeControlCharacters(capQuoted(text)), kMaxMessageBytes);

@@ -4,9 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <functional>
-#include <locale>
 #include <set>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -47,17 +45,6 @@ std::string indexed(const std::string& path, std::size_t i) { return path + "[" 
 // How a value reads in a message: its compact JSON, shortened.
 std::string describe(const Json& value) {
     return clipForMessage(value.dump(-1, ' ', false, Json::error_handler_t::replace));
-}
-
-// Significant digits of numbers quoted in messages.
-constexpr int kMessageDigits = 6;
-
-std::string show(double value) {
-    std::ostringstream out;
-    out.imbue(std::locale::classic());
-    out.precision(kMessageDigits);
-    out << value;
-    return out.str();
 }
 
 // The top-level key whose list is streamed: each element goes to a callback as soon as it is
@@ -362,7 +349,7 @@ PlanContact readContact(const JsonReader& reader, const Json& value, const std::
     const std::string normalPath = join(path, "normal");
     contact.normal = reader.vector2(reader.required(value, path, "normal"), normalPath, "[n_x, n_y]");
     if (!(std::abs(contact.normal.norm() - 1.0) <= kUnitTolerance)) {
-        reader.fail(normalPath, "expected a unit vector, got length " + show(contact.normal.norm()));
+        reader.fail(normalPath, "expected a unit vector, got length " + showNumber(contact.normal.norm()));
     }
     contact.mode = contactMode(reader, reader.required(value, path, "mode"), join(path, "mode"));
     const auto force = value.find("force");

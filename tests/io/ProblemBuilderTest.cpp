@@ -234,7 +234,7 @@ TEST(ProblemBuilder, PlanarSupportFrictionGivesTheUniformPressureLimits) {
     EXPECT_EQ(limits.supportMaxTorque, 2.5);
 }
 
-TEST(ProblemBuilder, MissingRequiredFieldsAreReportedByTheLoader) {
+TEST(ProblemBuilder, MissingRequiredFieldsAreReportedByBuild) {
     CMGP_EXPECT_THROW_WITH(ProblemBuilder("empty").build(), "empty (ProblemBuilder): world: missing required field");
     const ProblemBuilder noStart = ProblemBuilder("no_start")
                   .verticalWorld({0.0, -10.0})
@@ -273,6 +273,22 @@ TEST(ProblemBuilder, EveryRuleOfTheFormatStillApplies) {
                                {{0.0, 0.0}, {1.0, 1.0}})
                                .build(),
                            "fingers.workspaces");
+}
+
+// Strings go to the problem as they are: through YAML text a description over 2000 bytes came back
+// cut ("… (N more bytes)"), and one quoting more than 200 bytes did not parse.
+TEST(ProblemBuilder, StringsReachTheProblemWhole) {
+    for (const std::string& text : {std::string(5000, 'x'), "a \"" + std::string(300, 'y') + "\" b"}) {
+        const ProblemBuilder builder = blockUpCliff().description(text);
+        EXPECT_EQ(builder.build().description, text);
+        EXPECT_EQ(parseProblem(builder.toYaml(), "saved.yaml").description, text);
+    }
+}
+
+TEST(ProblemBuilder, RepeatedPlannerParameterIsRejected) {
+    CMGP_EXPECT_THROW_WITH(
+        blockUpCliff().plannerParameter("goal_bias", "0.1").plannerParameter("goal_bias", "0.2").build(),
+        "block_up_cliff (ProblemBuilder): planner.goal_bias: duplicate key");
 }
 
 TEST(ProblemBuilder, LaterSettersOverwriteAndAddersAppend) {

@@ -274,6 +274,29 @@ TEST(ProblemLoader, StartThatIsNotAtRestIsRejected) {
                            "pair(s) within the gap limit of 1 mm leave 2.3");
 }
 
+// The parser gives the fields as written: no rule applied (a negative mass), nothing derived (the
+// box stays a box, no centre of mass); a field it cannot read ends it, recorded for its turn.
+TEST(ProblemLoader, ParserGivesTheFieldsAsWritten) {
+    const ProblemDescription d = parseProblemDescription(mutated("mass: 1.0", "mass: -1.0"), "p.yaml");
+    EXPECT_FALSE(d.unreadable.has_value());
+    EXPECT_EQ(d.object->mass, -1.0);
+    EXPECT_FALSE(d.object->centerOfMass.has_value());
+    const ObstacleDescription& step = d.environment->at(1);
+    EXPECT_EQ(step.name, "step");
+    EXPECT_FALSE(step.polygon.has_value());
+    EXPECT_EQ(step.box->center, Vector2(5.0, 1.0));
+    EXPECT_EQ(step.box->size, Vector2(1.0, 2.0));
+    EXPECT_EQ((*d.planner)[0], std::make_pair(std::string("rotation_weight"), std::string("1.0")));
+
+    const ProblemDescription heavy = parseProblemDescription(mutated("mass: 1.0", "mass: heavy"), "p.yaml");
+    ASSERT_TRUE(heavy.unreadable.has_value());
+    EXPECT_EQ(heavy.unreadable->field, ProblemField::kObject);
+    EXPECT_EQ(heavy.unreadable->path, "object.mass");
+    EXPECT_EQ(heavy.unreadable->what, "expected a number, got heavy");
+    EXPECT_TRUE(heavy.world.has_value());
+    EXPECT_FALSE(heavy.environment.has_value());
+}
+
 // ---------------------------------------------------------------- reference problems
 
 TEST(ProblemLoader, AllReferenceProblemsLoad) {

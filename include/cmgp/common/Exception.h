@@ -33,6 +33,10 @@ std::string singleLine(const std::string& text);
 /// UTF-8 character boundary and marked "… (N more bytes)".
 std::string clipForMessage(const std::string& text);
 
+/// `value` as messages quote a number: 6 significant digits, with a decimal point whatever the
+/// locale.
+std::string showNumber(double value);
+
 /// \brief The exception thrown for bad input at load time or at a public entry point.
 ///
 /// Derived from std::runtime_error, like ompl::Exception, so OMPL's Benchmark catches it. Loader

@@ -9,25 +9,20 @@
 #include <utility>
 #include <vector>
 
+#include "cmgp/checker/ProblemValidation.h"
 #include "cmgp/common/Types.h"
-#include "cmgp/geometry/Polygon.h"
 #include "cmgp/domain/Problem.h"
-#include "cmgp/io/ProblemLoader.h"
+#include "cmgp/domain/ProblemDescription.h"
+#include "cmgp/geometry/Polygon.h"
 #include "cmgp/math/Pose2.h"
 
 namespace cmgp {
 
-/// \brief Builds a Problem in code. Every setter mirrors one field of the problem format (its name
-/// is given in each comment); build() writes the problem file these fields describe and reads it
-/// with parseProblem(), so the problem is checked against every rule of the format and its derived
-/// fields (object outline, default centre of mass, planar support limits from a friction
-/// coefficient, box corners) are computed exactly as loadProblem() computes them.
-///
-/// A field that is never set is left out of the file: optional fields then take the format's
-/// default (the centre of mass is the area centroid, fingers have no force limit, no forbidden
-/// segments, workspaces or initial fingers), and a missing required field is reported by build().
-/// The one exception is `environment`: with no obstacle added it is written as an empty list.
-/// Setters of single fields overwrite; `add...` setters append in call order.
+/// \brief Builds a Problem in code: each setter fills the field of a ProblemDescription its comment
+/// names, and build() passes it to validateProblem(), the checks and derivations a problem file
+/// gets, with no YAML in between. A field never set is absent (optional fields take the format's
+/// default, a missing required one is reported by build()), except `environment`, empty until an
+/// obstacle is added. Setters of single fields overwrite; `add...` setters append.
 ///
 /// @code
 /// const cmgp::Problem problem = cmgp::ProblemBuilder("push_block")
@@ -44,115 +39,61 @@ namespace cmgp {
 /// @endcode
 class ProblemBuilder {
 public:
-    /// A closed interval [min, max] of one pose axis: [m] for x and y, [rad] for theta.
+    /// [min, max] of one pose axis: [m] for x and y, [rad] for theta.
     using Range = std::pair<double, double>;
 
-    /// An empty problem; `name` ([a-z0-9_]+) is checked by build().
+    /// `name`, checked by build().
     explicit ProblemBuilder(std::string name);
 
-    // Each setter names its field of the problem format; all return *this.
-
-    /// `description`: one line of text.
+    /// `description`.
     ProblemBuilder& description(std::string text);
-
-    /// `world: {type: vertical, gravity}`, gravity_W [m/s^2].
+    /// `world: {type: vertical, gravity}` [m/s^2].
     ProblemBuilder& verticalWorld(const Vector2& gravity_W);
-
-    /// `world: {type: planar, support: {max_force, max_torque}}`: a table top seen from above whose
-    /// support is the ellipsoidal limit surface with f_max [N] > 0 and m_max [N m] > 0 about the
-    /// centre of mass.
+    /// `world: {type: planar, support: {max_force, max_torque}}` [N], [N m].
     ProblemBuilder& planarWorld(double maxForce, double maxTorque);
-
-    /// `world: {type: planar, support: {friction}}`: Coulomb support friction `mu` >= 0 with
-    /// uniform pressure; the loader derives f_max = mu m g and m_max = mu m g c (see the problem format).
+    /// `world: {type: planar, support: {friction}}`.
     ProblemBuilder& planarWorldWithFriction(double mu);
-
-    /// Appends to `object.pieces` a convex counter-clockwise polygon, body frame [m].
+    /// `object.pieces`: a convex counter-clockwise piece, body frame [m].
     ProblemBuilder& addObjectPiece(Polygon piece_O);
-
-    /// `object.mass` [kg], > 0.
+    /// `object.mass` [kg].
     ProblemBuilder& mass(double mass);
-
-    /// `object.center_of_mass`, body frame [m] (default: the area centroid).
+    /// `object.center_of_mass`, body frame [m].
     ProblemBuilder& centerOfMass(const Vector2& p_OCm);
-
-    /// Appends `{name, polygon}` to `environment`: a convex counter-clockwise polygon, world frame
-    /// [m]; an empty name means no name.
+    /// `environment: {name, polygon}`, world frame [m]; an empty name is none.
     ProblemBuilder& addObstacle(std::string name, Polygon polygon_W);
-
-    /// Appends `{name, box: {center, size, angle}}` to `environment`: centre in the world frame [m],
-    /// full width and height [m] (both > 0), rotation about the centre [rad].
+    /// `environment: {name, box: {center, size, angle}}`: world frame [m], full sides [m], [rad].
     ProblemBuilder& addBoxObstacle(std::string name, const Vector2& center_W, const Vector2& size,
                                    double angle = 0.0);
-
-    /// `friction: {environment, manipulator}`: Coulomb coefficients object-environment and
-    /// object-finger, each >= 0.
+    /// `friction: {environment, manipulator}`.
     ProblemBuilder& friction(double muEnvironment, double muManipulator);
-
-    /// `fingers: {count, radius}`: count >= 1 point fingers; `radius` [m] >= 0 is the disk around
-    /// each contact point that must clear the environment.
+    /// `fingers: {count, radius}` [m].
     ProblemBuilder& fingers(int count, double radius);
-
-    /// `fingers.max_normal_force` [N] per finger, > 0 (default: unlimited).
+    /// `fingers.max_normal_force` [N].
     ProblemBuilder& maxFingerNormalForce(double force);
-
-    /// Appends to `fingers.forbidden_segments` a part of the outline, body frame [m].
+    /// `fingers.forbidden_segments`, body frame [m].
     ProblemBuilder& addForbiddenSegment(const Segment& segment_O);
-
-    /// Appends to `fingers.workspaces` a world-frame box [m] (give one per finger).
+    /// `fingers.workspaces`, world frame [m].
     ProblemBuilder& addFingerWorkspace(const Box2& box_W);
-
-    /// `fingers.initial`: one contact point per finger on the outline, body frame [m].
+    /// `fingers.initial`, body frame [m].
     ProblemBuilder& initialFingers(std::vector<Vector2> p_OF);
-
-    /// `start`: x [m], y [m], theta [rad].
+    /// `start`.
     ProblemBuilder& start(const Pose2& X_WO);
-
-    /// `goal: {pose, tolerance}`: radii r_x [m], r_y [m], r_theta [rad] of the goal ellipsoid, each
-    /// > 0; an empty radius ignores that axis.
+    /// `goal: {pose, tolerance}`: radii [m, m, rad]; an empty one ignores its axis.
     ProblemBuilder& goal(const Pose2& X_WO, const std::array<std::optional<double>, 3>& tolerance);
-
-    /// `bounds`: sampling ranges of x [m], y [m] and theta [rad], each min < max.
+    /// `bounds` of x, y, theta.
     ProblemBuilder& bounds(const std::array<Range, 3>& xyTheta);
-
-    /// Appends `key: value` to the `planner:` block, e.g. ("goal_bias", "0.25"): a parameter the
-    /// planner declares to OMPL, in that parameter's unit.
+    /// `planner: {key: value}`, e.g. ("goal_bias", "0.25").
     ProblemBuilder& plannerParameter(std::string key, std::string value);
 
-    /// The `cmgp-problem/1` YAML the fields describe (fields never set are absent). Numbers are
-    /// written in their shortest exact form, so they read back bit for bit; a non-finite number is
-    /// written as YAML's .inf or .nan, which build() rejects.
+    /// problemToYaml() of the fields, to save them as a problem file.
     std::string toYaml() const;
 
-    /// \brief parseProblem(toYaml(), "<name> (ProblemBuilder)", options): the validated problem with
-    /// every derived field filled as loadProblem() fills it; sourcePath is "<name> (ProblemBuilder)".
-    /// @throws cmgp::Exception "<name> (ProblemBuilder): <field path>: <what is wrong>" for a field
-    ///         that breaks a rule of the format or a required field never set
+    /// \brief validateProblem() of the fields, with "<name> (ProblemBuilder)" as the source.
+    /// @throws cmgp::Exception "<name> (ProblemBuilder): <field path>: <what is wrong>"
     Problem build(const ProblemLoadOptions& options = {}) const;
 
 private:
-    struct ObstacleEntry {
-        std::string name;
-        std::string shape;  // the YAML of `polygon: ...` or `box: {...}`
-    };
-
-    std::string name_;
-    std::optional<std::string> description_;
-    std::optional<std::string> world_;  // the YAML map of `world:`
-    std::vector<Polygon> pieces_;
-    std::optional<double> mass_;
-    std::optional<Vector2> centerOfMass_;
-    std::vector<ObstacleEntry> environment_;
-    std::optional<std::pair<double, double>> friction_;
-    std::optional<std::pair<int, double>> fingers_;
-    std::optional<double> maxFingerNormalForce_;
-    std::vector<Segment> forbiddenSegments_;
-    std::vector<Box2> fingerWorkspaces_;
-    std::optional<std::vector<Vector2>> initialFingers_;
-    std::optional<Pose2> start_;
-    std::optional<std::pair<Pose2, std::array<std::optional<double>, 3>>> goal_;
-    std::optional<std::array<Range, 3>> bounds_;
-    std::vector<std::pair<std::string, std::string>> plannerParameters_;
+    ProblemDescription description_;
 };
 
 }  // namespace cmgp

@@ -1,7 +1,7 @@
 #pragma once
 
-// Spelling numbers, strings, points, poses and polygons as `cmgp-problem/1` YAML (shared by the
-// problem writer and the problem builder).
+// Spelling numbers, strings, points, poses and polygons as `cmgp-problem/1` YAML (for the problem
+// writer).
 
 #include <string>
 

@@ -1,7 +1,8 @@
 #pragma once
 
 /// \file
-/// \brief Strict reading of `cmgp-plan/1` JSON plans (for `cmgp check` and `cmgp render`).
+/// \brief Strict reading of `cmgp-plan/1` JSON plans and `cmgp-tree/1` trees (for `cmgp check` and
+/// `cmgp render`).
 
 #include <string>
 
@@ -10,26 +11,16 @@
 
 namespace cmgp {
 
-/// \brief Parses a plan, checking its form (not its physics: that is the plan checker's job).
-///
-/// Required: `format` (exactly "cmgp-plan/1"), `problem` (string), `solved` (boolean) and a
-/// non-empty `steps` list; each step has `pose` [x, y, theta], `fingers` (one null or [x, y] per
-/// finger), `env_contacts` (a list of {point, normal (unit, within 1e-6), mode, optional force})
-/// and `event` ("start", "move" or "relocate"), and optionally `finger_forces` (one null or
-/// [normal, tangential] per finger; null where the finger is null). `planner` is optional; when
-/// present it has `name`, `seed` and `tree_nodes` (non-negative integers), `time_s` (>= 0) and
-/// `parameters` (an object of strings, kept in file order). Every number must be finite.
-/// `sourceName` stands for the file in messages.
-/// @throws cmgp::Exception "<file>: <field path>: <what is wrong>" for anything else, e.g.
-///         "plan.json: steps[3].pose: expected [x, y, theta] (3 finite numbers), got [1,2]",
-///         unknown or duplicate keys, wrong types, missing fields, lists and objects nested
-///         deeper than 64 levels, and JSON syntax errors ("<file>: parse error at line L, column
-///         C: ..."); the message is one line (control characters escaped, see singleLine()).
+/// \brief Parses a plan, checking its form against docs/plan-format.md (fields, types, unit
+/// normals within 1e-6, finite numbers, planner parameters kept in file order), not its physics:
+/// that is the plan checker's job. `sourceName` stands for the file in messages.
+/// @throws cmgp::Exception "<file>: <field path>: <what is wrong>", one line, e.g. "plan.json:
+///         steps[3].pose: expected [x, y, theta] (3 finite numbers), got [1,2]"; also for nesting
+///         deeper than 64 levels and for syntax errors ("<file>: parse error at line L, column C: ...")
 Plan parsePlan(const std::string& json, const std::string& sourceName);
 
-/// \brief Reads and parses a `cmgp-plan/1` JSON file.
-/// @throws cmgp::Exception "<path>: cannot read: <reason>" (also for a file larger than the input
-///         limit, see readInputFile()) or as parsePlan()
+/// \brief parsePlan() of the file at `path`.
+/// @throws cmgp::Exception as parsePlan(), or "<path>: cannot read: <reason>" (readInputFile())
 Plan readPlan(const std::string& path);
 
 /// A `cmgp-tree/1` file: the planning tree of a run and the problem it was planned on.
@@ -38,13 +29,12 @@ struct TreeFile {
     PlanningTree tree;        ///< `nodes` and `edges`
 };
 
-/// \brief Parses a `cmgp-tree/1` document (docs/plan-format.md, "Planning trees"): `format`,
-/// `problem` (a string), `nodes` (a list of [x, y, theta], finite) and `edges` (a list of
-/// [parent, child] pairs of distinct indices into `nodes`), and nothing else.
+/// \brief Parses a `cmgp-tree/1` document (docs/plan-format.md, "Planning trees"): edges are pairs
+/// of distinct indices into the nodes.
 /// @throws cmgp::Exception "<file>: <field path>: <what is wrong>", as parsePlan()
 TreeFile parseTree(const std::string& json, const std::string& sourceName);
 
-/// \brief Reads and parses a `cmgp-tree/1` JSON file.
+/// \brief parseTree() of the file at `path`.
 /// @throws cmgp::Exception as readPlan() and parseTree()
 TreeFile readTree(const std::string& path);
 

@@ -1,7 +1,7 @@
 #pragma once
 
-// Spelling numbers, strings, points, poses and polygons as `cmgp-problem/1` YAML (shared by the
-// problem writer and the problem builder).
+// Spelling numbers, strings, points, poses and polygons as `cmgp-problem/1` YAML (for the problem
+// writer).
 
 #include <string>
 
@@ -12,7 +12,7 @@ namespace cmgp::internal {
 
 /// The shortest decimal that reads back as exactly `value`; YAML's .nan / .inf / -.inf otherwise.
 std::string yamlNumber(double value);
-/// A YAML double-quoted scalar, control characters escaped.
+/// A YAML double-quoted scalar, control characters escaped, the text whole.
 std::string yamlQuoted(const std::string& text);
 /// [x, y]
 std::string yamlPoint(const Vector2& p);

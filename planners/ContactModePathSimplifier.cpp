@@ -241,11 +241,12 @@ bool ContactModePathSimplifier::connect(const ompl::base::State* start, std::vec
         const Pose2 end = edge.motion.path.back().pose;
         if (!toGoal && weightedDistance(end, target, l) > kNodeReachTolerance * l) return false;
         std::vector<Hop> candidate(hops.begin(), hops.begin() + static_cast<std::ptrdiff_t>(i));
-        candidate.push_back(Hop{space_->fingers(edge.fingers), edge.motion.command, edge.motion.steps(), end,
-                                std::make_shared<const IntegrationResult>(edge.motion)});
+        candidate.push_back(Hop{space_->fingers(edge.fingers), edge.motion.command, edge.motion.steps(), end, {}});
         // Most candidates lose on a bound of their cost alone: then the rest of the path is not
-        // integrated again (before the rest, the bound of the hops so far) nor replayed as a plan.
+        // integrated again (before the rest, the bound of the hops so far) nor costed as a plan,
+        // and the motion is not copied.
         if (cannotWin(start, candidate, cost, quality)) return false;
+        candidate.back().motion = std::make_shared<const IntegrationResult>(edge.motion);
         if (!finishFrom(candidate, rest, terminate) || cannotWin(start, candidate, cost, quality)) return false;
         const PlanQuality candidateQuality = qualityOf(start, candidate);
         const double candidateCost = costOf(candidateQuality);

@@ -39,8 +39,9 @@ Outgoing staticOutgoing(const ManipulationModel& model, ManipulationData& data, 
                         const FingerCoordinates& fingers) {
     const FingerContacts fingers_O = model.fingerContacts(fingers);
     const ForwardIntegrator& integrator = model.integrator();
-    const IntegrationState rest = integrator.restState(data, pose, fingers_O)
-                                      .value_or(integrator.unsupportedState(pose, fingers_O));
+    // unsupportedState() only when nothing holds the object: it detects the contacts again.
+    std::optional<IntegrationState> held = integrator.restState(data, pose, fingers_O);
+    const IntegrationState rest = held ? std::move(*held) : integrator.unsupportedState(pose, fingers_O);
     return Outgoing{rest.contacts_W, rest.mode, rest.fingerForces, rest.environmentForces};
 }
 
